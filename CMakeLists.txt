@@ -1,0 +1,30 @@
+cmake_minimum_required(VERSION 3.25)
+project(clicker VERSION 0.1.0 LANGUAGES CXX)
+
+# One build tree for the learner library, the server and every test.
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+option(CLICKER_BUILD_TESTS "Build the unit, integration and browser tests" ON)
+option(CLICKER_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(CLICKER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+include(cmake/ClickerOptions.cmake)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.81 REQUIRED CONFIG)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(SQLite3 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(Threads REQUIRED)
+
+add_subdirectory(learner)
+add_subdirectory(server)
+
+if(CLICKER_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,16 @@
+# Interface targets that carry the project's compile policy. Every target links
+# clicker::warnings (PRIVATE), so the policy lives in one place.
+add_library(clicker_warnings INTERFACE)
+add_library(clicker::warnings ALIAS clicker_warnings)
+target_compile_options(clicker_warnings INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast
+  -Wcast-align -Woverloaded-virtual -Wnull-dereference -Wformat=2
+  -Wimplicit-fallthrough)
+
+# Sanitizers are global for a sanitizer build: mixing instrumented and plain
+# objects in one binary gives false reports.
+if(CLICKER_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()

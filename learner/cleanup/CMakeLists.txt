@@ -1,0 +1,1 @@
+# learner/cleanup: sources are added to clicker_learner with target_sources(clicker_learner PRIVATE ...).

@@ -1,0 +1,1 @@
+# learner/sabl: sources are added to clicker_learner with target_sources(clicker_learner PRIVATE ...).

@@ -1,0 +1,2 @@
+add_subdirectory(learner)
+add_subdirectory(server)
