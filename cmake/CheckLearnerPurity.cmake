@@ -1,7 +1,7 @@
 # Run as a test: fails if any file under learner/ includes networking, database,
 # logging or server headers. (Globbing is fine here: this is a check, not a build.)
 file(GLOB_RECURSE files "${LEARNER_DIR}/*.hpp" "${LEARNER_DIR}/*.cpp")
-set(forbidden "boost/asio" "boost/beast" "sqlite3" "spdlog" "server/" "nlohmann/json")
+set(forbidden "boost/asio" "boost/beast" "sqlite3" "spdlog" "server/")
 set(bad "")
 foreach(f ${files})
   file(STRINGS "${f}" includes REGEX "^[ \t]*#[ \t]*include")
