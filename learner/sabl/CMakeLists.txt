@@ -1,1 +1,4 @@
-# learner/sabl: sources are added to clicker_learner with target_sources(clicker_learner PRIVATE ...).
+# learner/sabl: goal-directed SABL over task policies x feedback strategies.
+target_sources(clicker_learner PRIVATE
+  strategy_set.cpp
+  goal_sabl.cpp)

@@ -1,0 +1,3 @@
+clicker_add_test(NAME learner_sabl_test
+  SOURCES goal_sabl_test.cpp
+  LIBS clicker::learner)
