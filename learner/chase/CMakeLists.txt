@@ -1,1 +1,3 @@
-# learner/chase: sources are added to clicker_learner with target_sources(clicker_learner PRIVATE ...).
+# learner/chase: Loftin et al.'s chase task as a contextual bandit.
+target_sources(clicker_learner PRIVATE
+  chase_task.cpp)
