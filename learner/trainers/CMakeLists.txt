@@ -1,1 +1,6 @@
-# learner/trainers: sources are added to clicker_learner with target_sources(clicker_learner PRIVATE ...).
+# learner/trainers: seeded simulated trainers for every domain.
+target_sources(clicker_learner PRIVATE
+  right_actions.cpp
+  response_delay.cpp
+  loftin_trainer.cpp
+  action_assignment_trainer.cpp)

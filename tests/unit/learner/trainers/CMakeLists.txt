@@ -1,0 +1,3 @@
+clicker_add_test(NAME learner_trainers_test
+  SOURCES trainers_test.cpp
+  LIBS clicker::learner)
