@@ -1,1 +1,8 @@
-# learner/cleanup: sources are added to clicker_learner with target_sources(clicker_learner PRIVATE ...).
+# learner/cleanup: the Cleanup world (BURLAP Sokoban2 as the 2015 study ran it).
+target_sources(clicker_learner PRIVATE
+  cleanup_world.cpp
+  goal_task.cpp
+  layout_json.cpp
+  state_space.cpp
+  ascii_map.cpp)
+target_link_libraries(clicker_learner PRIVATE nlohmann_json::nlohmann_json)
