@@ -1,1 +1,6 @@
-# learner/bandit: sources are added to clicker_learner with target_sources(clicker_learner PRIVATE ...).
+# learner/bandit: contextual learners for the chase task (state = observation).
+target_sources(clicker_learner PRIVATE
+  argmax.cpp
+  contextual_sabl.cpp
+  isabl.cpp
+  numeric_baseline.cpp)
