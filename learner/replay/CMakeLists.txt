@@ -1,1 +1,5 @@
-# learner/replay: sources are added to clicker_learner with target_sources(clicker_learner PRIVATE ...).
+# learner/replay: readers and writers of the 2015 study logs, and the session replay.
+target_sources(clicker_learner PRIVATE
+  java_double.cpp
+  belief_log.cpp
+  episode_log.cpp)
