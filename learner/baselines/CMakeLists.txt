@@ -1,1 +1,5 @@
-# learner/baselines: sources are added to clicker_learner with target_sources(clicker_learner PRIVATE ...).
+# learner/baselines: tabular TAMER (with delay credit assignment) and COACH.
+target_sources(clicker_learner PRIVATE
+  credit.cpp
+  tamer.cpp
+  coach.cpp)
