@@ -5,4 +5,5 @@ target_sources(clicker_learner PRIVATE
   solver.cpp
   world.cpp
   raza_layout.cpp
-  scoring.cpp)
+  scoring.cpp
+  practice.cpp)
