@@ -1,1 +1,7 @@
-# learner/burlap2015: sources are added to clicker_learner with target_sources(clicker_learner PRIVATE ...).
+# learner/burlap2015: the July-2015 study's planner (SokoAMDPPlanner over BURLAP's A*), emulated.
+target_sources(clicker_learner PRIVATE
+  subgoal.cpp
+  astar_2015.cpp
+  region_graph.cpp
+  amdp_planner.cpp
+  burlap2015_task_policy.cpp)
