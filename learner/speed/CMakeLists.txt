@@ -1,1 +1,4 @@
-# learner/speed: sources are added to clicker_learner with target_sources(clicker_learner PRIVATE ...).
+# learner/speed: LAMBDAS entropy and speed models.
+target_sources(clicker_learner PRIVATE
+  entropy.cpp
+  speed_model.cpp)
