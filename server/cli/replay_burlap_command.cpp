@@ -7,6 +7,7 @@
 
 #include "learner/replay/session_replay.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
