@@ -9,7 +9,7 @@ namespace clicker::learner::cleanup {
 namespace {
 
 // splitmix64's finaliser: packed keys differ in few low bits, so they need mixing.
-std::uint64_t mix(std::uint64_t x) noexcept
+std::uint64_t mix64(std::uint64_t x) noexcept
 {
     x ^= x >> 30;
     x *= 0xbf58476d1ce4e5b9ULL;
@@ -20,6 +20,15 @@ std::uint64_t mix(std::uint64_t x) noexcept
 }
 
 } // namespace
+
+// Keys that differ only in the agent's cell (the common successor: a plain
+// move) hash to nearby slots, so most probes hit cache lines just touched;
+// the blocks' cells are mixed to spread the configurations.
+std::uint64_t StateSpace::slot_hash(std::uint64_t key) const noexcept
+{
+    const std::uint64_t agent_mask = (std::uint64_t{1} << bits_per_cell_) - 1;
+    return mix64(key >> bits_per_cell_) + (key & agent_mask);
+}
 
 StateSpace::StateSpace(CleanupWorld world) : world_(std::move(world))
 {
@@ -115,7 +124,7 @@ void StateSpace::unpack(std::uint64_t key, int& ax, int& ay, std::vector<int>& b
 std::uint32_t StateSpace::lookup(std::uint64_t key) const noexcept
 {
     const std::size_t mask = index_.size() - 1;
-    for (std::size_t i = mix(key) & mask;; i = (i + 1) & mask) {
+    for (std::size_t i = slot_hash(key) & mask;; i = (i + 1) & mask) {
         const std::uint32_t id = index_[i];
         if (id == no_id || keys_[id] == key) {
             return id;
@@ -126,7 +135,7 @@ std::uint32_t StateSpace::lookup(std::uint64_t key) const noexcept
 std::uint32_t StateSpace::insert(std::uint64_t key)
 {
     const std::size_t mask = index_.size() - 1;
-    std::size_t i = mix(key) & mask;
+    std::size_t i = slot_hash(key) & mask;
     for (;; i = (i + 1) & mask) {
         const std::uint32_t id = index_[i];
         if (id == no_id) {
@@ -153,7 +162,7 @@ void StateSpace::grow_index()
     std::vector<std::uint32_t> bigger(index_.size() * 2, no_id);
     const std::size_t mask = bigger.size() - 1;
     for (std::uint32_t id = 0; id < keys_.size(); ++id) {
-        std::size_t i = mix(keys_[id]) & mask;
+        std::size_t i = slot_hash(keys_[id]) & mask;
         while (bigger[i] != no_id) {
             i = (i + 1) & mask;
         }

@@ -60,6 +60,7 @@ private:
 
     [[nodiscard]] std::uint64_t pack(int ax, int ay, const std::vector<int>& bx, const std::vector<int>& by) const;
     void unpack(std::uint64_t key, int& ax, int& ay, std::vector<int>& bx, std::vector<int>& by) const;
+    [[nodiscard]] std::uint64_t slot_hash(std::uint64_t key) const noexcept;
     [[nodiscard]] std::uint32_t lookup(std::uint64_t key) const noexcept;
     std::uint32_t insert(std::uint64_t key); // returns the id (new or existing)
     void grow_index();

@@ -2,6 +2,7 @@
 
 #include "learner/cleanup/cleanup_world.hpp"
 
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -9,7 +10,8 @@ namespace clicker::learner::planning {
 
 namespace {
 constexpr ActionId noop = cleanup::id(cleanup::Action::noop);
-}
+constexpr std::uint16_t far = std::numeric_limits<std::uint16_t>::max(); // stored "unreachable"
+} // namespace
 
 ExactPlanner::ExactPlanner(std::shared_ptr<const cleanup::StateSpace> space, const ReverseGraph& reverse,
                            cleanup::GoalTask task)
@@ -37,7 +39,7 @@ ExactPlanner::ExactPlanner(std::shared_ptr<const cleanup::StateSpace> space, cle
 void ExactPlanner::plan(const ReverseGraph& reverse)
 {
     const std::size_t n = space_->size();
-    distance_.assign(n, unreachable);
+    distance_.assign(n, far);
     std::vector<std::uint32_t> frontier;
     frontier.reserve(n);
     cleanup::Positions p;
@@ -52,10 +54,13 @@ void ExactPlanner::plan(const ReverseGraph& reverse)
     // frontier is the BFS queue: states in order of distance.
     for (std::size_t head = 0; head < frontier.size(); ++head) {
         const std::uint32_t t = frontier[head];
-        const std::uint32_t d = distance_[t] + 1;
+        const std::uint32_t d = std::uint32_t{distance_[t]} + 1;
+        if (d >= far) {
+            throw std::invalid_argument("exact planner: a goal is more than 65534 steps away");
+        }
         for (const std::uint32_t s : reverse.predecessors(t)) {
-            if (distance_[s] == unreachable) {
-                distance_[s] = d;
+            if (distance_[s] == far) {
+                distance_[s] = static_cast<std::uint16_t>(d);
                 frontier.push_back(s);
             }
         }
@@ -67,7 +72,7 @@ std::uint32_t ExactPlanner::distance(StateId s) const
     if (s >= distance_.size()) {
         throw std::invalid_argument("exact planner: state " + std::to_string(s) + " out of range");
     }
-    return distance_[s];
+    return distance_[s] == far ? unreachable : std::uint32_t{distance_[s]};
 }
 
 std::uint8_t ExactPlanner::optimal_mask(StateId s) const
@@ -76,13 +81,14 @@ std::uint8_t ExactPlanner::optimal_mask(StateId s) const
     if (d == 0) {
         return static_cast<std::uint8_t>(1U << noop);
     }
+    // Stored distances; unreachable is `far`, and far + 1 never equals a real d.
     std::uint8_t mask = 0;
     for (ActionId a = 0; a < noop; ++a) {
         const StateId t = space_->next(s, a);
         if (t == cleanup::StateSpace::none) {
             continue;
         }
-        if (d == unreachable || distance_[t] + 1 == d) {
+        if (d == unreachable || std::uint32_t{distance_[t]} + 1 == d) {
             mask = static_cast<std::uint8_t>(mask | (1U << a));
         }
     }

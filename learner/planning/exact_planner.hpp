@@ -21,6 +21,7 @@ public:
     static constexpr std::uint32_t unreachable = std::numeric_limits<std::uint32_t>::max();
 
     // `reverse` must be built from *space; it is only read during construction.
+    // Throws std::invalid_argument if some distance exceeds 65534 steps.
     ExactPlanner(std::shared_ptr<const cleanup::StateSpace> space, const ReverseGraph& reverse,
                  cleanup::GoalTask task);
     // Builds the reverse graph itself (use the other form for many tasks).
@@ -42,14 +43,16 @@ public:
     [[nodiscard]] std::vector<ActionId> optimal_actions(StateId s) const;
 
     [[nodiscard]] std::size_t num_goal_states() const noexcept { return num_goals_; }
-    [[nodiscard]] std::size_t memory_bytes() const noexcept { return distance_.capacity() * sizeof(std::uint32_t); }
+    [[nodiscard]] std::size_t memory_bytes() const noexcept { return distance_.capacity() * sizeof(std::uint16_t); }
 
 private:
     void plan(const ReverseGraph& reverse);
 
     std::shared_ptr<const cleanup::StateSpace> space_;
     cleanup::GoalTask task_;
-    std::vector<std::uint32_t> distance_;
+    // 16 bits per state halve the largest table (9 tasks x 705k states in
+    // the 2015 red-bag room); construction throws if a distance would not fit.
+    std::vector<std::uint16_t> distance_;
     std::size_t num_goals_ = 0;
 };
 
