@@ -1,3 +1,3 @@
 clicker_add_benchmark(NAME bench_sabl
-  SOURCES goal_sabl_bench.cpp
+  SOURCES goal_sabl_bench.cpp goal_sabl_cleanup_bench.cpp
   LIBS clicker::learner)
