@@ -126,6 +126,12 @@ Eigen::VectorXd GoalSabl::action_distribution(StateId s) const
         }
         mix += p_task(static_cast<Index>(t)) * pi;
     }
+    // A policy may offer no action in a state (the 2015 emulation's one
+    // null case); its mass is shared out so the result stays a distribution.
+    const double total = mix.sum();
+    if (total > 0.0 && std::abs(total - 1.0) > 1e-12) {
+        mix /= total;
+    }
     return mix;
 }
 

@@ -40,7 +40,8 @@ public:
     ActionId choose_action(StateId s) override;
     // Uses step.state, step.action and input.feedback (a suggested action is ignored).
     void observe(const Transition& step, const HumanInput& input) override;
-    // sum_t pi_t(a|s) P(t|F).
+    // sum_t pi_t(a|s) P(t|F). If some pi_t is empty in s (no action), the
+    // rest is renormalised; all zeros if no policy offers an action.
     [[nodiscard]] Eigen::VectorXd action_distribution(StateId s) const override;
 
     // The Bayes step for feedback f on action a in s: for each task t (outer)

@@ -135,6 +135,27 @@ TEST(GoalSabl, ActionDistributionIsTheTaskMixture)
     EXPECT_NEAR(g.action_distribution(1)(2), g.task_marginal()(1), 1e-15);
 }
 
+// A policy with no action in a state (all zeros) gives up its share.
+class EmptyPolicy final : public TaskPolicy {
+public:
+    Eigen::VectorXd distribution(StateId) override { return Eigen::VectorXd::Zero(n_actions); }
+    bool is_right(StateId, ActionId) override { return false; }
+    ActionId act(StateId, Rng&) override { return 0; }
+};
+
+TEST(GoalSabl, ActionDistributionWithAnEmptyPolicy)
+{
+    GoalSabl g(TaskPolicies{std::make_shared<EmptyPolicy>(), two_tasks()[0], two_tasks()[1]}, {"E", "A", "B"},
+               vec({0.5, 0.3, 0.2}), default_2015_strategies(), n_actions, Rng(3));
+    const Eigen::VectorXd p = g.action_distribution(1);
+    EXPECT_NEAR(p(1), 0.6, 1e-15);
+    EXPECT_NEAR(p(2), 0.4, 1e-15);
+    EXPECT_NEAR(p.sum(), 1.0, 1e-15);
+    GoalSabl none(TaskPolicies{std::make_shared<EmptyPolicy>()}, {"E"}, vec({1.0}), default_2015_strategies(),
+                  n_actions, Rng(3));
+    EXPECT_EQ(none.action_distribution(0), Eigen::VectorXd::Zero(n_actions));
+}
+
 TEST(GoalSabl, ObserveUsesStateActionAndFeedback)
 {
     GoalSabl g = make_learner();
