@@ -1,5 +1,6 @@
 # learner/planning: exact planners over a Cleanup state space.
 target_sources(clicker_learner PRIVATE
+  environment_plans.cpp
   exact_planner.cpp
   exact_task_policy.cpp
   mdp.cpp

@@ -1,14 +1,14 @@
-// What the server pays once per environment: the state space, its reverse
-// graph and the exact distances of every task hypothesis. Counters give
-// states, tasks and the bytes all of it holds. Also the per-step cost of
-// the exact task policy.
+// What the server pays once per environment (EnvironmentPlans: the state
+// space, its reverse graph and the exact distances of every task
+// hypothesis), with states, tasks and the bytes kept as counters; and the
+// per-step cost of the exact task policy.
 
 #include "learner/cleanup/goal_task.hpp"
 #include "learner/cleanup/layout_json.hpp"
 #include "learner/cleanup/state_space.hpp"
+#include "learner/planning/environment_plans.hpp"
 #include "learner/planning/exact_planner.hpp"
 #include "learner/planning/exact_task_policy.hpp"
-#include "learner/planning/reverse_graph.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -32,33 +32,21 @@ void BM_PrecomputeEnvironment(benchmark::State& state)
     std::size_t states = 0;
     std::size_t tasks = 0;
     std::size_t space_bytes = 0;
-    std::size_t reverse_bytes = 0;
-    std::size_t planner_bytes = 0;
+    std::size_t kept_bytes = 0;
     for (auto _ : state) {
-        auto space = std::make_shared<const cleanup::StateSpace>(cleanup::CleanupWorld(env.layout));
-        const planning::ReverseGraph reverse(*space);
-        std::vector<std::shared_ptr<const planning::ExactPlanner>> planners;
-        for (const std::string& name : env.task_hypotheses) {
-            planners.push_back(std::make_shared<const planning::ExactPlanner>(
-                space, reverse, cleanup::GoalTask::parse(env.layout, name)));
-        }
-        states = space->size();
-        tasks = planners.size();
-        space_bytes = space->memory_bytes();
-        reverse_bytes = reverse.memory_bytes();
-        planner_bytes = 0;
-        for (const auto& p : planners) {
-            planner_bytes += p->memory_bytes();
-        }
-        benchmark::DoNotOptimize(planners.data());
+        const planning::EnvironmentPlans plans(env.layout, env.task_hypotheses);
+        states = plans.space()->size();
+        tasks = plans.num_tasks();
+        space_bytes = plans.space()->memory_bytes();
+        kept_bytes = plans.memory_bytes();
+        benchmark::DoNotOptimize(kept_bytes);
     }
     state.SetLabel(env.command);
     state.counters["states"] = static_cast<double>(states);
     state.counters["tasks"] = static_cast<double>(tasks);
     state.counters["space_MB"] = static_cast<double>(space_bytes) / 1e6;
-    state.counters["reverse_MB"] = static_cast<double>(reverse_bytes) / 1e6;
-    state.counters["distances_MB"] = static_cast<double>(planner_bytes) / 1e6;
-    state.counters["kept_MB"] = static_cast<double>(space_bytes + planner_bytes) / 1e6; // reverse graph can be dropped
+    state.counters["distances_MB"] = static_cast<double>(kept_bytes - space_bytes) / 1e6;
+    state.counters["kept_MB"] = static_cast<double>(kept_bytes) / 1e6;
 }
 BENCHMARK(BM_PrecomputeEnvironment)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
 

@@ -1,3 +1,3 @@
 clicker_add_test(NAME learner_planning_test
-  SOURCES exact_planner_test.cpp value_iteration_test.cpp
+  SOURCES environment_plans_test.cpp exact_planner_test.cpp value_iteration_test.cpp
   LIBS clicker::learner)
