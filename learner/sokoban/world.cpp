@@ -149,6 +149,8 @@ StateId World::move(StateId s, ActionId m) const
 
 Transition World::step(StateId s, ActionId a) const
 {
+    if (a >= action::count)
+        throw std::invalid_argument("sokoban world: no action " + std::to_string(a));
     const Status st = status(s);
     if (st == Status::live) {
         if (a >= 4)

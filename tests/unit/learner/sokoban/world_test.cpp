@@ -161,6 +161,8 @@ TEST(SokobanWorld, TerminalStatesHaveOnlyExit)
     // Wrong action kinds are rejected.
     EXPECT_THROW((void)w.step(live, action::exit), std::invalid_argument);
     EXPECT_THROW((void)w.step(won, action::north), std::invalid_argument);
+    EXPECT_THROW((void)w.step(live, 7), std::invalid_argument);
+    EXPECT_THROW((void)w.step(won, 7), std::invalid_argument);
 }
 
 TEST(SokobanWorld, CustomRewards)
