@@ -53,16 +53,17 @@ void StateSpace::build(const Positions& start)
         throw std::invalid_argument("cleanup state space: " + std::to_string(objects) + " objects on " +
                                     std::to_string(cells) + " cells do not pack into 64 bits");
     }
-    if (!world_.applicable(start, id(Action::north))) { // validates the block count
-        throw std::invalid_argument("cleanup state space: bad start positions");
+    if (start.block_x.size() != world_.num_blocks() || start.block_y.size() != world_.num_blocks()) {
+        throw std::invalid_argument("cleanup state space: start has " + std::to_string(start.block_x.size()) +
+                                    " blocks, the layout " + std::to_string(world_.num_blocks()));
+    }
+    if (!world_.in_grid(start.agent_x, start.agent_y)) {
+        throw std::invalid_argument("cleanup state space: start agent outside the grid");
     }
     for (std::size_t b = 0; b < start.block_x.size(); ++b) {
         if (!world_.in_grid(start.block_x[b], start.block_y[b])) {
             throw std::invalid_argument("cleanup state space: start block outside the grid");
         }
-    }
-    if (!world_.in_grid(start.agent_x, start.agent_y)) {
-        throw std::invalid_argument("cleanup state space: start agent outside the grid");
     }
 
     index_.assign(1024, no_id);

@@ -84,6 +84,25 @@ TEST(CleanupStateSpace, SuccessorsAndMasks)
     EXPECT_GT(space.memory_bytes(), 0U);
 }
 
+TEST(CleanupStateSpace, FromAnotherStart)
+{
+    const CleanupWorld world(layout_from_ascii(corridor, "r"), WorldOptions{false, true});
+    Positions start = world.start();
+    start.agent_x = 2;
+    start.block_x[0] = 4; // without pull: agent 1..3 west of the block at 4, plus nothing else
+    const StateSpace space(world, start);
+    EXPECT_EQ(space.size(), 3U);
+    EXPECT_EQ(space.positions(0).agent_x, 2);
+    Positions bad = start;
+    bad.block_x.push_back(1);
+    bad.block_y.push_back(1);
+    EXPECT_THROW(StateSpace(world, bad), std::invalid_argument);
+    bad = start;
+    bad.agent_x = 40;
+    EXPECT_THROW(StateSpace(world, bad), std::invalid_argument);
+    EXPECT_FALSE(space.find(bad).has_value());
+}
+
 TEST(CleanupStateSpace, NoopDisabledIsNotApplicable)
 {
     const StateSpace space(CleanupWorld(layout_from_ascii(corridor, "r"), WorldOptions{true, false}));
