@@ -300,6 +300,9 @@ std::vector<EpisodeReplay> replay_session(const std::vector<LoggedEpisode>& epis
             } else {
                 r.agent_action_mismatches.push_back(i);
             }
+            if (context.space->next(s, *a) != state_id(context, log.states[i + 1])) {
+                r.transition_mismatches.push_back(i);
+            }
             agent->update(s, *a, feedback_of(log.rewards[i]));
             stored_tasks = agent->task_marginal();
             stored_strategies = agent->strategy_marginal();

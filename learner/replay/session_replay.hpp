@@ -46,6 +46,8 @@ struct EpisodeReplay {
     std::size_t steps = 0;
     std::size_t agent_action_matches = 0;
     std::vector<std::size_t> agent_action_mismatches; // the steps where it does not
+    // The steps whose logged next state differs from the simulator's successor.
+    std::vector<std::size_t> transition_mismatches;
     // How far logged block 0 of the strategies is from what the chain rule
     // predicts (first episode 0.32/0.36/0.32, else the previous posterior,
     // renormalised after a drop, the saved distribution after a restore).

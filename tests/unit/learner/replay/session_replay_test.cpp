@@ -77,6 +77,8 @@ TEST(ReplaySession, ReproducesEveryLoggedBeliefOfTheFixtureSessions)
             EXPECT_LE(r.max_task_deviation, 1e-9);
             EXPECT_LE(r.max_strategy_deviation, 1e-9);
             EXPECT_EQ(r.task_beliefs.blocks.size(), logged[e].episode.actions.size() + 1);
+            EXPECT_TRUE(r.transition_mismatches.empty()) << dir.filename() << " episode " << e;
+            EXPECT_TRUE(r.agent_action_mismatches.empty()) << dir.filename() << " episode " << e;
             // The strategy priors chain from episode to episode as the README says.
             EXPECT_LE(r.strategy_prior_chain_deviation, 1e-12) << dir.filename() << " episode " << e;
             ++episodes;
