@@ -86,6 +86,11 @@ TEST(CleanupEnvironments, StateSpaceSizes)
     for (StateId s = 0; s < chair.size(); ++s) {
         ASSERT_EQ(chair.find(chair.positions(s)), s);
     }
+    // Red bag: blue 3x7 + red 2x7 + yellow 3x7 + magenta 10x3 + 4 doors = 90
+    // walkable cells, and again every arrangement of agent and two blocks
+    // on distinct cells is reachable: 90 * 89 * 88.
+    const StateSpace bag(CleanupWorld(envs[2].layout));
+    EXPECT_EQ(bag.size(), 90U * 89U * 88U);
 }
 
 TEST(CleanupEnvironments, TaskParsingErrors)
