@@ -21,15 +21,6 @@ std::uint64_t mix64(std::uint64_t x) noexcept
 
 } // namespace
 
-// Keys that differ only in the agent's cell (the common successor: a plain
-// move) hash to nearby slots, so most probes hit cache lines just touched;
-// the blocks' cells are mixed to spread the configurations.
-std::uint64_t StateSpace::slot_hash(std::uint64_t key) const noexcept
-{
-    const std::uint64_t agent_mask = (std::uint64_t{1} << bits_per_cell_) - 1;
-    return mix64(key >> bits_per_cell_) + (key & agent_mask);
-}
-
 StateSpace::StateSpace(CleanupWorld world) : world_(std::move(world))
 {
     build(world_.start());
@@ -66,7 +57,8 @@ void StateSpace::build(const Positions& start)
         }
     }
 
-    index_.assign(1024, no_id);
+    cells_ = static_cast<std::size_t>(cells);
+    config_index_.assign(64, no_id);
     insert(pack(start.agent_x, start.agent_y, start.block_x, start.block_y));
 
     std::vector<int> bx(world_.num_blocks());
@@ -93,6 +85,7 @@ void StateSpace::build(const Positions& start)
     }
     keys_.shrink_to_fit();
     successors_.shrink_to_fit();
+    rows_.shrink_to_fit();
 }
 
 std::uint64_t StateSpace::pack(int ax, int ay, const std::vector<int>& bx, const std::vector<int>& by) const
@@ -122,54 +115,68 @@ void StateSpace::unpack(std::uint64_t key, int& ax, int& ay, std::vector<int>& b
     }
 }
 
-std::uint32_t StateSpace::lookup(std::uint64_t key) const noexcept
+std::uint32_t StateSpace::find_config(std::uint64_t blocks) const noexcept
 {
-    const std::size_t mask = index_.size() - 1;
-    for (std::size_t i = slot_hash(key) & mask;; i = (i + 1) & mask) {
-        const std::uint32_t id = index_[i];
-        if (id == no_id || keys_[id] == key) {
-            return id;
+    const std::size_t mask = config_index_.size() - 1;
+    for (std::size_t i = mix64(blocks) & mask;; i = (i + 1) & mask) {
+        const std::uint32_t c = config_index_[i];
+        if (c == no_id || config_keys_[c] == blocks) {
+            return c;
         }
     }
+}
+
+std::uint32_t StateSpace::add_config(std::uint64_t blocks)
+{
+    std::size_t mask = config_index_.size() - 1;
+    std::size_t i = mix64(blocks) & mask;
+    for (; config_index_[i] != no_id; i = (i + 1) & mask) {
+        if (config_keys_[config_index_[i]] == blocks) {
+            return config_index_[i];
+        }
+    }
+    const auto c = static_cast<std::uint32_t>(config_keys_.size());
+    config_keys_.push_back(blocks);
+    config_index_[i] = c;
+    rows_.resize(rows_.size() + cells_, no_id);
+    if (2 * config_keys_.size() > config_index_.size()) {
+        std::vector<std::uint32_t> bigger(config_index_.size() * 2, no_id);
+        mask = bigger.size() - 1;
+        for (std::uint32_t k = 0; k < config_keys_.size(); ++k) {
+            std::size_t j = mix64(config_keys_[k]) & mask;
+            while (bigger[j] != no_id) {
+                j = (j + 1) & mask;
+            }
+            bigger[j] = k;
+        }
+        config_index_.swap(bigger);
+    }
+    return c;
+}
+
+std::uint32_t StateSpace::lookup(std::uint64_t key) const noexcept
+{
+    const std::uint32_t c = find_config(key >> bits_per_cell_);
+    if (c == no_id) {
+        return no_id;
+    }
+    const std::uint64_t agent = key & ((std::uint64_t{1} << bits_per_cell_) - 1);
+    return rows_[std::size_t{c} * cells_ + agent];
 }
 
 std::uint32_t StateSpace::insert(std::uint64_t key)
 {
-    const std::size_t mask = index_.size() - 1;
-    std::size_t i = slot_hash(key) & mask;
-    for (;; i = (i + 1) & mask) {
-        const std::uint32_t id = index_[i];
-        if (id == no_id) {
-            break;
+    const std::uint32_t c = add_config(key >> bits_per_cell_);
+    const std::uint64_t agent = key & ((std::uint64_t{1} << bits_per_cell_) - 1);
+    std::uint32_t& slot = rows_[std::size_t{c} * cells_ + agent];
+    if (slot == no_id) {
+        if (keys_.size() >= no_id - 1) {
+            throw std::invalid_argument("cleanup state space: more than 2^32 - 2 states");
         }
-        if (keys_[id] == key) {
-            return id;
-        }
+        slot = static_cast<std::uint32_t>(keys_.size());
+        keys_.push_back(key);
     }
-    if (keys_.size() >= no_id - 1) {
-        throw std::invalid_argument("cleanup state space: more than 2^32 - 2 states");
-    }
-    const auto id = static_cast<std::uint32_t>(keys_.size());
-    keys_.push_back(key);
-    index_[i] = id;
-    if (2 * keys_.size() > index_.size()) {
-        grow_index();
-    }
-    return id;
-}
-
-void StateSpace::grow_index()
-{
-    std::vector<std::uint32_t> bigger(index_.size() * 2, no_id);
-    const std::size_t mask = bigger.size() - 1;
-    for (std::uint32_t id = 0; id < keys_.size(); ++id) {
-        std::size_t i = slot_hash(keys_[id]) & mask;
-        while (bigger[i] != no_id) {
-            i = (i + 1) & mask;
-        }
-        bigger[i] = id;
-    }
-    index_.swap(bigger);
+    return slot;
 }
 
 void StateSpace::check_state(StateId s) const
@@ -257,8 +264,8 @@ std::vector<ActionId> StateSpace::applicable_actions(StateId s) const
 
 std::size_t StateSpace::memory_bytes() const noexcept
 {
-    return keys_.capacity() * sizeof(std::uint64_t) + successors_.capacity() * sizeof(std::uint32_t) +
-           index_.capacity() * sizeof(std::uint32_t);
+    return (keys_.capacity() + config_keys_.capacity()) * sizeof(std::uint64_t) +
+           (successors_.capacity() + config_index_.capacity() + rows_.capacity()) * sizeof(std::uint32_t);
 }
 
 } // namespace clicker::learner::cleanup

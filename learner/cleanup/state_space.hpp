@@ -5,9 +5,13 @@
 // changes nothing in the dynamics, so it is not part of the id (the 2015
 // planner's cache ignored it too).
 //
-// Memory per state: an 8-byte packed key, 5 successor ids (N, S, E, W,
-// pull; noop is implicit) of 4 bytes, and an open-addressing index of 4-byte
-// ids kept at most half full, i.e. 28 bytes plus 8 to 16 bytes of index.
+// Memory per state: an 8-byte packed key and 5 successor ids (N, S, E, W,
+// pull; noop is implicit) of 4 bytes. The index from cells to ids has two
+// levels: a small hash of the block configurations seen, and per
+// configuration a dense row of 4-byte ids over every grid cell for the
+// agent. A plain move changes only the agent's cell, so most lookups hit the
+// row just used; and in the 2015 rooms nearly every row entry is a state
+// (every arrangement on distinct walkable cells is reachable).
 
 #include "learner/cleanup/cleanup_world.hpp"
 #include "learner/core/types.hpp"
@@ -60,10 +64,10 @@ private:
 
     [[nodiscard]] std::uint64_t pack(int ax, int ay, const std::vector<int>& bx, const std::vector<int>& by) const;
     void unpack(std::uint64_t key, int& ax, int& ay, std::vector<int>& bx, std::vector<int>& by) const;
-    [[nodiscard]] std::uint64_t slot_hash(std::uint64_t key) const noexcept;
+    [[nodiscard]] std::uint32_t find_config(std::uint64_t blocks) const noexcept;
+    std::uint32_t add_config(std::uint64_t blocks); // returns the configuration's id
     [[nodiscard]] std::uint32_t lookup(std::uint64_t key) const noexcept;
     std::uint32_t insert(std::uint64_t key); // returns the id (new or existing)
-    void grow_index();
     void check_state(StateId s) const;
     void build(const Positions& start);
 
@@ -71,7 +75,10 @@ private:
     unsigned bits_per_cell_ = 0;
     std::vector<std::uint64_t> keys_;       // by id
     std::vector<std::uint32_t> successors_; // id * 5 + action
-    std::vector<std::uint32_t> index_;      // open addressing, holds ids; size is a power of two
+    std::size_t cells_ = 0;                    // grid cells: the length of a row
+    std::vector<std::uint64_t> config_keys_;   // block part of the key, by configuration id
+    std::vector<std::uint32_t> config_index_;  // open addressing over config_keys_; power-of-two size
+    std::vector<std::uint32_t> rows_;          // configuration * cells_ + agent cell -> id
 };
 
 } // namespace clicker::learner::cleanup
