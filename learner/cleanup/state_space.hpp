@@ -10,8 +10,8 @@
 // levels: a small hash of the block configurations seen, and per
 // configuration a dense row of 4-byte ids over every grid cell for the
 // agent. A plain move changes only the agent's cell, so most lookups hit the
-// row just used; and in the 2015 rooms nearly every row entry is a state
-// (every arrangement on distinct walkable cells is reachable).
+// row just used. In the 2015 rooms every arrangement on distinct walkable
+// cells is reachable, so a row is about 60% full (walkable / grid cells).
 
 #include "learner/cleanup/cleanup_world.hpp"
 #include "learner/core/types.hpp"
