@@ -48,6 +48,28 @@ TEST(EnvironmentPlans, BlueChairRoom)
     EXPECT_THROW((void)plans.planner(6), std::invalid_argument);
 }
 
+// The tie the fixture README describes (session 15549904ce1da6_1, step 1):
+// agent (4,2) above the chair (4,1), task "chair in the blue room". Pull
+// (chair to (4,2)), round to (3,2), push it east twice, step below it, push
+// north twice: 9. West, down, push east twice, up and east to (6,2), pull
+// (chair to (6,2)), push north twice: also 9. North and south bump walls
+// and east leads away: the optimal set is {west, pull}.
+TEST(EnvironmentPlans, WestAndPullTieForTheChairInTheBlueRoom)
+{
+    const auto& env = chair_environment();
+    const EnvironmentPlans plans(env.layout, env.task_hypotheses);
+    cleanup::Positions p = plans.space()->positions(0);
+    p.agent_x = 4;
+    p.agent_y = 2;
+    p.block_x[0] = 4;
+    p.block_y[0] = 1;
+    const StateId s = plans.space()->find(p).value();
+    const auto& planner = plans.planner(plans.task_index("blockInRoom(block0, room2)"));
+    EXPECT_EQ(planner->distance(s), 9U);
+    EXPECT_EQ(planner->optimal_actions(s),
+              (std::vector<ActionId>{cleanup::id(cleanup::Action::west), cleanup::id(cleanup::Action::pull)}));
+}
+
 TEST(EnvironmentPlans, RejectsBadTaskLists)
 {
     const auto& env = chair_environment();
