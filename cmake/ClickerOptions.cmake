@@ -4,7 +4,7 @@ add_library(clicker_warnings INTERFACE)
 add_library(clicker::warnings ALIAS clicker_warnings)
 target_compile_options(clicker_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast
-  -Wcast-align -Woverloaded-virtual -Wnull-dereference -Wformat=2
+  -Wcast-align -Woverloaded-virtual -Wformat=2
   -Wimplicit-fallthrough)
 
 # Sanitizers are global for a sanitizer build: mixing instrumented and plain

@@ -1,17 +1,54 @@
 # server/: the HTTP/WebSocket server, sessions, storage and export, as one
 # static library (linked by the executable and the tests) plus `clicker`.
+find_package(SQLiteCpp REQUIRED)
+
+# The schema ships inside the binary: migrations/ is compiled in, in order.
+set(CLICKER_MIGRATIONS
+  0001_init.sql)
+list(TRANSFORM CLICKER_MIGRATIONS PREPEND ${PROJECT_SOURCE_DIR}/migrations/ OUTPUT_VARIABLE migration_files)
+set(embedded_migrations ${CMAKE_CURRENT_BINARY_DIR}/embedded_migrations.cpp)
+add_custom_command(
+  OUTPUT ${embedded_migrations}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${embedded_migrations} -DDIR=${PROJECT_SOURCE_DIR}/migrations
+          "-DFILES=${CLICKER_MIGRATIONS}" -P ${PROJECT_SOURCE_DIR}/cmake/EmbedMigrations.cmake
+  DEPENDS ${migration_files} ${PROJECT_SOURCE_DIR}/cmake/EmbedMigrations.cmake
+  COMMENT "Embedding migrations/")
+
 add_library(clicker_server_core STATIC)
 add_library(clicker::server_core ALIAS clicker_server_core)
 
 target_sources(clicker_server_core PRIVATE
-  cli/command_line.cpp)
+  cli/command_line.cpp
+  app/commands.cpp
+  app/resource_paths.cpp
+  app/serve_command.cpp
+  app/export_command.cpp
+  export/csv.cpp
+  export/table_export.cpp
+  http/responses.cpp
+  http/router.cpp
+  http/static_files.cpp
+  net/http_session.cpp
+  net/listener.cpp
+  net/websocket_session.cpp
+  protocol/client_message.cpp
+  protocol/server_message.cpp
+  session/clock.cpp
+  session/session_id.cpp
+  session/state_json.cpp
+  session/training_session.cpp
+  storage/database.cpp
+  storage/migrations.cpp
+  storage/writer.cpp
+  study/study.cpp
+  ${embedded_migrations})
 
 target_include_directories(clicker_server_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(clicker_server_core PUBLIC
   BOOST_ASIO_NO_DEPRECATED
   CLICKER_VERSION="${PROJECT_VERSION}")
 target_link_libraries(clicker_server_core
-  PUBLIC clicker::learner Boost::headers nlohmann_json::nlohmann_json SQLite::SQLite3
+  PUBLIC clicker::learner Boost::headers nlohmann_json::nlohmann_json SQLiteCpp SQLite::SQLite3
          spdlog::spdlog Threads::Threads
   PRIVATE clicker::warnings)
 

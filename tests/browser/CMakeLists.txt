@@ -1,1 +1,15 @@
-# Browser tests: Debian chromium driven by playwright-core.
+# Browser tests: Debian chromium (/usr/bin/chromium) driven by playwright-core
+# from tests/browser/node_modules (scripts/setup.sh test installs it).
+find_program(NODE_EXECUTABLE node)
+if(NOT NODE_EXECUTABLE)
+  message(WARNING "node not found: browser tests are not registered (run scripts/setup.sh test)")
+  return()
+endif()
+foreach(name training_page)
+  add_test(NAME browser_${name}
+    COMMAND ${NODE_EXECUTABLE} --test ${CMAKE_CURRENT_SOURCE_DIR}/${name}.test.js)
+  set_tests_properties(browser_${name} PROPERTIES
+    LABELS browser
+    TIMEOUT 180
+    ENVIRONMENT "CLICKER_BINARY=$<TARGET_FILE:clicker>;CLICKER_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endforeach()

@@ -1,1 +1,10 @@
-# Server unit tests.
+clicker_add_test(NAME server_unit_test
+  SOURCES
+    command_line_test.cpp
+    client_message_test.cpp
+    csv_test.cpp
+    migrations_test.cpp
+    static_files_test.cpp
+    study_test.cpp
+    writer_test.cpp
+  LIBS clicker::server_core SQLiteCpp)

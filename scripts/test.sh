@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# The test command: set up, build, and run every test: unit, integration and
+# browser tests on the Release build, then the unit and integration tests again
+# under AddressSanitizer + UndefinedBehaviorSanitizer. Exits non-zero on any
+# failure.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+scripts/setup.sh test
+
+jobs=$(nproc)
+echo "== Release build: unit, integration and browser tests"
+cmake --preset release >/dev/null
+cmake --build --preset release -j "$jobs"
+ctest --preset release -j "$jobs" --label-exclude bench
+
+echo "== ASan + UBSan build: unit and integration tests"
+cmake --preset asan-ubsan >/dev/null
+cmake --build --preset asan-ubsan -j "$jobs"
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ctest --preset asan-ubsan -j "$jobs"

@@ -1,0 +1,103 @@
+#include "server/export/table_export.hpp"
+
+#include "server/export/csv.hpp"
+#include "server/storage/database.hpp"
+
+#include <SQLiteCpp/Database.h>
+#include <SQLiteCpp/Statement.h>
+#include <SQLiteCpp/Transaction.h>
+
+#include <fstream>
+#include <stdexcept>
+
+namespace clicker::exporting {
+
+namespace {
+
+// Double-quoted SQL identifier (table names come from sqlite_master).
+std::string quote_identifier(const std::string& name)
+{
+    std::string q = "\"";
+    for (char c : name) {
+        q += c == '"' ? std::string("\"\"") : std::string(1, c);
+    }
+    return q + "\"";
+}
+
+std::vector<std::string> table_names(SQLite::Database& db)
+{
+    std::vector<std::string> names;
+    SQLite::Statement q(db, "SELECT name FROM sqlite_schema WHERE type = 'table' AND name NOT LIKE 'sqlite_%' "
+                            "ORDER BY name");
+    while (q.executeStep()) {
+        names.push_back(q.getColumn(0).getString());
+    }
+    return names;
+}
+
+// "ORDER BY" the primary key columns (in key order), else by rowid.
+std::string order_clause(SQLite::Database& db, const std::string& table)
+{
+    SQLite::Statement info(db, "SELECT name, pk FROM pragma_table_info(?) WHERE pk > 0 ORDER BY pk");
+    info.bind(1, table);
+    std::string order;
+    while (info.executeStep()) {
+        order += (order.empty() ? "" : ", ") + quote_identifier(info.getColumn(0).getString());
+    }
+    return order.empty() ? " ORDER BY rowid" : " ORDER BY " + order;
+}
+
+Cell cell_of(const SQLite::Column& column)
+{
+    if (column.isInteger()) {
+        return Cell{static_cast<std::int64_t>(column.getInt64())};
+    }
+    if (column.isFloat()) {
+        return Cell{column.getDouble()};
+    }
+    if (column.isNull()) {
+        return Cell{Null{}};
+    }
+    return Cell{column.getString()};
+}
+
+} // namespace
+
+std::vector<ExportedTable> export_tables(const std::filesystem::path& db_file, const std::filesystem::path& out_dir)
+{
+    auto db = storage::open_database(db_file, storage::Access::read_only);
+    std::filesystem::create_directories(out_dir);
+    // One read transaction: every table comes from the same snapshot.
+    SQLite::Transaction snapshot(*db, SQLite::TransactionBehavior::DEFERRED);
+    std::vector<ExportedTable> exported;
+    for (const std::string& table : table_names(*db)) {
+        ExportedTable result{table, out_dir / (table + ".csv"), 0};
+        std::ofstream out(result.file, std::ios::binary | std::ios::trunc);
+        if (!out) {
+            throw std::runtime_error("cannot write " + result.file.string());
+        }
+        SQLite::Statement rows(*db, "SELECT * FROM " + quote_identifier(table) + order_clause(*db, table));
+        CsvWriter csv(out);
+        std::vector<std::string> header;
+        for (int i = 0; i < rows.getColumnCount(); ++i) {
+            header.emplace_back(rows.getColumnName(i));
+        }
+        csv.write_header(header);
+        std::vector<Cell> cells(header.size());
+        while (rows.executeStep()) {
+            for (int i = 0; i < rows.getColumnCount(); ++i) {
+                cells[static_cast<std::size_t>(i)] = cell_of(rows.getColumn(i));
+            }
+            csv.write_row(cells);
+            ++result.rows;
+        }
+        out.flush();
+        if (!out) {
+            throw std::runtime_error("writing " + result.file.string() + " failed");
+        }
+        exported.push_back(std::move(result));
+    }
+    return exported;
+}
+
+} // namespace clicker::exporting

@@ -1,0 +1,22 @@
+#pragma once
+// `clicker export`: one CSV per table, streamed from a read-only connection
+// (WAL lets it read a consistent snapshot while a study keeps writing).
+
+#include <cstddef>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace clicker::exporting {
+
+struct ExportedTable {
+    std::string name;
+    std::filesystem::path file;
+    std::size_t rows = 0;
+};
+
+// Writes <out_dir>/<table>.csv for every table, rows in primary-key order.
+// Throws std::runtime_error naming the file that failed.
+std::vector<ExportedTable> export_tables(const std::filesystem::path& db_file, const std::filesystem::path& out_dir);
+
+} // namespace clicker::exporting

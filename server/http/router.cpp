@@ -1,0 +1,125 @@
+#include "server/http/router.hpp"
+
+#include "server/http/responses.hpp"
+#include "server/http/static_files.hpp"
+#include "server/net/server_context.hpp"
+#include "server/storage/writer.hpp"
+
+#include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
+
+#include <array>
+#include <functional>
+
+namespace clicker::web {
+
+namespace http = boost::beast::http;
+using Handler = std::function<http::message_generator(net::ServerContext&, Request&&)>;
+
+namespace {
+
+std::string_view path_of(std::string_view target) { return target.substr(0, target.find('?')); }
+
+http::message_generator healthz(net::ServerContext& ctx, Request&& req)
+{
+    const auto stats = ctx.writer->stats();
+    const bool db_ok = ctx.writer->healthy();
+    const auto uptime = std::chrono::duration<double>(std::chrono::steady_clock::now() - ctx.started).count();
+    nlohmann::json body{
+        {"status", db_ok ? "ok" : "degraded"},
+        {"version", CLICKER_VERSION},
+        {"study", ctx.study.name},
+        {"uptime_s", uptime},
+        {"connections", ctx.counters.open_connections.load()},
+        {"sessions_started", ctx.counters.sessions_started.load()},
+        {"messages_rejected", ctx.counters.messages_rejected.load()},
+        {"db",
+         {{"status", db_ok ? "ok" : "failing"},
+          {"committed_jobs", stats.committed_jobs},
+          {"failed_jobs", stats.failed_jobs},
+          {"transactions", stats.transactions},
+          {"queued", stats.queued}}},
+    };
+    return text_response(db_ok ? http::status::ok : http::status::service_unavailable, req.version(),
+                         req.keep_alive(), body.dump() + "\n", "application/json");
+}
+
+struct Route {
+    std::string_view path;
+    Handler handler;
+};
+
+const std::array<Route, 1>& routes()
+{
+    static const std::array<Route, 1> table{{
+        {"/healthz", healthz},
+    }};
+    return table;
+}
+
+http::message_generator static_file(net::ServerContext& ctx, Request&& req)
+{
+    const ResolvedFile file = resolve_static_path(ctx.web_root, req.target());
+    if (file.status == Resolution::bad_request) {
+        return text_response(http::status::bad_request, req.version(), req.keep_alive(), "bad request path\n");
+    }
+    if (file.status == Resolution::not_found) {
+        return text_response(http::status::not_found, req.version(), req.keep_alive(), "not found\n");
+    }
+    http::file_body::value_type body;
+    boost::beast::error_code ec;
+    body.open(file.path.c_str(), boost::beast::file_mode::scan, ec);
+    if (ec) {
+        return text_response(http::status::not_found, req.version(), req.keep_alive(), "not found\n");
+    }
+    const auto size = body.size();
+    const auto type = mime_type(file.path);
+    if (req.method() == http::verb::head) {
+        http::response<http::empty_body> res{http::status::ok, req.version()};
+        add_security_headers(res);
+        res.set(http::field::content_type, type);
+        res.content_length(size);
+        res.keep_alive(req.keep_alive());
+        return res;
+    }
+    http::response<http::file_body> res{std::piecewise_construct, std::make_tuple(std::move(body)),
+                                        std::make_tuple(http::status::ok, req.version())};
+    add_security_headers(res);
+    res.set(http::field::content_type, type);
+    // Pages change with each release; "no-cache" revalidates instead of
+    // serving a stale module next to a new one.
+    res.set(http::field::cache_control, "no-cache");
+    res.content_length(size);
+    res.keep_alive(req.keep_alive());
+    return res;
+}
+
+} // namespace
+
+bool is_websocket_endpoint(std::string_view target) { return path_of(target) == "/ws"; }
+
+http::message_generator handle_request(net::ServerContext& context, Request&& request)
+{
+    const unsigned version = request.version();
+    const bool keep_alive = request.keep_alive();
+    try {
+        if (request.method() != http::verb::get && request.method() != http::verb::head) {
+            auto res = text_response(http::status::method_not_allowed, version, keep_alive, "method not allowed\n");
+            res.set(http::field::allow, "GET, HEAD");
+            return res;
+        }
+        const std::string_view path = path_of(request.target());
+        for (const auto& route : routes()) {
+            if (route.path == path) {
+                return route.handler(context, std::move(request));
+            }
+        }
+        return static_file(context, std::move(request));
+    } catch (const std::exception& e) {
+        // One catch at the request boundary: a bug answers 500, the server lives on.
+        spdlog::error("request {}: {}", std::string(request.target()), e.what());
+        return text_response(http::status::internal_server_error, version, false, "internal error\n");
+    }
+}
+
+} // namespace clicker::web

@@ -1,0 +1,100 @@
+#include "server/net/http_session.hpp"
+
+#include "server/http/router.hpp"
+#include "server/net/limits.hpp"
+#include "server/net/server_context.hpp"
+#include "server/net/websocket_session.hpp"
+
+#include <spdlog/spdlog.h>
+
+namespace clicker::net {
+
+HttpSession::HttpSession(tcp::socket&& socket, ServerContext& context)
+    : stream_(std::move(socket)), context_(context)
+{
+    ++context_.counters.open_connections;
+}
+
+HttpSession::~HttpSession()
+{
+    if (counted_) {
+        --context_.counters.open_connections;
+    }
+}
+
+void HttpSession::run()
+{
+    // Start on the connection's strand, so the session never races itself.
+    asio::dispatch(stream_.get_executor(), beast::bind_front_handler(&HttpSession::do_read, shared_from_this()));
+}
+
+void HttpSession::do_read()
+{
+    parser_.emplace();
+    parser_->header_limit(limits::http_header_bytes);
+    parser_->body_limit(limits::http_body_bytes);
+    stream_.expires_after(limits::http_read_timeout);
+    http::async_read(stream_, buffer_, *parser_,
+                     beast::bind_front_handler(&HttpSession::on_read, shared_from_this()));
+}
+
+void HttpSession::on_read(error_code ec, std::size_t)
+{
+    if (ec == http::error::end_of_stream) {
+        return do_close();
+    }
+    if (ec) {
+        if (ec == http::error::body_limit || ec == http::error::header_limit) {
+            // Tell the client why before closing; it will not be read further.
+            auto res = std::make_shared<http::response<http::string_body>>(
+                ec == http::error::body_limit ? http::status::payload_too_large
+                                              : http::status::request_header_fields_too_large,
+                11);
+            res->set(http::field::content_type, "text/plain; charset=utf-8");
+            res->body() = ec.message() + "\n";
+            res->keep_alive(false);
+            res->prepare_payload();
+            http::async_write(stream_, *res, [self = shared_from_this(), res](error_code, std::size_t) {
+                self->do_close();
+            });
+            return;
+        }
+        if (ec != beast::error::timeout && ec != asio::error::operation_aborted) {
+            spdlog::debug("http read: {}", ec.message());
+        }
+        return;
+    }
+    auto request = parser_->release();
+    if (websocket::is_upgrade(request)) {
+        if (web::is_websocket_endpoint(request.target())) {
+            // The WebSocketSession counts itself; this object is done.
+            --context_.counters.open_connections;
+            counted_ = false;
+            std::make_shared<WebSocketSession>(stream_.release_socket(), context_)->run(std::move(request));
+            return;
+        }
+    }
+    const bool keep_alive = request.keep_alive();
+    http::message_generator response = web::handle_request(context_, std::move(request));
+    beast::async_write(stream_, std::move(response),
+                       beast::bind_front_handler(&HttpSession::on_write, shared_from_this(), keep_alive));
+}
+
+void HttpSession::on_write(bool keep_alive, error_code ec, std::size_t)
+{
+    if (ec) {
+        return;
+    }
+    if (!keep_alive) {
+        return do_close();
+    }
+    do_read();
+}
+
+void HttpSession::do_close()
+{
+    error_code ec;
+    stream_.socket().shutdown(tcp::socket::shutdown_send, ec);
+}
+
+} // namespace clicker::net

@@ -1,0 +1,36 @@
+#pragma once
+// What every connection of a running server shares: the web root, the study,
+// the database writer and counters for /healthz. Owned by `clicker serve`,
+// outlives every session.
+
+#include "server/study/study.hpp"
+
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+namespace clicker::storage {
+class Writer;
+}
+
+namespace clicker::net {
+
+struct ServerCounters {
+    std::atomic<std::int64_t> open_connections{0};
+    std::atomic<std::int64_t> sessions_started{0};
+    std::atomic<std::int64_t> messages_rejected{0};
+    std::atomic<std::int64_t> write_failures{0};
+};
+
+struct ServerContext {
+    std::filesystem::path web_root; // canonical
+    std::filesystem::path db_file;
+    study::Study study;
+    storage::Writer* writer = nullptr;
+    std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
+    ServerCounters counters;
+};
+
+} // namespace clicker::net

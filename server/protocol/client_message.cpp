@@ -1,0 +1,96 @@
+#include "server/protocol/client_message.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <limits>
+
+namespace clicker::protocol {
+
+namespace {
+
+using nlohmann::json;
+
+// Sequence numbers and step indexes are counters: non-negative and well
+// inside what JavaScript numbers represent exactly.
+constexpr std::int64_t max_counter = (std::int64_t{1} << 53) - 1;
+
+bool read_counter(const json& obj, const char* key, std::int64_t& out, std::string& error)
+{
+    const auto it = obj.find(key);
+    if (it == obj.end() || !it->is_number_integer()) {
+        error = std::string("'") + key + "' must be a whole number";
+        return false;
+    }
+    if (it->is_number_unsigned() ? it->get<std::uint64_t>() > static_cast<std::uint64_t>(max_counter)
+                                 : (it->get<std::int64_t>() < 0 || it->get<std::int64_t>() > max_counter)) {
+        error = std::string("'") + key + "' is out of range";
+        return false;
+    }
+    out = it->get<std::int64_t>();
+    return true;
+}
+
+ClientMessage parse_feedback(const json& obj)
+{
+    FeedbackMessage m;
+    std::string error;
+    if (!read_counter(obj, "seq", m.seq, error) || !read_counter(obj, "step", m.step, error)) {
+        return ParseError{error};
+    }
+    const auto value = obj.find("value");
+    if (value == obj.end() || !value->is_number_integer() ||
+        (value->get<std::int64_t>() != 1 && value->get<std::int64_t>() != -1)) {
+        return ParseError{"'value' must be 1 (reward) or -1 (punish)"};
+    }
+    m.value = static_cast<int>(value->get<std::int64_t>());
+    const auto input = obj.find("input");
+    if (input == obj.end() || !input->is_string()) {
+        return ParseError{"'input' must be \"button\" or \"key\""};
+    }
+    const auto& device = input->get_ref<const std::string&>();
+    if (device == "button") {
+        m.input = InputDevice::button;
+    } else if (device == "key") {
+        m.input = InputDevice::key;
+    } else {
+        return ParseError{"'input' must be \"button\" or \"key\""};
+    }
+    const auto t = obj.find("t");
+    if (t == obj.end() || !t->is_number() || !std::isfinite(t->get<double>()) || t->get<double>() < 0.0) {
+        return ParseError{"'t' must be the page's performance.now() in milliseconds"};
+    }
+    m.client_time_ms = t->get<double>();
+    return m;
+}
+
+} // namespace
+
+std::string_view to_string(InputDevice d) { return d == InputDevice::key ? "key" : "button"; }
+
+ClientMessage parse_client_message(std::string_view text)
+{
+    // parse(..., nullptr, false): no exceptions, a discarded value on bad JSON.
+    const json doc = json::parse(text.begin(), text.end(), nullptr, false);
+    if (doc.is_discarded()) {
+        return ParseError{"the message is not valid JSON"};
+    }
+    if (!doc.is_object()) {
+        return ParseError{"a message must be a JSON object"};
+    }
+    const auto v = doc.find("v");
+    if (v == doc.end() || !v->is_number_integer() || v->get<std::int64_t>() != version) {
+        return ParseError{"unsupported protocol version (this server speaks v" + std::to_string(version) + ")"};
+    }
+    const auto type = doc.find("type");
+    if (type == doc.end() || !type->is_string()) {
+        return ParseError{"'type' must be a string"};
+    }
+    const auto& name = type->get_ref<const std::string&>();
+    if (name == "feedback") {
+        return parse_feedback(doc);
+    }
+    return ParseError{"unknown message type"};
+}
+
+} // namespace clicker::protocol

@@ -1,0 +1,198 @@
+#include "server_process.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <csignal>
+#include <cstdio>
+#include <stdexcept>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace clicker::testing {
+
+namespace asio = boost::asio;
+namespace beast = boost::beast;
+namespace http = beast::http;
+using tcp = asio::ip::tcp;
+
+namespace {
+
+// fork + exec with stdout (and stderr) on a pipe; returns the pid and the read end.
+std::pair<pid_t, int> spawn(const std::vector<std::string>& args)
+{
+    int fds[2];
+    if (::pipe(fds) != 0) {
+        throw std::runtime_error("pipe failed");
+    }
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+        ::dup2(fds[1], STDOUT_FILENO);
+        ::dup2(fds[1], STDERR_FILENO);
+        ::close(fds[0]);
+        ::close(fds[1]);
+        std::vector<char*> argv;
+        std::vector<std::string> copy(args);
+        for (auto& a : copy) {
+            argv.push_back(a.data());
+        }
+        argv.push_back(nullptr);
+        ::execv(argv[0], argv.data());
+        std::_Exit(127);
+    }
+    ::close(fds[1]);
+    return {pid, fds[0]};
+}
+
+} // namespace
+
+std::filesystem::path temp_dir(const std::string& tag)
+{
+    // Outside a test (SetUpTestSuite) there is no test name; the tag and pid suffice.
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    auto dir = std::filesystem::temp_directory_path() /
+               ("clicker-it-" + tag + "-" + std::to_string(::getpid()) + "-" + (info ? info->name() : "suite"));
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    return dir;
+}
+
+ServerProcess::ServerProcess(std::filesystem::path db_file, std::vector<std::string> extra_args)
+    : db_file_(std::move(db_file))
+{
+    std::vector<std::string> args{CLICKER_BINARY, "serve", "--listen", "127.0.0.1:0", "--db", db_file_.string()};
+    args.insert(args.end(), extra_args.begin(), extra_args.end());
+    auto [pid, fd] = spawn(args);
+    pid_ = pid;
+    // Read stdout until the "listening on http://127.0.0.1:PORT/" line.
+    FILE* out = ::fdopen(fd, "r");
+    std::array<char, 512> line{};
+    std::string seen;
+    while (std::fgets(line.data(), static_cast<int>(line.size()), out) != nullptr) {
+        const std::string text(line.data());
+        seen += text;
+        const std::string marker = "listening on http://127.0.0.1:";
+        if (auto at = text.find(marker); at != std::string::npos) {
+            port_ = static_cast<unsigned short>(std::stoi(text.substr(at + marker.size())));
+            break;
+        }
+    }
+    if (port_ == 0) {
+        stop();
+        throw std::runtime_error("clicker serve did not start:\n" + seen);
+    }
+    // Keep draining the pipe so the server never blocks on a full stdout.
+    std::thread([out] {
+        std::array<char, 512> buf{};
+        while (std::fgets(buf.data(), static_cast<int>(buf.size()), out) != nullptr) {
+        }
+        std::fclose(out);
+    }).detach();
+}
+
+ServerProcess::~ServerProcess() { stop(); }
+
+int ServerProcess::stop()
+{
+    if (pid_ <= 0) {
+        return 0;
+    }
+    ::kill(pid_, SIGTERM);
+    int status = 0;
+    ::waitpid(pid_, &status, 0);
+    pid_ = -1;
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+CommandResult run_clicker(const std::vector<std::string>& args)
+{
+    std::vector<std::string> argv{CLICKER_BINARY};
+    argv.insert(argv.end(), args.begin(), args.end());
+    auto [pid, fd] = spawn(argv);
+    CommandResult result;
+    std::array<char, 4096> buf{};
+    ssize_t n = 0;
+    while ((n = ::read(fd, buf.data(), buf.size())) > 0) {
+        result.output.append(buf.data(), static_cast<std::size_t>(n));
+    }
+    ::close(fd);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return result;
+}
+
+http::response<http::string_body> http_get(unsigned short port, const std::string& target)
+{
+    asio::io_context ioc;
+    beast::tcp_stream stream(ioc);
+    stream.connect(tcp::endpoint(asio::ip::make_address("127.0.0.1"), port));
+    http::request<http::empty_body> req{http::verb::get, target, 11};
+    req.set(http::field::host, "127.0.0.1");
+    http::write(stream, req);
+    beast::flat_buffer buffer;
+    http::response<http::string_body> res;
+    http::read(stream, buffer, res);
+    beast::error_code ec;
+    stream.socket().shutdown(tcp::socket::shutdown_both, ec);
+    return res;
+}
+
+WsClient::WsClient(asio::io_context& ioc, unsigned short port) : ioc_(ioc), ws_(ioc)
+{
+    ws_.next_layer().connect(tcp::endpoint(asio::ip::make_address("127.0.0.1"), port));
+    ws_.handshake("127.0.0.1", "/ws");
+}
+
+void WsClient::send(const std::string& text)
+{
+    ws_.text(true);
+    ws_.write(asio::buffer(text));
+}
+
+std::string WsClient::read(std::chrono::milliseconds timeout, beast::error_code& error)
+{
+    error = {};
+    bool done = false;
+    ws_.async_read(buffer_, [&](beast::error_code ec, std::size_t) {
+        error = ec;
+        done = true;
+    });
+    ioc_.restart();
+    ioc_.run_for(timeout);
+    if (!done) {
+        // Cancel the read and let its handler run before the buffer goes.
+        ws_.next_layer().cancel();
+        ioc_.restart();
+        ioc_.run();
+        error = asio::error::timed_out;
+        return {};
+    }
+    if (error) {
+        return {};
+    }
+    std::string text = beast::buffers_to_string(buffer_.data());
+    buffer_.consume(buffer_.size());
+    return text;
+}
+
+std::string WsClient::read_until_type(const std::string& type, std::chrono::milliseconds timeout)
+{
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    while (std::chrono::steady_clock::now() < deadline) {
+        beast::error_code ec;
+        const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+        std::string text = read(left, ec);
+        if (ec) {
+            return {};
+        }
+        const auto doc = nlohmann::json::parse(text, nullptr, false);
+        if (!doc.is_discarded() && doc.value("type", "") == type) {
+            return text;
+        }
+    }
+    return {};
+}
+
+} // namespace clicker::testing

@@ -1,0 +1,68 @@
+#pragma once
+// Runs `clicker serve` as a child process on an ephemeral port with its own
+// database, for integration tests; stops it (SIGTERM) when destroyed.
+
+#include <boost/asio.hpp>
+#include <boost/beast/core.hpp>
+#include <boost/beast/http.hpp>
+#include <boost/beast/websocket.hpp>
+
+#include <chrono>
+#include <filesystem>
+#include <string>
+#include <sys/types.h>
+#include <vector>
+
+namespace clicker::testing {
+
+class ServerProcess {
+public:
+    // Starts the server and waits until it prints its address.
+    explicit ServerProcess(std::filesystem::path db_file, std::vector<std::string> extra_args = {});
+    ~ServerProcess();
+    ServerProcess(const ServerProcess&) = delete;
+    ServerProcess& operator=(const ServerProcess&) = delete;
+
+    [[nodiscard]] unsigned short port() const { return port_; }
+    [[nodiscard]] const std::filesystem::path& db_file() const { return db_file_; }
+    // Sends SIGTERM and waits; returns the exit status.
+    int stop();
+
+private:
+    std::filesystem::path db_file_;
+    pid_t pid_ = -1;
+    unsigned short port_ = 0;
+};
+
+// Runs a clicker subcommand to completion; returns its exit code and output.
+struct CommandResult {
+    int exit_code = -1;
+    std::string output;
+};
+CommandResult run_clicker(const std::vector<std::string>& args);
+
+// One HTTP GET on a fresh connection.
+boost::beast::http::response<boost::beast::http::string_body> http_get(unsigned short port, const std::string& target);
+
+using WebSocket = boost::beast::websocket::stream<boost::asio::ip::tcp::socket>;
+
+// A connected, handshaken WebSocket to /ws with a read timeout.
+class WsClient {
+public:
+    WsClient(boost::asio::io_context& ioc, unsigned short port);
+    void send(const std::string& text);
+    // The next text message, or an empty string with `error` set on a close or timeout.
+    std::string read(std::chrono::milliseconds timeout, boost::beast::error_code& error);
+    // Reads until a message of the given type arrives (skipping others).
+    std::string read_until_type(const std::string& type, std::chrono::milliseconds timeout);
+    WebSocket& stream() { return ws_; }
+
+private:
+    boost::asio::io_context& ioc_;
+    WebSocket ws_;
+    boost::beast::flat_buffer buffer_;
+};
+
+std::filesystem::path temp_dir(const std::string& tag);
+
+} // namespace clicker::testing
