@@ -5,7 +5,9 @@ add_library(clicker::warnings ALIAS clicker_warnings)
 target_compile_options(clicker_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast
   -Wcast-align -Woverloaded-virtual -Wformat=2
-  -Wimplicit-fallthrough)
+  -Wimplicit-fallthrough
+  # GCC 12 reports false -Wrestrict hits inside std::string (GCC bug 105329).
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 
 # Sanitizers are global for a sanitizer build: mixing instrumented and plain
 # objects in one binary gives false reports.

@@ -23,6 +23,7 @@ target_sources(clicker_server_core PRIVATE
   app/resource_paths.cpp
   app/serve_command.cpp
   app/export_command.cpp
+  app/replay_burlap_command.cpp
   export/csv.cpp
   export/table_export.cpp
   http/responses.cpp

@@ -26,5 +26,6 @@ int run_command(const Command& command, const std::vector<std::string>& argv);
 // Defined in the <name>_command.cpp files.
 Command serve_command();
 Command export_command();
+Command replay_burlap_command();
 
 } // namespace clicker::app
