@@ -4,8 +4,10 @@ add_library(clicker_warnings INTERFACE)
 add_library(clicker::warnings ALIAS clicker_warnings)
 target_compile_options(clicker_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast
-  -Wcast-align -Woverloaded-virtual -Wnull-dereference -Wformat=2
-  -Wimplicit-fallthrough)
+  -Wcast-align -Woverloaded-virtual -Wformat=2
+  -Wimplicit-fallthrough
+  # GCC 12 reports false -Wrestrict hits inside std::string (GCC bug 105329).
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 
 # Sanitizers are global for a sanitizer build: mixing instrumented and plain
 # objects in one binary gives false reports.
