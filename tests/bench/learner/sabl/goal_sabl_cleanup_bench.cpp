@@ -1,13 +1,16 @@
 // One goal-directed SABL step on the largest 2015 environment ("Move the red
 // bag to the blue room": 9 grounded tasks, 6 actions) with the real task
-// policies. The agent walks greedily from the start, back to the start
-// every 40 steps, so the planners' caches behave as in a session.
+// policies (the 2015 planner emulation and the exact planner). The agent
+// walks greedily from the start, back to the start every 40 steps, so the
+// 2015 planners' caches behave as in a session.
 
 #include "learner/burlap2015/burlap2015_task_policy.hpp"
 #include "learner/cleanup/cleanup_world.hpp"
 #include "learner/cleanup/goal_task.hpp"
 #include "learner/cleanup/layout_json.hpp"
 #include "learner/cleanup/state_space.hpp"
+#include "learner/planning/environment_plans.hpp"
+#include "learner/planning/exact_task_policy.hpp"
 #include "learner/sabl/goal_sabl.hpp"
 #include "learner/sabl/strategy_set.hpp"
 
@@ -75,5 +78,20 @@ void BM_GoalSablStepBurlap2015(benchmark::State& state)
     walk(state, space, g);
 }
 BENCHMARK(BM_GoalSablStepBurlap2015);
+
+void BM_GoalSablStepExact(benchmark::State& state)
+{
+    const cleanup::Environment env = largest_environment();
+    const planning::EnvironmentPlans plans(env.layout, env.task_hypotheses);
+    sabl::TaskPolicies policies;
+    for (std::size_t t = 0; t < plans.num_tasks(); ++t) {
+        policies.push_back(std::make_shared<planning::ExactTaskPolicy>(plans.planner(t)));
+    }
+    const auto n = static_cast<Eigen::Index>(policies.size());
+    sabl::GoalSabl g(policies, env.task_hypotheses, Eigen::VectorXd::Constant(n, 1.0 / static_cast<double>(n)),
+                     sabl::default_2015_strategies(), cleanup::num_actions, Rng(2));
+    walk(state, plans.space(), g);
+}
+BENCHMARK(BM_GoalSablStepExact);
 
 } // namespace
