@@ -17,32 +17,12 @@ add_custom_command(
 add_library(clicker_server_core STATIC)
 add_library(clicker::server_core ALIAS clicker_server_core)
 
-target_sources(clicker_server_core PRIVATE
-  cli/command_line.cpp
-  app/commands.cpp
-  app/resource_paths.cpp
-  app/serve_command.cpp
-  app/export_command.cpp
-  app/replay_burlap_command.cpp
-  export/csv.cpp
-  export/table_export.cpp
-  http/responses.cpp
-  http/router.cpp
-  http/static_files.cpp
-  net/http_session.cpp
-  net/listener.cpp
-  net/websocket_session.cpp
-  protocol/client_message.cpp
-  protocol/server_message.cpp
-  session/clock.cpp
-  session/session_id.cpp
-  session/state_json.cpp
-  session/training_session.cpp
-  storage/database.cpp
-  storage/migrations.cpp
-  storage/writer.cpp
-  study/study.cpp
-  ${embedded_migrations})
+target_sources(clicker_server_core PRIVATE ${embedded_migrations})
+
+# Each folder adds its own sources; one folder, one concept.
+foreach(part cli app export http net protocol session storage study)
+  add_subdirectory(${part})
+endforeach()
 
 target_include_directories(clicker_server_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(clicker_server_core PUBLIC

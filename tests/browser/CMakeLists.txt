@@ -5,6 +5,7 @@ if(NOT NODE_EXECUTABLE)
   message(WARNING "node not found: browser tests are not registered (run scripts/setup.sh test)")
   return()
 endif()
+# One node --test file per area; add a name here with the test file.
 foreach(name training_page)
   add_test(NAME browser_${name}
     COMMAND ${NODE_EXECUTABLE} --test ${CMAKE_CURRENT_SOURCE_DIR}/${name}.test.js)

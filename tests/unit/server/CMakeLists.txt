@@ -8,3 +8,10 @@ clicker_add_test(NAME server_unit_test
     study_test.cpp
     writer_test.cpp
   LIBS clicker::server_core SQLiteCpp)
+
+# Each server area may keep its own unit tests in a subfolder.
+foreach(area api flow participants session training protocol researcher metrics simulate)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
+    add_subdirectory(${area})
+  endif()
+endforeach()

@@ -1,0 +1,8 @@
+# server/app: the clicker subcommands.
+target_sources(clicker_server_core PRIVATE
+  commands.cpp
+  resource_paths.cpp
+  serve_command.cpp
+  export_command.cpp
+  replay_burlap_command.cpp
+)

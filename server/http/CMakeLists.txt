@@ -1,0 +1,6 @@
+# server/http: HTTP routes, static files and responses.
+target_sources(clicker_server_core PRIVATE
+  responses.cpp
+  router.cpp
+  static_files.cpp
+)
