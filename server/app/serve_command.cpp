@@ -1,6 +1,7 @@
 // clicker serve: run the study server until SIGINT or SIGTERM.
 #include "server/app/commands.hpp"
 #include "server/app/resource_paths.hpp"
+#include "server/http/router.hpp"
 #include "server/net/listener.hpp"
 #include "server/net/server_context.hpp"
 #include "server/storage/writer.hpp"
@@ -104,6 +105,7 @@ int serve(const cli::ParsedArgs& args)
         return 1;
     }
     context.writer = writer.get();
+    web::add_core_routes(context.routes);
 
     net::asio::io_context ioc(*threads);
     std::shared_ptr<net::Listener> listener;

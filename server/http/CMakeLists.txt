@@ -1,6 +1,7 @@
 # server/http: HTTP routes, static files and responses.
 target_sources(clicker_server_core PRIVATE
   responses.cpp
+  route_table.cpp
   router.cpp
   static_files.cpp
 )

@@ -8,17 +8,12 @@
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
-#include <array>
-#include <functional>
 
 namespace clicker::web {
 
 namespace http = boost::beast::http;
-using Handler = std::function<http::message_generator(net::ServerContext&, Request&&)>;
 
 namespace {
-
-std::string_view path_of(std::string_view target) { return target.substr(0, target.find('?')); }
 
 http::message_generator healthz(net::ServerContext& ctx, Request&& req)
 {
@@ -42,19 +37,6 @@ http::message_generator healthz(net::ServerContext& ctx, Request&& req)
     };
     return text_response(db_ok ? http::status::ok : http::status::service_unavailable, req.version(),
                          req.keep_alive(), body.dump() + "\n", "application/json");
-}
-
-struct Route {
-    std::string_view path;
-    Handler handler;
-};
-
-const std::array<Route, 1>& routes()
-{
-    static const std::array<Route, 1> table{{
-        {"/healthz", healthz},
-    }};
-    return table;
 }
 
 http::message_generator static_file(net::ServerContext& ctx, Request&& req)
@@ -98,27 +80,29 @@ http::message_generator static_file(net::ServerContext& ctx, Request&& req)
 
 bool is_websocket_endpoint(std::string_view target) { return path_of(target) == "/ws"; }
 
-http::message_generator handle_request(net::ServerContext& context, Request&& request)
+void add_core_routes(RouteTable& table) { table.add_sync(http::verb::get, "/healthz", healthz); }
+
+void handle_request(net::ServerContext& context, Request&& request, Respond respond)
 {
     const unsigned version = request.version();
     const bool keep_alive = request.keep_alive();
     try {
-        if (request.method() != http::verb::get && request.method() != http::verb::head) {
+        bool path_known = false;
+        const std::string path(path_of(request.target()));
+        if (const Route* route = context.routes.find(request.method(), path, path_known)) {
+            route->handler(context, std::move(request), respond);
+            return;
+        }
+        if (path_known || (request.method() != http::verb::get && request.method() != http::verb::head)) {
             auto res = text_response(http::status::method_not_allowed, version, keep_alive, "method not allowed\n");
-            res.set(http::field::allow, "GET, HEAD");
-            return res;
+            respond(std::move(res));
+            return;
         }
-        const std::string_view path = path_of(request.target());
-        for (const auto& route : routes()) {
-            if (route.path == path) {
-                return route.handler(context, std::move(request));
-            }
-        }
-        return static_file(context, std::move(request));
+        respond(static_file(context, std::move(request)));
     } catch (const std::exception& e) {
         // One catch at the request boundary: a bug answers 500, the server lives on.
         spdlog::error("request {}: {}", std::string(request.target()), e.what());
-        return text_response(http::status::internal_server_error, version, false, "internal error\n");
+        respond(text_response(http::status::internal_server_error, version, false, "internal error\n"));
     }
 }
 

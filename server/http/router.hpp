@@ -1,9 +1,8 @@
 #pragma once
-// The HTTP routes: a table of {path, handler}; anything else is a static file.
+// Dispatching one request: a registered route, else a static file.
 
 #include "server/http/request.hpp"
-
-#include <boost/beast/http.hpp>
+#include "server/http/route_table.hpp"
 
 #include <string_view>
 
@@ -13,11 +12,13 @@ struct ServerContext;
 
 namespace clicker::web {
 
-
-
 [[nodiscard]] bool is_websocket_endpoint(std::string_view target);
 
-// Never throws: an unexpected error becomes a 500 and is logged.
-[[nodiscard]] boost::beast::http::message_generator handle_request(net::ServerContext& context, Request&& request);
+// The routes every server has (/healthz).
+void add_core_routes(RouteTable& table);
+
+// Answers through `respond`, exactly once. Never throws: an unexpected error
+// becomes a 500 and is logged.
+void handle_request(net::ServerContext& context, Request&& request, Respond respond);
 
 } // namespace clicker::web

@@ -75,9 +75,16 @@ void HttpSession::on_read(error_code ec, std::size_t)
         }
     }
     const bool keep_alive = request.keep_alive();
-    http::message_generator response = web::handle_request(context_, std::move(request));
-    beast::async_write(stream_, std::move(response),
-                       beast::bind_front_handler(&HttpSession::on_write, shared_from_this(), keep_alive));
+    // The handler may answer from another thread (after a commit): hop back
+    // to this connection's strand to write.
+    auto self = shared_from_this();
+    web::handle_request(context_, std::move(request), [self, keep_alive](http::message_generator response) {
+        auto message = std::make_shared<http::message_generator>(std::move(response));
+        asio::dispatch(self->stream_.get_executor(), [self, keep_alive, message] {
+            beast::async_write(self->stream_, std::move(*message),
+                               beast::bind_front_handler(&HttpSession::on_write, self, keep_alive));
+        });
+    });
 }
 
 void HttpSession::on_write(bool keep_alive, error_code ec, std::size_t)

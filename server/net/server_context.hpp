@@ -3,6 +3,7 @@
 // the database writer and counters for /healthz. Owned by `clicker serve`,
 // outlives every session.
 
+#include "server/http/route_table.hpp"
 #include "server/study/study.hpp"
 
 #include <atomic>
@@ -29,6 +30,7 @@ struct ServerContext {
     std::filesystem::path db_file;
     study::Study study;
     storage::Writer* writer = nullptr;
+    web::RouteTable routes; // filled before the listener starts, read-only after
     std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
     ServerCounters counters;
 };
