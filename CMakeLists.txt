@@ -28,3 +28,10 @@ if(CLICKER_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# `cmake --install build --prefix /usr/local` (deploy/install.sh): the binary,
+# and the web front end and studies where `clicker serve` looks for them.
+include(GNUInstallDirs)
+install(TARGETS clicker RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY web studies DESTINATION ${CMAKE_INSTALL_DATADIR}/clicker
+        PATTERN "node_modules" EXCLUDE)
