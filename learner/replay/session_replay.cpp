@@ -168,6 +168,25 @@ Context make_context(const cleanup::Layout& start)
     return c;
 }
 
+// The language model's prior in the order of the logged task names.
+std::vector<double> prior_in_log_order(const std::vector<language::TaskProbability>& prior,
+                                       const std::vector<std::string>& names)
+{
+    if (prior.size() != names.size()) {
+        throw std::invalid_argument("replay: the language model's tasks differ from the logged ones");
+    }
+    std::vector<double> out;
+    for (const std::string& name : names) {
+        const auto it = std::find_if(prior.begin(), prior.end(),
+                                     [&](const language::TaskProbability& tp) { return tp.task == name; });
+        if (it == prior.end()) {
+            throw std::invalid_argument("replay: the language model has no task '" + name + "'");
+        }
+        out.push_back(it->probability);
+    }
+    return out;
+}
+
 StateId state_id(const Context& c, const cleanup::Layout& state)
 {
     const auto id = c.space->find(positions_of(state));
@@ -188,6 +207,8 @@ std::vector<EpisodeReplay> replay_session(const std::vector<LoggedEpisode>& epis
     std::string last_command;
     std::optional<burlap2015::PlanKey> last_start;
     std::optional<sabl::StrategySet> saved_full; // the distribution saved when a strategy was dropped
+    language::LanguageModel language_model(options.language);
+    std::optional<cleanup::Layout> run_start; // start state of the current run of one command
 
     for (const LoggedEpisode& e : episodes) {
         const cleanup::Layout& start = e.episode.states.front();
@@ -273,7 +294,32 @@ std::vector<EpisodeReplay> replay_session(const std::vector<LoggedEpisode>& epis
                 policies.push_back(std::make_shared<burlap2015::Burlap2015TaskPolicy>(
                     context.space, context.planner_world, cleanup::GoalTask::parse(start, name), s0));
             }
-            stored_tasks = to_eigen(e.task_beliefs.blocks.front());
+            if (options.priors == PriorSource::language) {
+                if (agent && run_start) {
+                    // The previous run ended: learn from its final task posterior.
+                    std::vector<language::TaskProbability> posterior;
+                    const Eigen::VectorXd marginal = agent->task_marginal();
+                    for (std::size_t k = 0; k < agent->task_names().size(); ++k) {
+                        posterior.push_back({agent->task_names()[k], marginal(static_cast<Index>(k))});
+                    }
+                    language_model.learn(last_command, *run_start, posterior);
+                }
+                const std::vector<double> predicted_prior =
+                    prior_in_log_order(language_model.prior(e.command, start), e.task_beliefs.names);
+                const std::vector<double>& logged = e.task_beliefs.blocks.front();
+                double sum_abs = 0.0;
+                for (std::size_t k = 0; k < predicted_prior.size(); ++k) {
+                    const double d = std::fabs(predicted_prior[k] - logged[k]);
+                    r.prior_max_deviation = std::max(r.prior_max_deviation, d);
+                    sum_abs += d;
+                }
+                r.prior_mean_abs_deviation = sum_abs / static_cast<double>(predicted_prior.size());
+                r.prior_predicted = true;
+                stored_tasks = to_eigen(predicted_prior);
+            } else {
+                stored_tasks = to_eigen(e.task_beliefs.blocks.front());
+            }
+            run_start = start;
             stored_strategies = to_eigen(e.strategy_beliefs.blocks.front());
             agent = std::make_unique<sabl::GoalSabl>(std::move(policies), e.task_beliefs.names, stored_tasks,
                                                      logged_strategies(e.strategy_beliefs), cleanup::num_actions,

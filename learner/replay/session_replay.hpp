@@ -13,6 +13,7 @@
 //    posterior times the renormalised remaining strategies;
 //  * step i updates with (s_i, a_i, r_i) of the same record.
 
+#include "learner/language/language_model.hpp"
 #include "learner/replay/belief_log.hpp"
 #include "learner/replay/episode_log.hpp"
 
@@ -52,7 +53,19 @@ struct EpisodeReplay {
     // predicts (first episode 0.32/0.36/0.32, else the previous posterior,
     // renormalised after a drop, the saved distribution after a restore).
     double strategy_prior_chain_deviation = 0.0;
+    // With PriorSource::language: block 0 of a fresh episode is the language
+    // model's prior (prior_predicted), and how far it is from the logged one.
+    bool prior_predicted = false;
+    double prior_max_deviation = 0.0;      // max over tasks |predicted - logged|
+    double prior_mean_abs_deviation = 0.0; // mean over tasks |predicted - logged|
 };
+
+// Where a fresh episode's task prior comes from: the log's block 0, or our
+// command-language model trained along the session as the 2015 agent was
+// (a fresh model per session folder; it learns once per run of a repeated
+// command, at the end of the run, from the run's final task posterior as
+// replayed here, with the run's start state).
+enum class PriorSource { log, language };
 
 // The replay rule, with switches for the misreadings the README rules out
 // (each breaks reproduction somewhere in the study logs).
@@ -60,6 +73,8 @@ struct ReplayOptions {
     double tolerance = 1e-9;           // per-entry bound for "reproduced"
     bool keep_policies = true;         // a repeated command keeps its task policies and plan caches
     bool keep_joint = true;            // a repeated command keeps the joint (else: product of logged block 0)
+    PriorSource priors = PriorSource::log;
+    language::LanguageModelOptions language; // used with PriorSource::language
 };
 
 // Replays the episodes of one session in order. Throws std::invalid_argument
