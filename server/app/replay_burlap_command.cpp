@@ -1,8 +1,12 @@
-// `clicker replay-burlap --out DIR SESSION_DIR...`: replays July-2015
-// goal-directed SABL session logs with the emulated 2015 BURLAP planner,
-// writes the beliefs the agent would have logged, and reports how many
-// episodes reproduce the logged ones. The logic is in learner/replay; this
-// file only maps arguments, files and exit codes.
+// `clicker replay-burlap [--priors log|language] --out DIR SESSION_DIR...`:
+// replays July-2015 goal-directed SABL session logs with the emulated 2015
+// BURLAP planner, writes the beliefs the agent would have logged, and
+// reports how many episodes reproduce the logged ones. With
+// `--priors language` each fresh episode's task prior is predicted by our
+// command-language model trained along the session (learner/language)
+// instead of being read from the log, and the report says how close the
+// predicted priors are to the logged ones. The logic is in learner/replay;
+// this file only maps arguments, files and exit codes.
 #include "server/app/commands.hpp"
 
 #include "learner/replay/session_replay.hpp"
@@ -52,6 +56,13 @@ int run(const cli::ParsedArgs& args)
     if (args.positionals().empty()) {
         return usage_error("give at least one SESSION_DIR");
     }
+    replay::ReplayOptions options{tolerance, true, true};
+    const std::string priors = args.get("priors").value_or("log");
+    if (priors == "language") {
+        options.priors = replay::PriorSource::language;
+    } else if (priors != "log") {
+        return usage_error("--priors takes 'log' or 'language', not '" + priors + "'");
+    }
 
     // Read every session first, so that a bad folder writes nothing.
     struct Session {
@@ -74,14 +85,23 @@ int run(const cli::ParsedArgs& args)
     std::size_t episodes = 0;
     std::size_t reproduced = 0;
     double worst = 0.0;
+    std::size_t predicted = 0;     // fresh episodes whose prior the language model computed
+    std::size_t close_priors = 0;  // ... with largest per-task difference <= 0.01
+    double prior_mean_abs = 0.0;   // sum over them of the mean per-task |difference|
+    double prior_worst = 0.0;
     for (const Session& s : sessions) {
         try {
-            const std::vector<replay::EpisodeReplay> replays =
-                replay::replay_session(s.episodes, replay::ReplayOptions{tolerance, true, true});
+            const std::vector<replay::EpisodeReplay> replays = replay::replay_session(s.episodes, options);
             replay::write_replay(fs::path(*out) / s.name, replays);
             for (std::size_t e = 0; e < replays.size(); ++e) {
                 const replay::EpisodeReplay& r = replays[e];
                 ++episodes;
+                if (r.prior_predicted) {
+                    ++predicted;
+                    close_priors += r.prior_max_deviation <= 0.01 ? 1 : 0;
+                    prior_mean_abs += r.prior_mean_abs_deviation;
+                    prior_worst = std::max(prior_worst, r.prior_max_deviation);
+                }
                 worst = std::max({worst, r.max_task_deviation, r.max_strategy_deviation});
                 if (r.reproduced) {
                     ++reproduced;
@@ -100,6 +120,19 @@ int run(const cli::ParsedArgs& args)
     std::snprintf(worst_text, sizeof worst_text, "%.3g", worst);
     std::cout << "largest deviation from the logged beliefs: " << worst_text << "\n";
     std::cout << "reproduced " << reproduced << " of " << episodes << " episodes within 1e-9\n";
+    if (options.priors == replay::PriorSource::language) {
+        // The predicted priors are not expected to match to 1e-9 (the 2015
+        // code sampled the alignment sum), so only a failure to run is an error.
+        char mean_text[32];
+        char prior_worst_text[32];
+        std::snprintf(mean_text, sizeof mean_text, "%.3g",
+                      predicted == 0 ? 0.0 : prior_mean_abs / static_cast<double>(predicted));
+        std::snprintf(prior_worst_text, sizeof prior_worst_text, "%.3g", prior_worst);
+        std::cout << "language priors: " << predicted << " episodes computed a prior; " << close_priors
+                  << " within 0.01 of the logged prior (largest per-task difference); mean absolute difference "
+                  << mean_text << "; largest " << prior_worst_text << "\n";
+        return 0;
+    }
     return reproduced == episodes ? 0 : 1;
 }
 
@@ -113,6 +146,10 @@ Command replay_burlap_command()
     c.spec.options = {
         cli::OptionSpec{"out", "DIR",
                         "required: write DIR/<session folder name>/beliefsNNN.tbeliefs and .sbeliefs there", false},
+        cli::OptionSpec{"priors", "log|language",
+                        "where a fresh episode's task prior comes from: the log's block 0 (default), or our "
+                        "language model trained along the session as the 2015 agent's was",
+                        false},
     };
     c.spec.positional_name = "SESSION_DIR...";
     c.spec.positional_help = "session folders of the 2015 logs (episodeNNN.episode, commandsNNN.commands, "
