@@ -146,6 +146,14 @@ bool LanguageModel::learn(std::string_view command, const cleanup::Layout& start
     return true;
 }
 
+LanguageModel LanguageModel::from_dataset(std::vector<TrainingExample> dataset, LanguageModelOptions options)
+{
+    LanguageModel model(options);
+    model.ibm2_.train(dataset, options.em_iterations);
+    model.dataset_ = std::move(dataset);
+    return model;
+}
+
 std::string LanguageModel::serialise() const
 {
     json doc;
@@ -212,6 +220,9 @@ LanguageModel LanguageModel::deserialise(std::string_view text)
                 t.sentences.push_back({ws.at("tokens").get<Tokens>(), ws.at("weight").get<double>()});
             }
             model.dataset_.push_back(std::move(t));
+        }
+        if (!doc.contains("ibm2")) {
+            return from_dataset(std::move(model.dataset_), options);
         }
         const json& m = doc.at("ibm2");
         Ibm2Parameters p;

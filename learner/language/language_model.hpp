@@ -77,8 +77,15 @@ public:
     // "machine_counts": [[s, c], ...]}}. Doubles are written so that they
     // read back exactly.
     [[nodiscard]] std::string serialise() const;
-    // Throws std::invalid_argument for text that is not such a document.
+    // Throws std::invalid_argument for text that is not such a document. A
+    // document without "ibm2" (a study's hand-written pre-training set:
+    // format, options, dataset) is trained from its dataset.
     [[nodiscard]] static LanguageModel deserialise(std::string_view text);
+
+    // A pre-trained dog: IBM2 trained on `dataset` (commands already
+    // tokenised). Throws std::invalid_argument as Ibm2Model::train does.
+    [[nodiscard]] static LanguageModel from_dataset(std::vector<TrainingExample> dataset,
+                                                    LanguageModelOptions options = {});
 
     friend bool operator==(const LanguageModel& a, const LanguageModel& b)
     {

@@ -150,6 +150,26 @@ TEST(LanguageModel, SerialisationRoundTripsExactly)
     EXPECT_THROW((void)LanguageModel::deserialise("not json"), std::invalid_argument);
 }
 
+// A study's pre-training set, written by hand: no fitted parameters, only
+// commands paired with the sentences they mean.
+TEST(LanguageModel, PretrainedFromAHandWrittenDataset)
+{
+    const std::string text = R"({"format": "clicker-language-model/1",
+        "options": {"em_iterations": 10, "pseudo_count": 0.1, "weight_threshold": 5e-5, "max_components": 12},
+        "dataset": [
+          {"command": ["go", "to", "the", "blue", "room"],
+           "sentences": [{"tokens": ["agentInRoom", "agent", "room", "roomIsBlue", "room"], "weight": 1.0}]},
+          {"command": ["go", "to", "the", "red", "room"],
+           "sentences": [{"tokens": ["agentInRoom", "agent", "room", "roomIsRed", "room"], "weight": 1.0}]}]})";
+    const LanguageModel m = LanguageModel::deserialise(text);
+    EXPECT_EQ(m.dataset().size(), 2U);
+    const LanguageModel same = LanguageModel::from_dataset(m.dataset());
+    EXPECT_TRUE(same == m);
+    const auto p = m.prior("Go to the blue room", training_state());
+    EXPECT_EQ(argmax(p), "agentInRoom(agent0, room2)");
+    EXPECT_GT(p_of(p, "agentInRoom(agent0, room2)"), 2.0 / 6.0); // untrained: 1/6
+}
+
 // The seed's "purple chair to the green room" example: words seen only in
 // other combinations generalise to a new one. The lessons never put "blue"
 // with "bag"; the test asks for the blue bag while a red chair stands by.
