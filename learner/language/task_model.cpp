@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <set>
-#include <stdexcept>
 
 namespace clicker::learner::language {
 
@@ -54,24 +53,52 @@ int membership(const Proposition& p, const std::set<std::string>& vars)
     return any ? 1 : 0;
 }
 
-// Every non-empty subset of `source`, each in source order.
-std::vector<std::vector<Proposition>> subsets(const std::vector<Proposition>& source)
+std::size_t components(const Proposition& p)
 {
-    if (source.size() >= 25) {
-        throw std::invalid_argument("binding_constraints: too many candidate propositions");
-    }
-    std::vector<std::vector<Proposition>> out;
-    const std::size_t n = source.size();
-    for (std::size_t mask = 1; mask < (std::size_t{1} << n); ++mask) {
-        std::vector<Proposition> s;
-        for (std::size_t j = 0; j < n; ++j) {
-            if ((mask >> j) & 1U) {
-                s.push_back(source[j]);
-            }
+    return 1 + p.objects.size();
+}
+
+// Every non-empty subset of `source` (each in source order) whose components
+// add up to at most `budget`. Supersets only add components, so subsets over
+// the budget would be dropped anyway; not generating them keeps crowded
+// states (many blocks in one room) tractable.
+void bounded_subsets(const std::vector<Proposition>& source, std::size_t from, std::size_t budget,
+                     std::vector<Proposition>& current, std::vector<std::vector<Proposition>>& out)
+{
+    for (std::size_t j = from; j < source.size(); ++j) {
+        const std::size_t cost = components(source[j]);
+        if (cost > budget) {
+            continue;
         }
-        out.push_back(std::move(s));
+        current.push_back(source[j]);
+        out.push_back(current);
+        bounded_subsets(source, j + 1, budget - cost, current, out);
+        current.pop_back();
     }
+}
+
+std::vector<std::vector<Proposition>> subsets(const std::vector<Proposition>& source, std::size_t budget)
+{
+    std::vector<std::vector<Proposition>> out;
+    std::vector<Proposition> current;
+    bounded_subsets(source, 0, budget, current, out);
     return out;
+}
+
+// The same over indices into `source`.
+void bounded_index_subsets(const std::vector<Proposition>& source, std::size_t from, std::size_t budget,
+                           std::vector<std::size_t>& current, std::vector<std::vector<std::size_t>>& out)
+{
+    for (std::size_t j = from; j < source.size(); ++j) {
+        const std::size_t cost = components(source[j]);
+        if (cost > budget) {
+            continue;
+        }
+        current.push_back(j);
+        out.push_back(current);
+        bounded_index_subsets(source, j + 1, budget - cost, current, out);
+        current.pop_back();
+    }
 }
 
 void append(std::vector<Proposition>& to, const std::vector<Proposition>& from)
@@ -186,7 +213,7 @@ std::vector<Constraint> binding_constraints(const cleanup::Layout& state, const 
         }
     };
     out.emplace_back(); // the empty constraint
-    const std::vector<std::vector<Proposition>> pure_sets = subsets(pure);
+    const std::vector<std::vector<Proposition>> pure_sets = subsets(pure, max_components);
     for (const auto& p : pure_sets) {
         keep(p);
     }
@@ -206,18 +233,17 @@ std::vector<Constraint> binding_constraints(const cleanup::Layout& state, const 
         extensions.push_back(std::move(ext));
     }
 
-    const std::size_t n = connective.size();
-    if (n >= 25) {
-        throw std::invalid_argument("binding_constraints: too many connective propositions");
+    std::vector<std::vector<std::size_t>> connection_sets;
+    {
+        std::vector<std::size_t> current;
+        bounded_index_subsets(connective, 0, max_components, current, connection_sets);
     }
-    for (std::size_t mask = 1; mask < (std::size_t{1} << n); ++mask) {
+    for (const std::vector<std::size_t>& chosen : connection_sets) {
         std::vector<Proposition> connections;
         std::vector<Proposition> candidates; // concatenated, duplicates kept as the study code did
-        for (std::size_t j = 0; j < n; ++j) {
-            if ((mask >> j) & 1U) {
-                connections.push_back(connective[j]);
-                append(candidates, extensions[j]);
-            }
+        for (const std::size_t j : chosen) {
+            connections.push_back(connective[j]);
+            append(candidates, extensions[j]);
         }
         std::set<std::string> new_objects;
         for (const Proposition& c : connections) {
@@ -227,7 +253,8 @@ std::vector<Constraint> binding_constraints(const cleanup::Layout& state, const 
                 }
             }
         }
-        for (const auto& extension : subsets(candidates)) {
+        const std::size_t used = component_count(connections);
+        for (const auto& extension : subsets(candidates, max_components - used)) {
             std::set<std::string> unseen = new_objects;
             for (const Proposition& p : extension) {
                 for (const std::string& o : p.objects) {

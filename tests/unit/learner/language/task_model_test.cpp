@@ -119,3 +119,24 @@ TEST(TaskModel, BlockTaskConstraintsAndTheComponentCap)
     EXPECT_EQ(binding_constraints(s, goal, 10).size(), 15U);
     EXPECT_EQ(binding_constraints(s, goal, 0).size(), 1U); // only the empty constraint
 }
+
+// Twelve more blocks in the target room make 12 connective propositions with
+// 2 descriptions each; constraints over the cap are never generated, so this
+// stays small, and none exceeds 12 components.
+TEST(TaskModel, CrowdedRoomStaysWithinTheCap)
+{
+    cleanup::Layout s = two_rooms();
+    s.rooms[1].bounds = {4, 20, 0, 4};
+    for (int k = 0; k < 12; ++k) {
+        s.blocks.push_back({"block" + std::to_string(k + 1), "green", "chair", 5 + k, 1 + (k % 3)});
+    }
+    const Proposition goal{"blockInRoom", {"block", "room"}, {"block0", "room1"}};
+    const std::vector<Constraint> cs = binding_constraints(s, goal, 12);
+    for (const Constraint& c : cs) {
+        EXPECT_LE(component_count(c), 12U);
+    }
+    // Without the crowd there are 16; each extra block adds at least
+    // {blockInRoom(k, room1), blockIsGreen(k)} and {.., shapeChair(k)}.
+    EXPECT_GT(cs.size(), 16U + 2U * 12U);
+    EXPECT_LT(cs.size(), 100000U);
+}
