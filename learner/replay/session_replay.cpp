@@ -219,6 +219,19 @@ std::vector<EpisodeReplay> replay_session(const std::vector<LoggedEpisode>& epis
         const burlap2015::PlanKey start_key = burlap2015::plan_key(positions_of(start));
         r.carried_over = agent && last_start && *last_start == start_key && last_command == e.command;
 
+        // The language model learns when a run of one command ends (the
+        // 2015 agent's "Finish Training" at the end of the run), from the
+        // run's final task posterior, before the next command's prior.
+        if (options.priors == PriorSource::language && agent && run_start &&
+            (!r.carried_over || !options.learn_once_per_run)) {
+            std::vector<language::TaskProbability> posterior;
+            const Eigen::VectorXd marginal = agent->task_marginal();
+            for (std::size_t k = 0; k < agent->task_names().size(); ++k) {
+                posterior.push_back({agent->task_names()[k], marginal(static_cast<Index>(k))});
+            }
+            language_model.learn(last_command, *run_start, posterior);
+        }
+
         // The strategy prior the chain rule predicts, for the diagnostic.
         Eigen::VectorXd predicted;
         std::vector<std::string> predicted_names;
@@ -295,15 +308,6 @@ std::vector<EpisodeReplay> replay_session(const std::vector<LoggedEpisode>& epis
                     context.space, context.planner_world, cleanup::GoalTask::parse(start, name), s0));
             }
             if (options.priors == PriorSource::language) {
-                if (agent && run_start) {
-                    // The previous run ended: learn from its final task posterior.
-                    std::vector<language::TaskProbability> posterior;
-                    const Eigen::VectorXd marginal = agent->task_marginal();
-                    for (std::size_t k = 0; k < agent->task_names().size(); ++k) {
-                        posterior.push_back({agent->task_names()[k], marginal(static_cast<Index>(k))});
-                    }
-                    language_model.learn(last_command, *run_start, posterior);
-                }
                 const std::vector<double> predicted_prior =
                     prior_in_log_order(language_model.prior(e.command, start), e.task_beliefs.names);
                 const std::vector<double>& logged = e.task_beliefs.blocks.front();

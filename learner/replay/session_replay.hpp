@@ -74,6 +74,7 @@ struct ReplayOptions {
     bool keep_policies = true;         // a repeated command keeps its task policies and plan caches
     bool keep_joint = true;            // a repeated command keeps the joint (else: product of logged block 0)
     PriorSource priors = PriorSource::log;
+    bool learn_once_per_run = true;    // language priors: learn at the end of a run (else after every episode)
     language::LanguageModelOptions language; // used with PriorSource::language
 };
 

@@ -41,11 +41,12 @@ struct Closeness {
     double worst = 0.0;
 };
 
-Closeness closeness(const language::LanguageModelOptions& lm)
+Closeness closeness(const language::LanguageModelOptions& lm, bool learn_once_per_run = true)
 {
     replay::ReplayOptions options;
     options.priors = replay::PriorSource::language;
     options.language = lm;
+    options.learn_once_per_run = learn_once_per_run;
     Closeness c;
     const language::LanguageModel fresh;
     for (const fs::path& dir : session_dirs()) {
@@ -100,4 +101,13 @@ TEST(FixturePriors, OtherEmSettingsMissTheLog)
     EXPECT_LT(one_round.within, one_round.predicted);
     const Closeness heavy_prior = closeness({10, 1.0, 5e-5, 12});
     EXPECT_LT(heavy_prior.within, heavy_prior.predicted);
+}
+
+// Learning after every episode instead of once per run of a command (the
+// README's misreading) breaks the priors after a repeated command.
+TEST(FixturePriors, LearningAfterEveryEpisodeMissesTheLog)
+{
+    const Closeness every = closeness({}, false);
+    EXPECT_EQ(every.predicted, 19U);
+    EXPECT_LT(every.within, every.predicted) << "worst " << every.worst;
 }
