@@ -1,5 +1,8 @@
 #include "learner/language/language_model.hpp"
 
+#include "learner/cleanup/cleanup_world.hpp"
+#include "learner/cleanup/goal_task.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -99,6 +102,19 @@ TEST(LanguageModel, FreshModelGivesTheTaskModelPrior)
     EXPECT_NEAR(p_of(p, "agentInRoom(agent0, room0)"), 1.0 / 6.0, 1e-15);
     EXPECT_NEAR(p_of(p, "blockInRoom(block1, room0)"), 1.0 / 8.0, 1e-15);
     EXPECT_EQ(m.dataset().size(), 0U);
+}
+
+// The prior lists its tasks in cleanup::hypothesis_space order, so a caller
+// can hand it to goal-directed SABL unchanged.
+TEST(LanguageModel, PriorIsInHypothesisSpaceOrder)
+{
+    const cleanup::CleanupWorld world(test_state());
+    const std::vector<cleanup::GoalTask> space = cleanup::hypothesis_space(world, world.start());
+    const std::vector<TaskProbability> p = LanguageModel().prior("take the blue bag to the red room", test_state());
+    ASSERT_EQ(p.size(), space.size());
+    for (std::size_t k = 0; k < p.size(); ++k) {
+        EXPECT_EQ(p[k].task, space[k].name());
+    }
 }
 
 TEST(LanguageModel, SemanticSentenceWeightsFollowThePosterior)
