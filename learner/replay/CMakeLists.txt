@@ -3,4 +3,5 @@ target_sources(clicker_learner PRIVATE
   java_double.cpp
   belief_log.cpp
   episode_log.cpp
-  session_replay.cpp)
+  session_replay.cpp
+  text_lines.cpp)

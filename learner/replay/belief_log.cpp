@@ -1,5 +1,6 @@
 #include "learner/replay/belief_log.hpp"
 
+#include "learner/replay/text_lines.hpp"
 #include "learner/replay/java_double.hpp"
 
 #include <algorithm>
@@ -9,24 +10,6 @@
 #include <stdexcept>
 
 namespace clicker::learner::replay {
-
-namespace {
-
-std::vector<std::string> split_lines(const std::string& text)
-{
-    std::vector<std::string> lines;
-    std::string line;
-    std::istringstream in(text);
-    while (std::getline(in, line)) {
-        if (!line.empty() && line.back() == '\r') {
-            line.pop_back();
-        }
-        lines.push_back(line);
-    }
-    return lines;
-}
-
-} // namespace
 
 BeliefLog parse_belief_log(const std::string& text)
 {

@@ -56,7 +56,8 @@ int run(const cli::ParsedArgs& args)
     if (args.positionals().empty()) {
         return usage_error("give at least one SESSION_DIR");
     }
-    replay::ReplayOptions options{tolerance, true, true};
+    replay::ReplayOptions options;
+    options.tolerance = tolerance;
     const std::string priors = args.get("priors").value_or("log");
     if (priors == "language") {
         options.priors = replay::PriorSource::language;

@@ -80,3 +80,17 @@ TEST(ReplayBurlap, UsageErrorsExitTwo)
     EXPECT_EQ(run_clicker({"replay-burlap", (fixture_sessions() / "15528aafee6da9_1").string()}).exit_code, 2);
     EXPECT_EQ(run_clicker({"replay-burlap", "--out", temp_dir("replay-usage").string(), "/no/such/folder"}).exit_code, 2);
 }
+
+TEST(ReplayBurlap, LanguagePriorsPredictTheLoggedPriorsWithinOneHundredth)
+{
+    std::vector<std::string> args{"replay-burlap", "--priors", "language", "--out", temp_dir("replay-language").string()};
+    for (const auto& entry : fs::directory_iterator(fixture_sessions())) {
+        args.push_back(entry.path().string());
+    }
+    const auto result = run_clicker(args);
+    // Predicted priors are not the logged ones bit for bit, so exit 1 is
+    // expected; what must hold is the closeness of every predicted prior.
+    EXPECT_NE(result.output.find("language priors: 19 episodes computed a prior; 19 within 0.01"), std::string::npos)
+        << result.output;
+    EXPECT_EQ(run_clicker({"replay-burlap", "--priors", "bogus", "--out", "x", fixture_sessions().string()}).exit_code, 2);
+}
