@@ -4,7 +4,8 @@ find_package(SQLiteCpp REQUIRED)
 
 # The schema ships inside the binary: migrations/ is compiled in, in order.
 set(CLICKER_MIGRATIONS
-  0001_init.sql)
+  0001_init.sql
+  0003_training.sql)
 list(TRANSFORM CLICKER_MIGRATIONS PREPEND ${PROJECT_SOURCE_DIR}/migrations/ OUTPUT_VARIABLE migration_files)
 set(embedded_migrations ${CMAKE_CURRENT_BINARY_DIR}/embedded_migrations.cpp)
 add_custom_command(
@@ -20,7 +21,7 @@ add_library(clicker::server_core ALIAS clicker_server_core)
 target_sources(clicker_server_core PRIVATE ${embedded_migrations})
 
 # Each folder adds its own sources; one folder, one concept.
-foreach(part cli app export http net protocol session storage study)
+foreach(part cli app export http net protocol session storage study training)
   add_subdirectory(${part})
 endforeach()
 

@@ -108,6 +108,7 @@ int serve(const cli::ParsedArgs& args)
     web::add_core_routes(context.routes);
 
     net::asio::io_context ioc(*threads);
+    context.session_executor = ioc.get_executor(); // training sessions make their strands on it
     std::shared_ptr<net::Listener> listener;
     try {
         const auto address = net::asio::ip::make_address(listen->host);

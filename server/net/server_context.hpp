@@ -4,6 +4,10 @@
 // outlives every session.
 
 #include "server/http/route_table.hpp"
+#include "server/net/beast.hpp"
+#include "server/session/lateness_histogram.hpp"
+#include "server/session/session_registry.hpp"
+#include "server/training/plan_cache.hpp"
 #include "server/study/study.hpp"
 
 #include <atomic>
@@ -33,6 +37,13 @@ struct ServerContext {
     web::RouteTable routes; // filled before the listener starts, read-only after
     std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
     ServerCounters counters;
+    // Live training (server/session): the sessions by participant block, the
+    // shared planning precompute with its pool, the step-lateness histogram
+    // for /healthz, and the executor whose strands the sessions run on.
+    session::SessionRegistry training_sessions;
+    training::PlanCache plans{1};
+    session::LatenessHistogram step_lateness;
+    asio::any_io_executor session_executor;
 };
 
 } // namespace clicker::net

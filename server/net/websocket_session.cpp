@@ -1,15 +1,53 @@
 #include "server/net/websocket_session.hpp"
 
+#include "server/flow/training_gateway.hpp"
+#include "server/http/cookies.hpp"
 #include "server/net/limits.hpp"
 #include "server/net/server_context.hpp"
-#include "server/protocol/client_message.hpp"
 #include "server/protocol/server_message.hpp"
-#include "server/session/clock.hpp"
+#include "server/session/asio_scheduler.hpp"
+#include "server/session/peer.hpp"
+#include "server/session/session_registry.hpp"
 #include "server/session/training_session.hpp"
 
 #include <spdlog/spdlog.h>
 
 namespace clicker::net {
+
+namespace {
+
+// The session's side of this connection: hops onto the connection's strand.
+class WsPeer final : public session::Peer {
+public:
+    WsPeer(std::weak_ptr<WebSocketSession> ws, asio::any_io_executor executor)
+        : ws_(std::move(ws)), executor_(std::move(executor))
+    {
+    }
+
+    void send(std::string text) override
+    {
+        asio::post(executor_, [ws = ws_, text = std::make_shared<const std::string>(std::move(text))] {
+            if (auto s = ws.lock()) {
+                s->send(text);
+            }
+        });
+    }
+
+    void close(int code, std::string reason) override
+    {
+        asio::post(executor_, [ws = ws_, code, reason = std::move(reason)] {
+            if (auto s = ws.lock()) {
+                s->close(static_cast<websocket::close_code>(code), reason);
+            }
+        });
+    }
+
+private:
+    std::weak_ptr<WebSocketSession> ws_;
+    asio::any_io_executor executor_;
+};
+
+} // namespace
 
 WebSocketSession::WebSocketSession(tcp::socket&& socket, ServerContext& context)
     : ws_(std::move(socket)), context_(context), tokens_(limits::ws_message_burst),
@@ -21,13 +59,14 @@ WebSocketSession::WebSocketSession(tcp::socket&& socket, ServerContext& context)
 WebSocketSession::~WebSocketSession()
 {
     --context_.counters.open_connections;
-    if (training_) {
-        training_->stop();
-    }
+    detach();
 }
 
 void WebSocketSession::run(web::Request request)
 {
+    if (const auto cookie = request.find(http::field::cookie); cookie != request.end()) {
+        token_ = web::cookie_value(cookie->value(), web::participant_cookie).value_or("");
+    }
     // The HTTP read timer no longer applies; the WebSocket has its own
     // handshake and idle timeouts (with pings) from here on.
     beast::get_lowest_layer(ws_).expires_never();
@@ -45,10 +84,44 @@ void WebSocketSession::on_accept(error_code ec)
         return;
     }
     ws_.text(true);
-    training_ = std::make_shared<session::TrainingSession>(ws_.get_executor(), context_, weak_from_this(),
-                                                           session::steady_clock_source());
-    training_->start();
+    // The refusal is a close with a reason the page can show, not a failed
+    // handshake, so the page knows not to retry.
+    std::optional<flow::TrainingAssignment> assignment;
+    if (context_.training_gateway && !token_.empty()) {
+        assignment = context_.training_gateway->current_training(token_);
+    }
+    if (!assignment) {
+        ++context_.counters.messages_rejected;
+        close(static_cast<websocket::close_code>(session::close_code::no_training),
+              token_.empty() ? "no participant: open the study link first"
+                             : "no training block is open for you now; reload the study page");
+        return;
+    }
+    session::SessionServices services{context_.writer,          context_.training_gateway, &context_.plans,
+                                      &context_.study.resources, &context_.training_sessions,
+                                      &context_.step_lateness};
+    bool created = false;
+    const auto executor = context_.session_executor ? context_.session_executor : ws_.get_executor();
+    training_ = context_.training_sessions.find_or_create(session::TrainingSession::key_of(*assignment), [&] {
+        created = true;
+        ++context_.counters.sessions_started;
+        return std::make_shared<session::TrainingSession>(services, *assignment,
+                                                          std::make_shared<session::AsioScheduler>(executor));
+    });
+    if (created) {
+        training_->start();
+    }
+    peer_ = std::make_shared<WsPeer>(weak_from_this(), ws_.get_executor());
+    training_->attach(peer_);
     do_read();
+}
+
+void WebSocketSession::detach()
+{
+    if (training_ && peer_) {
+        training_->detach(peer_.get());
+    }
+    training_.reset();
 }
 
 void WebSocketSession::do_read()
@@ -64,25 +137,17 @@ void WebSocketSession::on_read(error_code ec, std::size_t)
             ec != beast::error::timeout) {
             spdlog::debug("websocket read: {}", ec.message());
         }
-        if (training_) {
-            training_->stop();
-        }
+        detach();
         return;
     }
     if (!take_rate_token()) {
         ++context_.counters.messages_rejected;
         return close(websocket::close_code::policy_error, "message rate limit exceeded");
     }
-    const std::string text = beast::buffers_to_string(buffer_.data());
+    std::string text = beast::buffers_to_string(buffer_.data());
     buffer_.consume(buffer_.size());
-    const auto received = training_->now_us();
-    const protocol::ClientMessage message = protocol::parse_client_message(text);
-    if (const auto* error = std::get_if<protocol::ParseError>(&message)) {
-        // Bad input is answered, never fatal: the connection stays up.
-        ++context_.counters.messages_rejected;
-        send(std::make_shared<const std::string>(protocol::error_message(error->reason)));
-    } else if (const auto* feedback = std::get_if<protocol::FeedbackMessage>(&message)) {
-        training_->on_feedback(*feedback, received);
+    if (training_) {
+        training_->receive(peer_.get(), std::move(text));
     }
     do_read();
 }
@@ -136,26 +201,25 @@ void WebSocketSession::on_write(error_code ec, std::size_t)
     }
     outbound_bytes_ -= outbound_.front()->size();
     outbound_.pop_front();
+    if (!outbound_.empty()) {
+        return do_write();
+    }
     if (pending_close_) {
         ws_.async_close(*pending_close_, [self = shared_from_this()](error_code) {});
-        return;
-    }
-    if (!outbound_.empty() && !closing_) {
-        do_write();
+        pending_close_.reset();
     }
 }
 
-void WebSocketSession::close(websocket::close_code code, const char* why)
+void WebSocketSession::close(websocket::close_code code, std::string why)
 {
     if (closing_) {
         return;
     }
     closing_ = true;
-    if (training_) {
-        training_->stop();
-    }
-    if (writing_) {
-        // A close may not start while a write is in flight: send it after.
+    detach();
+    if (writing_ || !outbound_.empty()) {
+        // A close may not start while a write is in flight: send it after
+        // what is queued (e.g. the "ended" message before close 1000).
         pending_close_ = websocket::close_reason(code, why);
         return;
     }
@@ -165,9 +229,7 @@ void WebSocketSession::close(websocket::close_code code, const char* why)
 void WebSocketSession::abort_connection()
 {
     closing_ = true;
-    if (training_) {
-        training_->stop();
-    }
+    detach();
     error_code ec;
     beast::get_lowest_layer(ws_).socket().shutdown(tcp::socket::shutdown_both, ec);
     beast::get_lowest_layer(ws_).socket().close(ec);

@@ -1,7 +1,10 @@
 #pragma once
 // One WebSocket connection: limits (message size, rate, timeouts), one read
-// and one write in flight, a bounded outbound queue. Messages go to the
-// connection's TrainingSession, which runs on the same strand.
+// and one write in flight, a bounded outbound queue. The upgrade names the
+// participant by the `clicker_participant` cookie; the study engine says
+// which training block is theirs, and the connection attaches to that
+// block's TrainingSession (an existing one when it reconnects), which runs
+// on its own strand.
 
 #include "server/net/beast.hpp"
 #include "server/net/outbox.hpp"
@@ -11,10 +14,12 @@
 #include <deque>
 #include <memory>
 #include <optional>
+#include <string>
 
 namespace clicker::session {
 class TrainingSession;
-}
+class Peer;
+} // namespace clicker::session
 
 namespace clicker::net {
 
@@ -28,7 +33,9 @@ public:
     WebSocketSession& operator=(const WebSocketSession&) = delete;
 
     void run(web::Request request);
+    // Both must be called on this connection's strand.
     void send(std::shared_ptr<const std::string> message) override;
+    void close(websocket::close_code code, std::string why);
 
 private:
     void on_accept(error_code ec);
@@ -37,13 +44,15 @@ private:
     void do_write();
     void on_write(error_code ec, std::size_t bytes);
     bool take_rate_token();
-    void close(websocket::close_code code, const char* why);
     void abort_connection();
+    void detach();
 
     websocket::stream<beast::tcp_stream> ws_;
     beast::flat_buffer buffer_;
     ServerContext& context_;
+    std::string token_;
     std::shared_ptr<session::TrainingSession> training_;
+    std::shared_ptr<session::Peer> peer_;
     std::deque<std::shared_ptr<const std::string>> outbound_;
     std::size_t outbound_bytes_ = 0;
     bool writing_ = false;

@@ -64,7 +64,78 @@ ClientMessage parse_feedback(const json& obj)
     return m;
 }
 
+bool read_time(const json& obj, const char* key, double& out, std::string& error)
+{
+    const auto t = obj.find(key);
+    if (t == obj.end() || !t->is_number() || !std::isfinite(t->get<double>()) || t->get<double>() < 0.0) {
+        error = std::string("'") + key + "' must be the page's performance.now() in milliseconds";
+        return false;
+    }
+    out = t->get<double>();
+    return true;
+}
+
+ClientMessage parse_finish(const json& obj)
+{
+    FinishMessage m;
+    std::string error;
+    if (!read_counter(obj, "seq", m.seq, error) || !read_counter(obj, "step", m.step, error) ||
+        !read_time(obj, "t", m.client_time_ms, error)) {
+        return ParseError{error};
+    }
+    return m;
+}
+
+ClientMessage parse_rendered(const json& obj)
+{
+    RenderedMessage m;
+    std::string error;
+    if (!read_counter(obj, "step", m.step, error) || !read_time(obj, "t", m.frame_time_ms, error) ||
+        !read_time(obj, "drawn", m.drawn_ms, error)) {
+        return ParseError{error};
+    }
+    return m;
+}
+
+ClientMessage parse_pong(const json& obj)
+{
+    PongMessage m;
+    std::string error;
+    if (!read_counter(obj, "id", m.id, error) || !read_time(obj, "t", m.client_time_ms, error)) {
+        return ParseError{error};
+    }
+    return m;
+}
+
+ClientMessage parse_pause(const json& obj)
+{
+    PauseMessage m;
+    std::string error;
+    const auto reason = obj.find("reason");
+    if (reason == obj.end() || !reason->is_string() ||
+        (reason->get_ref<const std::string&>() != "hidden" && reason->get_ref<const std::string&>() != "blur")) {
+        return ParseError{"'reason' must be \"hidden\" or \"blur\""};
+    }
+    m.reason = reason->get_ref<const std::string&>() == "blur" ? PauseReason::blur : PauseReason::hidden;
+    if (!read_time(obj, "t", m.client_time_ms, error)) {
+        return ParseError{error};
+    }
+    return m;
+}
+
+ClientMessage parse_resume(const json& obj)
+{
+    ResumeMessage m;
+    std::string error;
+    if (!read_time(obj, "t", m.client_time_ms, error)) {
+        return ParseError{error};
+    }
+    return m;
+}
+
 } // namespace
+
+std::string_view to_string(PauseReason r) { return r == PauseReason::blur ? "blur" : "hidden"; }
 
 std::string_view to_string(InputDevice d) { return d == InputDevice::key ? "key" : "button"; }
 
@@ -89,6 +160,21 @@ ClientMessage parse_client_message(std::string_view text)
     const auto& name = type->get_ref<const std::string&>();
     if (name == "feedback") {
         return parse_feedback(doc);
+    }
+    if (name == "rendered") {
+        return parse_rendered(doc);
+    }
+    if (name == "pong") {
+        return parse_pong(doc);
+    }
+    if (name == "pause") {
+        return parse_pause(doc);
+    }
+    if (name == "resume") {
+        return parse_resume(doc);
+    }
+    if (name == "finish") {
+        return parse_finish(doc);
     }
     return ParseError{"unknown message type"};
 }

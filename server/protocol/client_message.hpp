@@ -23,14 +23,50 @@ struct FeedbackMessage {
     double client_time_ms = 0.0; // performance.now() at the press
 };
 
+// The participant pressed "Finish training" (LAMBDAS' stop rule).
+struct FinishMessage {
+    std::int64_t seq = 0;
+    std::int64_t step = 0;
+    double client_time_ms = 0.0;
+};
+
+// The page drew step `step` in the animation frame at `frame_time_ms`
+// (requestAnimationFrame's time); `drawn_ms` is performance.now() after drawing.
+struct RenderedMessage {
+    std::int64_t step = 0;
+    double frame_time_ms = 0.0;
+    double drawn_ms = 0.0;
+};
+
+// The answer to a ping: the page's performance.now() when it got it.
+struct PongMessage {
+    std::int64_t id = 0;
+    double client_time_ms = 0.0;
+};
+
+enum class PauseReason { hidden, blur };
+
+// The tab was hidden or lost focus; the block pauses until a resume.
+struct PauseMessage {
+    PauseReason reason = PauseReason::hidden;
+    double client_time_ms = 0.0;
+};
+
+// The participant clicked "Click to continue".
+struct ResumeMessage {
+    double client_time_ms = 0.0;
+};
+
 struct ParseError {
     std::string reason;
 };
 
-using ClientMessage = std::variant<FeedbackMessage, ParseError>;
+using ClientMessage = std::variant<FeedbackMessage, FinishMessage, RenderedMessage, PongMessage, PauseMessage,
+                                   ResumeMessage, ParseError>;
 
 [[nodiscard]] ClientMessage parse_client_message(std::string_view text);
 
 [[nodiscard]] std::string_view to_string(InputDevice d);
+[[nodiscard]] std::string_view to_string(PauseReason r);
 
 } // namespace clicker::protocol

@@ -1,129 +1,665 @@
 #include "server/session/training_session.hpp"
 
-#include "server/net/outbox.hpp"
-#include "server/net/server_context.hpp"
+#include "learner/cleanup/cleanup_world.hpp"
 #include "server/protocol/server_message.hpp"
+#include "server/session/lateness_histogram.hpp"
 #include "server/session/session_id.hpp"
+#include "server/session/session_registry.hpp"
 #include "server/session/state_json.hpp"
 #include "server/storage/writer.hpp"
+#include "server/study/study_resources.hpp"
+#include "server/training/plan_cache.hpp"
 
 #include <SQLiteCpp/Database.h>
 #include <SQLiteCpp/Statement.h>
-#include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <numeric>
 
 namespace clicker::session {
 
-using learner::cleanup::CleanupWorld;
+namespace {
 
-TrainingSession::TrainingSession(net::asio::any_io_executor strand, net::ServerContext& context,
-                                 std::weak_ptr<net::Outbox> outbox, ClockSource clock)
-    : strand_(std::move(strand)), context_(context), outbox_(std::move(outbox)), clock_(std::move(clock)),
-      timeline_(clock_), timer_(strand_), id_(new_session_id()), seed_(new_seed()),
-      world_(context_.study.training.layout), positions_(world_.start())
+using nlohmann::json;
+namespace lc = learner::cleanup;
+
+constexpr auto ping_every = std::chrono::seconds(2);
+constexpr std::size_t top_actions = 3;
+constexpr std::size_t pings_kept = 16;
+
+ClockSource clock_of(const std::shared_ptr<Scheduler>& s)
+{
+    return ClockSource{[s] { return s->now(); }, [s] { return s->wall_now_us(); }};
+}
+
+json top_probabilities(const Eigen::VectorXd& p)
+{
+    std::vector<std::size_t> order(static_cast<std::size_t>(p.size()));
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return p[static_cast<Eigen::Index>(a)] > p[static_cast<Eigen::Index>(b)]; });
+    json out = json::array();
+    for (std::size_t i = 0; i < std::min(top_actions, order.size()); ++i) {
+        const double v = p[static_cast<Eigen::Index>(order[i])];
+        if (v <= 0.0) {
+            break;
+        }
+        out.push_back({std::string(lc::action_name(order[i])), v});
+    }
+    return out;
+}
+
+} // namespace
+
+TrainingSession::TrainingSession(SessionServices services, flow::TrainingAssignment assignment,
+                                 std::shared_ptr<Scheduler> scheduler)
+    : services_(services), assignment_(std::move(assignment)), scheduler_(std::move(scheduler)),
+      timeline_(clock_of(scheduler_)), key_(key_of(assignment_)), step_timer_(scheduler_->make_timer()),
+      grace_timer_(scheduler_->make_timer()), ping_timer_(scheduler_->make_timer())
 {
 }
+
+std::string TrainingSession::key_of(const flow::TrainingAssignment& a)
+{
+    return a.participant_id + "/" + std::to_string(a.phase_index) + "/" + std::to_string(a.attempt);
+}
+
+SessionSnapshot TrainingSession::snapshot() const
+{
+    SessionSnapshot s;
+    s.session_id = id_;
+    s.completed_steps = completed_;
+    s.ended = ended_;
+    s.stop_reason = stop_reason_;
+    s.passed = passed_;
+    s.beliefs = agent_ ? agent_->beliefs() : json(nullptr);
+    s.actions = actions_;
+    s.credited = credited_;
+    return s;
+}
+
+// ---- loading and rebuilding --------------------------------------------------------------
 
 void TrainingSession::start()
 {
-    ++context_.counters.sessions_started;
-    const auto& block = context_.study.training;
+    auto stored = std::make_shared<Stored>();
+    next_ping_id_ = timeline_.to_us(scheduler_->now());
     store(
-        [id = id_, study = context_.study.name, env = block.environment, seed = seed_,
-         interval = block.step_interval_ms, created = now_us()](SQLite::Database& db) {
-            SQLite::Statement insert(db, "INSERT INTO sessions (session_id, study, environment, seed, "
-                                         "protocol_version, step_interval_ms, created_us) VALUES (?,?,?,?,?,?,?)");
-            insert.bind(1, id);
-            insert.bind(2, study);
-            insert.bind(3, env);
-            insert.bind(4, static_cast<std::int64_t>(seed));
-            insert.bind(5, protocol::version);
-            insert.bind(6, interval);
-            insert.bind(7, created);
-            insert.exec();
+        [stored, a = assignment_](SQLite::Database& db) {
+            SQLite::Statement s(db, "SELECT session_id, seed, block, ended_us IS NOT NULL, coalesce(stop_reason, ''), "
+                                    "coalesce(passed, 0) FROM training_sessions WHERE participant_id = ? AND "
+                                    "phase_index = ? AND attempt = ?");
+            s.bind(1, a.participant_id);
+            s.bind(2, a.phase_index);
+            s.bind(3, a.attempt);
+            if (!s.executeStep()) {
+                return;
+            }
+            stored->found = true;
+            stored->session_id = s.getColumn(0).getString();
+            stored->seed = static_cast<std::uint64_t>(s.getColumn(1).getInt64());
+            stored->block = s.getColumn(2).getString();
+            stored->ended = s.getColumn(3).getInt() != 0;
+            stored->stop_reason = s.getColumn(4).getString();
+            stored->passed = s.getColumn(5).getInt() != 0;
+            SQLite::Statement steps(db, "SELECT step_index, action, credited_value, interval_ms FROM training_steps "
+                                        "WHERE session_id = ? ORDER BY step_index");
+            steps.bind(1, stored->session_id);
+            while (steps.executeStep()) {
+                stored->steps.push_back({steps.getColumn(0).getInt64(), steps.getColumn(1).getString(),
+                                         steps.getColumn(2).getInt(), steps.getColumn(3).getDouble()});
+            }
+            SQLite::Statement fb(db, "SELECT client_seq, shown_step, credited_step, value, input, client_time_ms, "
+                                     "received_us FROM training_feedback WHERE session_id = ? ORDER BY received_us, "
+                                     "client_seq");
+            fb.bind(1, stored->session_id);
+            while (fb.executeStep()) {
+                Press p;
+                p.seq = fb.getColumn(0).getInt64();
+                p.shown_step = fb.getColumn(1).getInt64();
+                p.value = fb.getColumn(3).getInt();
+                p.input = fb.getColumn(4).getString() == "key" ? protocol::InputDevice::key
+                                                                : protocol::InputDevice::button;
+                p.client_time_ms = fb.getColumn(5).getDouble();
+                p.received_us = fb.getColumn(6).getInt64();
+                stored->feedback.emplace_back(fb.getColumn(2).getInt64(), p);
+            }
         },
-        [](bool) {});
+        [self = shared_from_this(), stored](bool ok) {
+            if (!ok) {
+                return self->fail("the stored session could not be read");
+            }
+            self->on_loaded(stored);
+        });
+}
+
+void TrainingSession::on_loaded(std::shared_ptr<Stored> stored)
+{
+    if (stored->found) {
+        id_ = stored->session_id;
+        seed_ = stored->seed;
+        // The stored block is the one the session ran: a rebuild uses it, not
+        // whatever the study says now.
+        block_json_ = json::parse(stored->block, nullptr, false);
+        resumed_ = true;
+        if (stored->ended) {
+            ended_ = true;
+            stop_reason_ = stored->stop_reason;
+            passed_ = stored->passed;
+        }
+    } else {
+        id_ = new_session_id();
+        seed_ = assignment_.seed;
+        block_json_ = assignment_.block;
+    }
+    auto parsed = training::parse_block(block_json_, "/block");
+    if (!parsed.spec) {
+        return fail("the block is not valid: " + (parsed.errors.empty() ? std::string("?") : parsed.errors[0].path + ": " +
+                                                                                              parsed.errors[0].message));
+    }
+    spec_ = std::move(parsed.spec);
+    environment_ = services_.resources ? services_.resources->environment(spec_->environment) : nullptr;
+    if (!environment_) {
+        return fail("the study has no environment called " + spec_->environment);
+    }
+    if (!stored->found) {
+        store(
+            [id = id_, a = assignment_, block = block_json_.dump(), seed = seed_, created = now_us()](SQLite::Database& db) {
+                SQLite::Statement s(db, "INSERT INTO training_sessions (session_id, participant_id, phase_index, "
+                                        "attempt, phase_type, block, seed, protocol_version, created_us) "
+                                        "VALUES (?,?,?,?,?,?,?,?,?)");
+                s.bind(1, id);
+                s.bind(2, a.participant_id);
+                s.bind(3, a.phase_index);
+                s.bind(4, a.attempt);
+                s.bind(5, a.phase_type);
+                s.bind(6, block);
+                s.bind(7, static_cast<std::int64_t>(seed));
+                s.bind(8, protocol::version);
+                s.bind(9, created);
+                s.exec();
+            },
+            [](bool) {});
+    }
+    // What the rebuild replays.
+    for (const auto& [credited_step, press] : stored->feedback) {
+        seen_seqs_.insert(press.seq);
+        ++presses_;
+        if (credited_step >= static_cast<std::int64_t>(stored->steps.size())) {
+            carried_[credited_step].push_back(press);
+        }
+    }
+    auto steps = std::make_shared<std::vector<StoredStep>>(std::move(stored->steps));
+    auto replay = [self = shared_from_this(), steps](std::shared_ptr<const learner::planning::EnvironmentPlans> plans,
+                                                    const std::string& error) {
+        self->on_plans(std::move(plans), error);
+        if (!self->agent_) {
+            return;
+        }
+        for (const auto& s : *steps) {
+            const auto choice = self->agent_->choose();
+            const std::string name(lc::action_name(choice.action));
+            if (name != s.action || s.index != self->completed_) {
+                return self->fail("the stored steps do not replay (step " + std::to_string(s.index) + ": stored " +
+                                  s.action + ", replayed " + name + ")");
+            }
+            self->agent_->apply(choice.action);
+            self->agent_->credit(static_cast<learner::Feedback>(s.credited));
+            if (!self->goal_step_ && self->agent_->at_target_goal()) {
+                self->goal_step_ = s.index;
+            }
+            self->actions_.push_back(name);
+            self->credited_.push_back(s.credited);
+            self->active_us_ += static_cast<std::int64_t>(s.interval_ms * 1000.0);
+            ++self->completed_;
+        }
+        self->ready_ = true;
+        if (self->peer_) {
+            self->send_welcome();
+        }
+        self->maybe_begin();
+    };
+    if (spec_->learner.kind == training::LearnerKind::goal_sabl && !ended_) {
+        if (!services_.plans) {
+            return fail("no planner is available");
+        }
+        // Planning runs on the pool; virtual time waits for it.
+        scheduler_->hold();
+        services_.plans->get(*environment_, environment_->task_hypotheses,
+                             [self = shared_from_this(), replay](auto plans, std::string error) {
+                                 self->scheduler_->post([self, replay, plans, error] {
+                                     self->scheduler_->release();
+                                     replay(plans, error);
+                                 });
+                             });
+    } else {
+        replay(nullptr, "");
+    }
+}
+
+void TrainingSession::on_plans(std::shared_ptr<const learner::planning::EnvironmentPlans> plans,
+                               const std::string& error)
+{
+    if (!error.empty()) {
+        return fail("planning failed: " + error);
+    }
+    try {
+        agent_.emplace(*spec_, *environment_, std::move(plans), seed_);
+    } catch (const std::exception& e) {
+        fail(std::string("the learner could not be built: ") + e.what());
+    }
+}
+
+void TrainingSession::fail(const std::string& why)
+{
+    spdlog::error("training session {} ({}): {}", id_, key_, why);
+    ended_ = true;
+    failed_ = true;
+    stepping_ = false;
+    step_timer_->cancel();
+    ping_timer_->cancel();
+    if (peer_) {
+        peer_->close(close_code::cannot_run, "This training block cannot run; please contact the researchers.");
+        peer_.reset();
+    }
+    if (services_.registry) {
+        services_.registry->remove(key_, this);
+    }
+}
+
+// ---- connections -------------------------------------------------------------------------
+
+void TrainingSession::attach(std::shared_ptr<Peer> peer)
+{
+    scheduler_->post([self = shared_from_this(), peer = std::move(peer)]() mutable {
+        if (self->peer_ && self->peer_ != peer) {
+            self->peer_->close(close_code::replaced, "This training session was opened in another tab or window.");
+        }
+        self->peer_ = std::move(peer);
+        self->grace_timer_->cancel();
+        self->client_paused_ = false; // a new page starts unpaused; it reports hidden/blur itself
+        if (self->failed_) {
+            self->peer_->close(close_code::cannot_run, "This training block cannot run; please contact the researchers.");
+            self->peer_.reset();
+            return;
+        }
+        if (self->ended_ && !self->ending_) {
+            self->send(protocol::encode("ended", {{"stop_reason", self->stop_reason_}, {"passed", self->passed_}}));
+            self->peer_->close(close_code::ended, "the block has ended");
+            self->peer_.reset();
+            return;
+        }
+        if (!self->ready_) {
+            return; // the welcome follows once the learner is ready
+        }
+        self->send_welcome();
+        if (self->clock_.paused()) {
+            self->resume_window();
+        }
+        self->maybe_begin();
+    });
+}
+
+void TrainingSession::detach(const Peer* peer)
+{
+    scheduler_->post([self = shared_from_this(), peer] {
+        if (self->peer_.get() != peer) {
+            return;
+        }
+        self->peer_.reset();
+        self->ping_timer_->cancel();
+        if (self->ended_) {
+            return;
+        }
+        self->pause_window("disconnected");
+        const auto grace = std::chrono::seconds(self->spec_ ? self->spec_->resume_grace_s : 120);
+        self->grace_timer_->wait_until(self->scheduler_->now() + grace, [self] {
+            if (!self->peer_ && !self->ended_) {
+                self->end("abandoned", false);
+            }
+        });
+    });
+}
+
+void TrainingSession::receive(const Peer* peer, std::string text)
+{
+    scheduler_->post([self = shared_from_this(), peer, text = std::move(text)] {
+        if (self->peer_.get() != peer || !self->ready_) {
+            return;
+        }
+        const std::int64_t received = self->now_us();
+        const protocol::ClientMessage message = protocol::parse_client_message(text);
+        if (const auto* e = std::get_if<protocol::ParseError>(&message)) {
+            self->send(protocol::error_message(e->reason));
+        } else if (const auto* f = std::get_if<protocol::FeedbackMessage>(&message)) {
+            self->on_feedback(*f, received);
+        } else if (const auto* r = std::get_if<protocol::RenderedMessage>(&message)) {
+            self->on_rendered(*r, received);
+        } else if (const auto* p = std::get_if<protocol::PongMessage>(&message)) {
+            self->on_pong(*p, received);
+        } else if (const auto* pause = std::get_if<protocol::PauseMessage>(&message)) {
+            self->client_paused_ = true;
+            self->pause_window(std::string(protocol::to_string(pause->reason)));
+        } else if (std::holds_alternative<protocol::ResumeMessage>(message)) {
+            self->client_paused_ = false;
+            if (self->clock_.paused()) {
+                self->resume_window();
+            }
+            self->maybe_begin();
+        } else if (std::holds_alternative<protocol::FinishMessage>(message)) {
+            if (self->ended_ || self->ending_) {
+                return;
+            }
+            if (!self->spec_->stop.finish_button) {
+                self->send(protocol::error_message("this block cannot be finished by the participant"));
+                return;
+            }
+            if (self->stepping_) {
+                self->close_step_only_ = true;
+                self->close_step();
+            }
+            self->end("finish_button", true);
+        }
+    });
+}
+
+void TrainingSession::send_welcome()
+{
+    const auto& s = *spec_;
+    json keys = {{"reward", s.keys.reward}, {"punish", s.keys.punish}};
+    if (!s.keys.finish.empty()) {
+        keys["finish"] = s.keys.finish;
+    }
+    json prompts = json::array();
+    for (const auto& p : s.tutorial_prompts) {
+        prompts.push_back({{"at_step", p.at_step}, {"text", p.text}});
+    }
+    json block = {{"domain", training::domain_name(s.domain)},
+                  {"command", s.command.empty() ? environment_->command : s.command},
+                  {"keys", keys},
+                  {"labels", s.labels},
+                  {"finish_allowed", s.stop.finish_button},
+                  {"input", s.input == training::InputMode::action ? "action" : "feedback"},
+                  {"tutorial_prompts", prompts}};
+    if (s.stop.max_steps) {
+        block["max_steps"] = *s.stop.max_steps;
+    }
+    const std::int64_t shown = stepping_ ? open_.index : completed_ - 1;
+    const std::int64_t next_seq = seen_seqs_.empty() ? 0 : *seen_seqs_.rbegin() + 1;
     send(protocol::encode("welcome", {{"session_id", id_},
-                                      {"command", block.environment},
-                                      {"environment", layout_json(world_.layout())},
-                                      {"state", positions_json(positions_)},
-                                      {"step_interval_ms", block.step_interval_ms},
-                                      {"keys", {{"reward", block.reward_key}, {"punish", block.punish_key}}}}));
-    next_deadline_ = clock_.steady_now();
-    schedule_next();
+                                      {"resumed", resumed_ || completed_ > 0 || stepping_},
+                                      {"block", block},
+                                      {"environment", layout_json(environment_->layout)},
+                                      {"state", positions_json(agent_->positions())},
+                                      {"step", shown},
+                                      {"next_seq", next_seq}}));
+    send_ping();
 }
 
-void TrainingSession::stop()
+// ---- the step loop -----------------------------------------------------------------------
+
+void TrainingSession::maybe_begin()
 {
-    stopped_ = true;
-    timer_.cancel();
+    if (ready_ && peer_ && !ended_ && !ending_ && !stepping_ && !client_paused_) {
+        begin_step(scheduler_->now());
+    }
 }
 
-void TrainingSession::schedule_next()
+void TrainingSession::begin_step(SteadyTime scheduled)
 {
-    // Absolute deadlines: each step is due exactly one interval after the
-    // previous one was due, whenever its handler ran, so lateness never
-    // accumulates into drift.
-    next_deadline_ += std::chrono::milliseconds(context_.study.training.step_interval_ms);
-    timer_.expires_at(next_deadline_);
-    timer_.async_wait([self = shared_from_this()](net::error_code ec) { self->on_deadline(ec); });
+    const auto& s = *spec_;
+    OpenStep step;
+    step.index = completed_;
+    step.state_before = agent_->state_key();
+    // H is computed in the state where the action is chosen, before acting.
+    const training::Choice choice = agent_->choose();
+    step.entropy = choice.entropy;
+    step.num_applicable = choice.num_applicable;
+    step.top = top_probabilities(choice.distribution);
+    const double seconds = s.speed.interval_seconds(choice.entropy);
+    const auto interval = interval_duration(seconds);
+    step.interval_ms = static_cast<double>(std::chrono::duration_cast<std::chrono::microseconds>(interval).count()) / 1000.0;
+    agent_->apply(choice.action);
+    step.action = std::string(lc::action_name(choice.action));
+    step.state_after = positions_json(agent_->positions());
+    clock_.start(scheduled, interval);
+    window_.open(step.index);
+    if (const auto it = carried_.find(step.index); it != carried_.end()) {
+        for (const auto& p : it->second) {
+            window_.add(p);
+        }
+        carried_.erase(it);
+    }
+    step.scheduled_us = timeline_.to_us(scheduled);
+    step.sent_us = now_us();
+    if (services_.lateness) {
+        services_.lateness->add(step.sent_us - step.scheduled_us);
+    }
+    send(protocol::encode("step", {{"index", step.index}, {"action", step.action}, {"state", step.state_after}}));
+    open_ = std::move(step);
+    stepping_ = true;
+    step_timer_->wait_until(clock_.deadline(), [self = shared_from_this()] { self->close_step(); });
 }
 
-void TrainingSession::on_deadline(net::error_code ec)
+void TrainingSession::close_step()
 {
-    if (ec || stopped_) {
+    if (!stepping_) {
         return;
     }
-    take_step();
-    schedule_next();
-}
-
-void TrainingSession::take_step()
-{
-    const auto& script = context_.study.training.scripted_actions;
-    const learner::ActionId action = script[static_cast<std::size_t>(step_index_ + 1) % script.size()];
-    positions_ = world_.apply(positions_, action);
-    ++step_index_;
-    const std::int64_t scheduled = timeline_.to_us(next_deadline_);
-    const nlohmann::json state = positions_json(positions_);
-    const std::string action_name(learner::cleanup::action_name(action));
-    const std::int64_t sent = now_us();
-    send(protocol::encode("step", {{"index", step_index_}, {"action", action_name}, {"state", state}}));
+    stepping_ = false;
+    step_timer_->cancel();
+    const learner::Feedback f = window_.credited();
+    agent_->credit(f);
+    const std::int64_t closed = now_us();
+    const std::int64_t paused = std::chrono::duration_cast<std::chrono::microseconds>(clock_.paused_for()).count();
+    const json beliefs = agent_->beliefs();
     store(
-        [id = id_, index = step_index_, action_name, state = state.dump(), scheduled, sent](SQLite::Database& db) {
-            SQLite::Statement insert(db, "INSERT INTO steps (session_id, step_index, action, state, scheduled_us, "
-                                         "sent_us) VALUES (?,?,?,?,?,?)");
-            insert.bind(1, id);
-            insert.bind(2, index);
-            insert.bind(3, action_name);
-            insert.bind(4, state);
-            insert.bind(5, scheduled);
-            insert.bind(6, sent);
-            insert.exec();
+        [id = id_, st = open_, f, closed, paused, beliefs = beliefs.is_null() ? std::string() : beliefs.dump()](
+            SQLite::Database& db) {
+            SQLite::Statement s(db, "INSERT INTO training_steps (session_id, step_index, state_before, action, "
+                                    "state_after, entropy, num_applicable, top_probabilities, interval_ms, "
+                                    "scheduled_us, sent_us, closed_us, paused_us, credited_value, beliefs) "
+                                    "VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
+            s.bind(1, id);
+            s.bind(2, st.index);
+            s.bind(3, st.state_before);
+            s.bind(4, st.action);
+            s.bind(5, st.state_after.dump());
+            s.bind(6, std::clamp(st.entropy, 0.0, 1.0));
+            s.bind(7, static_cast<std::int64_t>(st.num_applicable));
+            s.bind(8, st.top.dump());
+            s.bind(9, st.interval_ms);
+            s.bind(10, st.scheduled_us);
+            s.bind(11, st.sent_us);
+            s.bind(12, closed);
+            s.bind(13, paused);
+            s.bind(14, static_cast<int>(f));
+            if (beliefs.empty()) {
+                s.bind(15);
+            } else {
+                s.bind(15, beliefs);
+            }
+            s.exec();
         },
         [](bool) {});
+    actions_.push_back(open_.action);
+    credited_.push_back(static_cast<int>(f));
+    active_us_ += static_cast<std::int64_t>(open_.interval_ms * 1000.0);
+    ++completed_;
+    if (!goal_step_ && agent_->at_target_goal()) {
+        goal_step_ = open_.index;
+    }
+    if (close_step_only_) {
+        close_step_only_ = false;
+        return;
+    }
+    const auto& stop = spec_->stop;
+    if (spec_->verification) {
+        if (goal_step_) {
+            return end("verified", true);
+        }
+        if (completed_ >= spec_->verification->goal_within_steps) {
+            return end("verification_failed", false);
+        }
+    }
+    if (stop.learned && agent_->learned()) {
+        return end("learned", true);
+    }
+    if (stop.max_steps && completed_ >= *stop.max_steps) {
+        return end("step_limit", true);
+    }
+    if (stop.time_limit_s && static_cast<double>(active_us_) >= *stop.time_limit_s * 1e6) {
+        return end("time_limit", true);
+    }
+    if (!peer_ || client_paused_) {
+        return; // the next step waits for the page
+    }
+    begin_step(clock_.deadline());
 }
+
+void TrainingSession::pause_window(const std::string& reason)
+{
+    if (!stepping_ || clock_.paused()) {
+        return;
+    }
+    clock_.pause(scheduler_->now());
+    step_timer_->cancel();
+    pause_reason_ = reason;
+    pause_started_us_ = now_us();
+    send(protocol::encode("paused", {{"reason", reason}}));
+}
+
+void TrainingSession::resume_window()
+{
+    if (!clock_.paused()) {
+        return;
+    }
+    clock_.resume(scheduler_->now());
+    const std::int64_t ended = now_us();
+    store(
+        [id = id_, started = pause_started_us_, ended, reason = pause_reason_, step = open_.index](SQLite::Database& db) {
+            SQLite::Statement s(db, "INSERT OR IGNORE INTO training_pauses (session_id, started_us, ended_us, "
+                                    "duration_us, reason, step_index) VALUES (?,?,?,?,?,?)");
+            s.bind(1, id);
+            s.bind(2, started);
+            s.bind(3, ended);
+            s.bind(4, ended - started);
+            s.bind(5, reason);
+            s.bind(6, step);
+            s.exec();
+        },
+        [](bool) {});
+    send(protocol::encode("resumed", json::object()));
+    step_timer_->wait_until(clock_.deadline(), [self = shared_from_this()] { self->close_step(); });
+}
+
+void TrainingSession::end(const std::string& reason, bool passed)
+{
+    if (ending_ || ended_) {
+        return;
+    }
+    ending_ = true;
+    stepping_ = false;
+    step_timer_->cancel();
+    grace_timer_->cancel();
+    ping_timer_->cancel();
+    stop_reason_ = reason;
+    passed_ = passed;
+    json summary = {{"session_id", id_},
+                    {"stop_reason", reason},
+                    {"steps", completed_},
+                    {"presses", presses_},
+                    {"active_ms", static_cast<double>(active_us_) / 1000.0},
+                    {"goal_reached_step", goal_step_ ? json(*goal_step_) : json(nullptr)},
+                    {"learned", agent_ && agent_->learned()},
+                    {"beliefs", agent_ ? agent_->beliefs() : json(nullptr)}};
+    if (best_clock_) {
+        summary["clock"] = {{"rtt_us", best_clock_->first}, {"offset_ms", best_clock_->second}};
+    }
+    flow::TrainingOutcome outcome{reason, passed, summary};
+    auto finish = [self = shared_from_this()](bool ok) {
+        self->ended_ = true;
+        self->ending_ = false;
+        if (!ok) {
+            spdlog::error("training session {}: the outcome was not stored", self->id_);
+        }
+        self->send(protocol::encode("ended", {{"stop_reason", self->stop_reason_}, {"passed", self->passed_}}));
+        if (self->peer_) {
+            self->peer_->close(close_code::ended, "the block has ended");
+            self->peer_.reset();
+        }
+        if (self->services_.registry) {
+            self->services_.registry->remove(self->key_, self.get());
+        }
+    };
+    store(
+        [id = id_, ended = now_us(), reason, passed, summary = summary.dump()](SQLite::Database& db) {
+            SQLite::Statement s(db, "UPDATE training_sessions SET ended_us = ?, stop_reason = ?, passed = ?, "
+                                    "summary = ? WHERE session_id = ?");
+            s.bind(1, ended);
+            s.bind(2, reason);
+            s.bind(3, passed ? 1 : 0);
+            s.bind(4, summary);
+            s.bind(5, id);
+            s.exec();
+        },
+        [self = shared_from_this(), outcome, finish](bool ok) {
+            if (!ok || !self->services_.gateway) {
+                return finish(ok);
+            }
+            // The study engine records the outcome and advances the flow;
+            // the page hears "ended" only after that committed too.
+            self->scheduler_->hold();
+            self->services_.gateway->training_finished(self->assignment_, outcome, [self, finish](bool done_ok) {
+                self->scheduler_->post([self, finish, done_ok] {
+                    self->scheduler_->release();
+                    finish(done_ok);
+                });
+            });
+        });
+}
+
+// ---- client events -----------------------------------------------------------------------
 
 void TrainingSession::on_feedback(const protocol::FeedbackMessage& m, std::int64_t received_us)
 {
-    if (m.step > step_index_) {
-        send(protocol::error_message("feedback names step " + std::to_string(m.step) + " but the last step shown is " +
-                                     std::to_string(step_index_)));
+    if (seen_seqs_.contains(m.seq) || ended_ || ending_) {
+        // A resend (or a press after the end): its row, if any, is stored
+        // already or queued ahead of this no-op, so ack once that committed.
+        store([](SQLite::Database&) {}, [self = shared_from_this(), seq = m.seq](bool ok) {
+            if (ok) {
+                self->send(protocol::ack_message(seq));
+            }
+        });
         return;
     }
+    if (!stepping_) {
+        send(protocol::error_message("no step is on screen yet; feedback " + std::to_string(m.seq) + " was not counted"));
+        return;
+    }
+    if (m.step > open_.index) {
+        send(protocol::error_message("feedback names step " + std::to_string(m.step) + " but the last step shown is " +
+                                     std::to_string(open_.index)));
+        return;
+    }
+    Press p{m.seq, m.step, m.value, m.input, m.client_time_ms, received_us};
+    window_.add(p);
+    seen_seqs_.insert(m.seq);
+    ++presses_;
     store(
-        [id = id_, m, received_us](SQLite::Database& db) {
-            // A resent press (same client_seq) is stored once.
-            SQLite::Statement insert(db, "INSERT OR IGNORE INTO feedback (session_id, client_seq, step_index, value, "
-                                         "input, client_time_ms, received_us) VALUES (?,?,?,?,?,?,?)");
-            insert.bind(1, id);
-            insert.bind(2, m.seq);
-            insert.bind(3, m.step);
-            insert.bind(4, m.value);
-            insert.bind(5, std::string(protocol::to_string(m.input)));
-            insert.bind(6, m.client_time_ms);
-            insert.bind(7, received_us);
-            insert.exec();
+        [id = id_, p, credited = open_.index](SQLite::Database& db) {
+            SQLite::Statement s(db, "INSERT OR IGNORE INTO training_feedback (session_id, client_seq, shown_step, "
+                                    "credited_step, value, input, client_time_ms, received_us) VALUES (?,?,?,?,?,?,?,?)");
+            s.bind(1, id);
+            s.bind(2, p.seq);
+            s.bind(3, p.shown_step);
+            s.bind(4, credited);
+            s.bind(5, p.value);
+            s.bind(6, std::string(protocol::to_string(p.input)));
+            s.bind(7, p.client_time_ms);
+            s.bind(8, p.received_us);
+            s.exec();
         },
         [self = shared_from_this(), seq = m.seq](bool ok) {
             self->send(ok ? protocol::ack_message(seq)
@@ -131,10 +667,72 @@ void TrainingSession::on_feedback(const protocol::FeedbackMessage& m, std::int64
         });
 }
 
-void TrainingSession::send(std::string message)
+void TrainingSession::on_rendered(const protocol::RenderedMessage& m, std::int64_t received_us)
 {
-    if (auto outbox = outbox_.lock()) {
-        outbox->send(std::make_shared<const std::string>(std::move(message)));
+    store(
+        [id = id_, m, received_us](SQLite::Database& db) {
+            SQLite::Statement s(db, "INSERT OR IGNORE INTO training_renders (session_id, step_index, frame_time_ms, "
+                                    "drawn_ms, received_us) VALUES (?,?,?,?,?)");
+            s.bind(1, id);
+            s.bind(2, m.step);
+            s.bind(3, m.frame_time_ms);
+            s.bind(4, m.drawn_ms);
+            s.bind(5, received_us);
+            s.exec();
+        },
+        [](bool) {});
+}
+
+void TrainingSession::send_ping()
+{
+    if (!peer_ || ended_) {
+        return;
+    }
+    const std::int64_t id = next_ping_id_++;
+    pings_[id] = now_us();
+    while (pings_.size() > pings_kept) {
+        pings_.erase(pings_.begin());
+    }
+    send(protocol::encode("ping", {{"id", id}}));
+    ping_timer_->wait_until(scheduler_->now() + ping_every, [self = shared_from_this()] { self->send_ping(); });
+}
+
+void TrainingSession::on_pong(const protocol::PongMessage& m, std::int64_t received_us)
+{
+    const auto it = pings_.find(m.id);
+    if (it == pings_.end()) {
+        return;
+    }
+    const std::int64_t sent = it->second;
+    pings_.erase(it);
+    const std::int64_t rtt = received_us - sent;
+    // The page read its clock about halfway between our send and receive.
+    const double offset_ms = m.client_time_ms - static_cast<double>(sent + received_us) / 2000.0;
+    if (!best_clock_ || rtt < best_clock_->first) {
+        best_clock_ = {rtt, offset_ms};
+    }
+    store(
+        [id = id_, ping = m.id, sent, client = m.client_time_ms, received_us, rtt, offset_ms](SQLite::Database& db) {
+            SQLite::Statement s(db, "INSERT OR IGNORE INTO training_clock_samples (session_id, ping_id, sent_us, "
+                                    "client_time_ms, received_us, rtt_us, offset_ms) VALUES (?,?,?,?,?,?,?)");
+            s.bind(1, id);
+            s.bind(2, ping);
+            s.bind(3, sent);
+            s.bind(4, client);
+            s.bind(5, received_us);
+            s.bind(6, rtt);
+            s.bind(7, offset_ms);
+            s.exec();
+        },
+        [](bool) {});
+}
+
+// ---- plumbing ----------------------------------------------------------------------------
+
+void TrainingSession::send(const std::string& text)
+{
+    if (peer_) {
+        peer_->send(text);
     }
 }
 
@@ -142,18 +740,24 @@ void TrainingSession::store(std::function<void(SQLite::Database&)> apply, std::f
 {
     storage::WriteJob job;
     job.apply = std::move(apply);
-    // The writer thread calls done; hop back to this session's strand.
-    job.done = [self = shared_from_this(), then = std::move(then)](bool ok, const std::string& error) {
+    scheduler_->hold();
+    auto shared_then = std::make_shared<std::function<void(bool)>>(std::move(then));
+    // The writer thread calls done after the commit; hop back to the scheduler.
+    job.done = [self = shared_from_this(), then = shared_then](bool ok, const std::string& error) {
         if (!ok) {
-            spdlog::error("session {}: write failed: {}", self->id_, error);
-            ++self->context_.counters.write_failures;
+            spdlog::error("training session {}: write failed: {}", self->id_, error);
         }
-        net::asio::post(self->strand_, [then, ok] { then(ok); });
+        self->scheduler_->post([self, then, ok] {
+            self->scheduler_->release();
+            (*then)(ok);
+        });
     };
-    if (!context_.writer->submit(std::move(job))) {
-        ++context_.counters.write_failures;
-        spdlog::error("session {}: the write queue is full", id_);
-        net::asio::post(strand_, [then] { then(false); });
+    if (!services_.writer || !services_.writer->submit(std::move(job))) {
+        spdlog::error("training session {}: the write queue is full", id_);
+        scheduler_->post([self = shared_from_this(), then = shared_then] {
+            self->scheduler_->release();
+            (*then)(false);
+        });
     }
 }
 

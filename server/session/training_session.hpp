@@ -1,69 +1,195 @@
 #pragma once
-// One participant's training block: the agent steps on absolute deadlines,
-// each step is sent to the page and stored, and each feedback press is stored
-// and acknowledged only after its transaction committed. Runs entirely on
-// its connection's strand; owns itself through shared_from_this.
+// One participant's training block: the step loop (choose an action, compute
+// its entropy H in the state where it is chosen, T from the speed model,
+// apply, send, collect feedback for T, credit the window's last press,
+// update the learner), its timing record, pauses, stop rules and resume.
+//
+// Everything runs serialised on the injected Scheduler (a strand in clicker
+// serve, virtual time in clicker simulate); the session never reads the
+// system clock. Its state is a pure function of its block, seed and stored
+// steps, so start() rebuilds a session that was interrupted (a restart, a
+// kill -9) by replaying its committed training_steps rows. Feedback is
+// acknowledged only after its row committed; resent presses are deduplicated
+// by (session, client seq).
+//
+// The public methods may be called from any thread: they post to the scheduler.
 
-#include "learner/cleanup/cleanup_world.hpp"
-#include "server/net/beast.hpp"
+#include "server/flow/training_gateway.hpp"
 #include "server/protocol/client_message.hpp"
 #include "server/session/clock.hpp"
+#include "server/session/feedback_window.hpp"
+#include "server/session/peer.hpp"
+#include "server/session/scheduler.hpp"
+#include "server/session/step_clock.hpp"
+#include "server/training/block_spec.hpp"
+#include "server/training/cleanup_agent.hpp"
+
+#include <nlohmann/json.hpp>
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
+#include <vector>
 
 namespace SQLite {
 class Database;
 }
-
-namespace clicker::net {
-struct ServerContext;
-class Outbox;
-} // namespace clicker::net
+namespace clicker::storage {
+class Writer;
+}
+namespace clicker::study {
+struct StudyResources;
+}
+namespace clicker::training {
+class PlanCache;
+}
 
 namespace clicker::session {
 
+class LatenessHistogram;
+class SessionRegistry;
+
+struct SessionServices {
+    storage::Writer* writer = nullptr;
+    flow::TrainingGateway* gateway = nullptr;   // null: no study engine (tests, simulate)
+    training::PlanCache* plans = nullptr;
+    const study::StudyResources* resources = nullptr;
+    SessionRegistry* registry = nullptr;        // null: not registered
+    LatenessHistogram* lateness = nullptr;      // null: not measured
+};
+
+// What a test or clicker simulate may read about a session (on its scheduler's thread).
+struct SessionSnapshot {
+    std::string session_id;
+    std::int64_t completed_steps = 0;
+    bool ended = false;
+    std::string stop_reason;
+    bool passed = false;
+    nlohmann::json beliefs;                    // P(t | F) by task, or null
+    std::vector<std::string> actions;          // every completed step's action
+    std::vector<int> credited;                 // every completed step's credited value
+};
+
 class TrainingSession : public std::enable_shared_from_this<TrainingSession> {
 public:
-    TrainingSession(net::asio::any_io_executor strand, net::ServerContext& context, std::weak_ptr<net::Outbox> outbox,
-                    ClockSource clock);
+    TrainingSession(SessionServices services, flow::TrainingAssignment assignment,
+                    std::shared_ptr<Scheduler> scheduler);
 
-    // Stores the session row, sends the welcome, starts stepping.
+    [[nodiscard]] static std::string key_of(const flow::TrainingAssignment& a);
+
+    // Loads any stored rows of this block (rebuilding the session from them)
+    // or creates its row, then prepares the learner (plans on the pool).
     void start();
-    // Stops stepping; pending writes still complete.
-    void stop();
+    // A connection arrives (first time, reconnect or reload): the session
+    // sends a welcome and steps while it is attached.
+    void attach(std::shared_ptr<Peer> peer);
+    // The connection is gone: the open window pauses and the grace period runs.
+    void detach(const Peer* peer);
+    // One protocol message from the attached peer.
+    void receive(const Peer* peer, std::string text);
 
-    void on_feedback(const protocol::FeedbackMessage& message, std::int64_t received_us);
-
-    // Now on this session's time line.
-    [[nodiscard]] std::int64_t now_us() const { return timeline_.to_us(clock_.steady_now()); }
-    [[nodiscard]] const std::string& id() const { return id_; }
+    [[nodiscard]] Scheduler& scheduler() { return *scheduler_; }
+    // Only on the scheduler's thread.
+    [[nodiscard]] SessionSnapshot snapshot() const;
 
 private:
-    void schedule_next();
-    void on_deadline(net::error_code ec);
-    void take_step();
-    void send(std::string message);
-    // Queues a write; on commit (or failure) `then` runs on this strand.
+    struct StoredStep {
+        std::int64_t index = 0;
+        std::string action;
+        int credited = 0;
+        double interval_ms = 0;
+    };
+    struct Stored {
+        bool found = false;
+        std::string session_id;
+        std::uint64_t seed = 0;
+        std::string block;
+        bool ended = false;
+        std::string stop_reason;
+        bool passed = false;
+        std::vector<StoredStep> steps;
+        std::vector<std::pair<std::int64_t, Press>> feedback; // (credited_step, press)
+        std::int64_t pause_count = 0;
+    };
+    struct OpenStep {
+        std::int64_t index = 0;
+        std::string state_before;
+        std::string action;
+        nlohmann::json state_after;
+        double entropy = 0;
+        std::size_t num_applicable = 0;
+        nlohmann::json top;
+        double interval_ms = 0;
+        std::int64_t scheduled_us = 0;
+        std::int64_t sent_us = 0;
+    };
+
+    void on_loaded(std::shared_ptr<Stored> stored);
+    void on_plans(std::shared_ptr<const learner::planning::EnvironmentPlans> plans, const std::string& error);
+    void fail(const std::string& why);
+    void send_welcome();
+    void maybe_begin();
+    void begin_step(SteadyTime scheduled);
+    void close_step();
+    void pause_window(const std::string& reason);
+    void resume_window();
+    void end(const std::string& reason, bool passed);
+    void send_ping();
+    void on_feedback(const protocol::FeedbackMessage& m, std::int64_t received_us);
+    void on_pong(const protocol::PongMessage& m, std::int64_t received_us);
+    void on_rendered(const protocol::RenderedMessage& m, std::int64_t received_us);
+    void send(const std::string& text);
     void store(std::function<void(SQLite::Database&)> apply, std::function<void(bool ok)> then);
+    [[nodiscard]] std::int64_t now_us() const { return timeline_.to_us(scheduler_->now()); }
 
-    net::asio::any_io_executor strand_;
-    net::ServerContext& context_;
-    std::weak_ptr<net::Outbox> outbox_;
-    ClockSource clock_;
+    SessionServices services_;
+    flow::TrainingAssignment assignment_;
+    std::shared_ptr<Scheduler> scheduler_;
     TimeLine timeline_;
-    net::asio::steady_timer timer_;
-    std::string id_;
-    std::uint64_t seed_;
+    std::string key_;
+    std::unique_ptr<Timer> step_timer_;
+    std::unique_ptr<Timer> grace_timer_;
+    std::unique_ptr<Timer> ping_timer_;
 
-    learner::cleanup::CleanupWorld world_;
-    learner::cleanup::Positions positions_;
-    std::int64_t step_index_ = -1; // the last step sent; -1 before the first
-    SteadyTime next_deadline_{};
-    bool stopped_ = false;
+    std::string id_;
+    std::uint64_t seed_ = 0;
+    nlohmann::json block_json_;
+    std::optional<training::BlockSpec> spec_;
+    const learner::cleanup::Environment* environment_ = nullptr;
+    std::optional<training::CleanupAgent> agent_;
+    std::shared_ptr<Peer> peer_;
+
+    bool ready_ = false;
+    bool resumed_ = false;
+    bool stepping_ = false;     // a window is open
+    bool client_paused_ = false;
+    bool ended_ = false;
+    bool ending_ = false;
+    bool failed_ = false;
+    bool close_step_only_ = false; // close the open window without starting the next
+    std::string stop_reason_;
+    bool passed_ = false;
+    std::string pause_reason_;
+    std::int64_t pause_started_us_ = 0;
+
+    StepClock clock_;
+    FeedbackWindow window_;
+    OpenStep open_;
+    std::int64_t completed_ = 0;
+    std::int64_t active_us_ = 0;          // sum of completed windows' intervals
+    std::optional<std::int64_t> goal_step_;
+    std::vector<std::string> actions_;
+    std::vector<int> credited_;
+    std::map<std::int64_t, std::vector<Press>> carried_; // stored presses for windows not yet closed
+    std::set<std::int64_t> seen_seqs_;
+    std::int64_t presses_ = 0;
+    std::int64_t next_ping_id_ = 0;
+    std::map<std::int64_t, std::int64_t> pings_; // id -> sent_us
+    std::optional<std::pair<std::int64_t, double>> best_clock_; // (rtt_us, offset_ms) with the lowest RTT
 };
 
 } // namespace clicker::session

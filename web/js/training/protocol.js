@@ -6,21 +6,25 @@ export function socketUrl(location) {
   return `${scheme}//${location.host}/ws`;
 }
 
+export function message(type, body) {
+  return { v: PROTOCOL_VERSION, type, ...body };
+}
+
 export function feedbackMessage({ seq, step, value, input, t }) {
-  return { v: PROTOCOL_VERSION, type: 'feedback', seq, step, value, input, t };
+  return message('feedback', { seq, step, value, input, t });
 }
 
 // Parses a server message; returns null for anything that is not a v1 object.
 export function parseServerMessage(text) {
-  let message;
+  let parsed;
   try {
-    message = JSON.parse(text);
+    parsed = JSON.parse(text);
   } catch {
     return null;
   }
-  if (message === null || typeof message !== 'object' || message.v !== PROTOCOL_VERSION ||
-      typeof message.type !== 'string') {
+  if (parsed === null || typeof parsed !== 'object' || parsed.v !== PROTOCOL_VERSION ||
+      typeof parsed.type !== 'string') {
     return null;
   }
-  return message;
+  return parsed;
 }

@@ -1,0 +1,82 @@
+#include "server/session/block_check.hpp"
+
+#include "learner/cleanup/cleanup_world.hpp"
+
+#include <algorithm>
+
+namespace clicker::session {
+
+using training::BlockSpec;
+using training::Domain;
+using training::LearnerKind;
+
+std::vector<study::StudyError> check_runnable(const BlockSpec& spec, const std::string& json_path,
+                                              const study::StudyResources& resources)
+{
+    std::vector<study::StudyError> errors;
+    auto fail = [&](const std::string& key, std::string message) {
+        errors.push_back({json_path + "/" + key, std::move(message)});
+    };
+    // What the live step loop runs today; the format already describes the
+    // rest, and this says plainly when a study asks for more.
+    if (spec.domain != Domain::cleanup) {
+        fail("domain", std::string("live sessions do not run the ") + training::domain_name(spec.domain) +
+                           " domain yet; use \"cleanup\"");
+        return errors;
+    }
+    if (spec.learner.kind != LearnerKind::goal_sabl && spec.learner.kind != LearnerKind::scripted) {
+        fail("learner/type", std::string("live sessions do not run the ") +
+                                 training::learner_kind_name(spec.learner.kind) +
+                                 " learner in Cleanup yet; use \"goal_sabl\" or \"scripted\"");
+    }
+    const auto* env = resources.environment(spec.environment);
+    if (!env) {
+        std::string known;
+        for (const auto& e : resources.environments) {
+            known += (known.empty() ? "\"" : ", \"") + e.command + "\"";
+        }
+        fail("environment", "no environment is called \"" + spec.environment + "\"; the study's environments are " +
+                                (known.empty() ? std::string("none") : known));
+        return errors;
+    }
+    const auto& tasks = env->task_hypotheses;
+    const auto has_task = [&](const std::string& t) { return std::find(tasks.begin(), tasks.end(), t) != tasks.end(); };
+    if (spec.learner.kind == LearnerKind::goal_sabl && tasks.empty()) {
+        fail("environment", "the environment lists no task_hypotheses for the learner");
+    }
+    const std::string target = spec.target_task.empty() ? env->true_task : spec.target_task;
+    if ((spec.stop.learned || spec.verification) && target.empty()) {
+        fail("target_task", "missing; the environment has no true task and the stop or pass rule needs one");
+    } else if (!spec.target_task.empty() && spec.learner.kind == LearnerKind::goal_sabl && !has_task(spec.target_task)) {
+        fail("target_task", "\"" + spec.target_task + "\" is not one of the environment's task_hypotheses");
+    }
+    for (const auto& [task, p] : spec.learner.task_prior_probabilities) {
+        if (!has_task(task)) {
+            fail("learner/task_prior/probabilities/" + task, "not one of the environment's task_hypotheses");
+        }
+    }
+    if (spec.learner.task_prior == training::TaskPriorSource::given &&
+        spec.learner.task_prior_probabilities.size() != tasks.size()) {
+        fail("learner/task_prior/probabilities", "needs one probability for each of the environment's " +
+                                                     std::to_string(tasks.size()) + " task_hypotheses");
+    }
+    for (std::size_t i = 0; i < spec.learner.script.size(); ++i) {
+        if (!learner::cleanup::parse_action(spec.learner.script[i])) {
+            fail("learner/script/" + std::to_string(i),
+                 "\"" + spec.learner.script[i] + "\" is not a Cleanup action (north, south, east, west, pull, noop)");
+        }
+    }
+    return errors;
+}
+
+std::vector<study::StudyError> check_block(const nlohmann::json& block, const std::string& json_path,
+                                           const study::StudyResources& resources)
+{
+    auto parsed = training::parse_block(block, json_path);
+    if (!parsed.spec) {
+        return std::move(parsed.errors);
+    }
+    return check_runnable(*parsed.spec, json_path, resources);
+}
+
+} // namespace clicker::session

@@ -1,0 +1,30 @@
+#pragma once
+// The live training sessions of this process, by (participant, phase,
+// attempt), so a reconnect within the grace period finds its session
+// (same learner, same environment state, same step index). Thread-safe.
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+
+namespace clicker::session {
+
+class TrainingSession;
+
+class SessionRegistry {
+public:
+    // The live session under `key`, or a new one from `make` (then registered).
+    [[nodiscard]] std::shared_ptr<TrainingSession>
+    find_or_create(const std::string& key, const std::function<std::shared_ptr<TrainingSession>()>& make);
+    // Forgets `key` if it still names `session` (an ended or abandoned block).
+    void remove(const std::string& key, const TrainingSession* session);
+    [[nodiscard]] std::size_t size() const;
+
+private:
+    mutable std::mutex mutex_;
+    std::map<std::string, std::shared_ptr<TrainingSession>> sessions_;
+};
+
+} // namespace clicker::session

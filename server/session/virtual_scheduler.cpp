@@ -1,0 +1,146 @@
+#include "server/session/virtual_scheduler.hpp"
+
+namespace clicker::session {
+
+class VirtualTimer final : public Timer {
+public:
+    explicit VirtualTimer(VirtualScheduler& s) : scheduler_(s) {}
+    ~VirtualTimer() override { cancel(); }
+    VirtualTimer(const VirtualTimer&) = delete;
+    VirtualTimer& operator=(const VirtualTimer&) = delete;
+
+    void wait_until(SteadyTime deadline, std::function<void()> fn) override
+    {
+        cancel();
+        id_ = scheduler_.add_timer(deadline, std::move(fn));
+    }
+    void cancel() override
+    {
+        if (id_ != 0) {
+            scheduler_.remove_timer(id_);
+            id_ = 0;
+        }
+    }
+
+private:
+    VirtualScheduler& scheduler_;
+    std::uint64_t id_ = 0;
+};
+
+VirtualScheduler::VirtualScheduler(SteadyTime start, std::int64_t wall_start_us)
+    : now_(start), start_(start), wall_start_us_(wall_start_us)
+{
+}
+
+SteadyTime VirtualScheduler::now() const
+{
+    const std::lock_guard lock(mutex_);
+    return now_;
+}
+
+std::int64_t VirtualScheduler::wall_now_us() const
+{
+    const std::lock_guard lock(mutex_);
+    return wall_start_us_ + std::chrono::duration_cast<std::chrono::microseconds>(now_ - start_).count();
+}
+
+void VirtualScheduler::post(std::function<void()> fn)
+{
+    {
+        const std::lock_guard lock(mutex_);
+        posted_.push_back(std::move(fn));
+    }
+    changed_.notify_all();
+}
+
+std::unique_ptr<Timer> VirtualScheduler::make_timer() { return std::make_unique<VirtualTimer>(*this); }
+
+void VirtualScheduler::hold()
+{
+    const std::lock_guard lock(mutex_);
+    ++holds_;
+}
+
+void VirtualScheduler::release()
+{
+    {
+        const std::lock_guard lock(mutex_);
+        --holds_;
+    }
+    changed_.notify_all();
+}
+
+std::uint64_t VirtualScheduler::add_timer(SteadyTime deadline, std::function<void()> fn)
+{
+    const std::lock_guard lock(mutex_);
+    const std::uint64_t id = next_id_++;
+    const Key key{deadline, id};
+    timers_.emplace(key, std::move(fn));
+    timer_keys_.emplace(id, key);
+    return id;
+}
+
+void VirtualScheduler::remove_timer(std::uint64_t id)
+{
+    const std::lock_guard lock(mutex_);
+    const auto it = timer_keys_.find(id);
+    if (it != timer_keys_.end()) {
+        timers_.erase(it->second);
+        timer_keys_.erase(it);
+    }
+}
+
+bool VirtualScheduler::run_one_posted(std::unique_lock<std::mutex>& lock)
+{
+    if (posted_.empty()) {
+        return false;
+    }
+    auto fn = std::move(posted_.front());
+    posted_.pop_front();
+    lock.unlock();
+    fn();
+    lock.lock();
+    return true;
+}
+
+std::size_t VirtualScheduler::run(SteadyTime until)
+{
+    std::size_t count = 0;
+    std::unique_lock lock(mutex_);
+    for (;;) {
+        if (run_one_posted(lock)) {
+            ++count;
+            continue;
+        }
+        if (holds_ > 0) {
+            changed_.wait(lock, [&] { return !posted_.empty() || holds_ == 0; });
+            continue;
+        }
+        if (timers_.empty() || std::get<0>(timers_.begin()->first) > until) {
+            return count;
+        }
+        auto node = timers_.extract(timers_.begin());
+        timer_keys_.erase(std::get<1>(node.key()));
+        if (std::get<0>(node.key()) > now_) {
+            now_ = std::get<0>(node.key());
+        }
+        lock.unlock();
+        node.mapped()();
+        lock.lock();
+        ++count;
+    }
+}
+
+std::size_t VirtualScheduler::run_ready() { return run(now()); }
+
+std::size_t VirtualScheduler::advance_to(SteadyTime t)
+{
+    const std::size_t count = run(t);
+    const std::lock_guard lock(mutex_);
+    if (t > now_) {
+        now_ = t;
+    }
+    return count;
+}
+
+} // namespace clicker::session

@@ -1,0 +1,99 @@
+#pragma once
+// A training block as the study describes it (docs/STUDY_FORMAT.md,
+// "Training blocks"), parsed from the phase's untrusted `block` object into
+// plain values. Parsing never throws: every problem becomes a StudyError with
+// the JSON path of the bad field and what was expected.
+
+#include "learner/speed/speed_model.hpp"
+#include "server/study/study_error.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace clicker::training {
+
+enum class Domain { cleanup, chase, sokoban };
+enum class InputMode { feedback, action };
+enum class LearnerKind { goal_sabl, contextual_sabl, isabl, m0, m_plus0, tamer, coach, q_sfra, q_sfaa, scripted };
+enum class PolicyMode { exact, burlap_2015 };
+// Where the prior over task hypotheses comes from. `given` carries explicit
+// probabilities; the language model (issue 8) resolves `language` into
+// `given` when the block is assigned, so sessions only ever see those two.
+enum class TaskPriorSource { uniform, given, language };
+
+struct StrategySpec {
+    std::string name;
+    double mu_plus = 0.75;  // P(no feedback | right action)
+    double mu_minus = 0.75; // P(no feedback | wrong action)
+    double epsilon = 0.1;   // trainer error rate
+    double prior = 0.0;
+};
+
+struct LearnerSpec {
+    LearnerKind kind = LearnerKind::goal_sabl;
+    PolicyMode policy = PolicyMode::exact;
+    std::vector<StrategySpec> strategies; // empty: the July-2015 set (default_2015_strategies)
+    TaskPriorSource task_prior = TaskPriorSource::uniform;
+    std::map<std::string, double> task_prior_probabilities; // for `given`, by task name
+    double alpha = 0.1, gamma = 0.95, epsilon = 0.0;         // Q-learning (SfRA/SfAA)
+    std::vector<std::string> script;                          // scripted: action names, cycled
+};
+
+struct StopRules {
+    bool finish_button = false;
+    std::optional<int> max_steps;
+    std::optional<double> time_limit_s;
+    bool learned = false; // the MAP task equals the target task
+};
+
+struct Keys {
+    std::string reward = "p";
+    std::string punish = "n";
+    std::string finish; // empty: the button only
+};
+
+struct TutorialPrompt {
+    int at_step = 0;
+    std::string text;
+};
+
+struct VerificationRule {
+    // Passed when the agent reaches the target task's goal within this many
+    // steps (the block's other stop rules still apply).
+    int goal_within_steps = 0;
+};
+
+struct BlockSpec {
+    Domain domain = Domain::cleanup;
+    std::string environment;
+    std::string command;     // empty: the environment's own command
+    std::string target_task; // empty: the environment's true task
+    LearnerSpec learner;
+    learner::speed::SpeedModel speed;
+    InputMode input = InputMode::feedback;
+    Keys keys;
+    StopRules stop;
+    std::vector<TutorialPrompt> tutorial_prompts;
+    std::optional<VerificationRule> verification;
+    std::string chase_sprites = "dog_rat";
+    int resume_grace_s = 120;
+    nlohmann::json labels; // participant-facing words for the controls (study wording)
+};
+
+struct BlockParse {
+    std::optional<BlockSpec> spec;
+    std::vector<study::StudyError> errors; // empty when spec is set
+};
+
+// Checks the shape of one block object; `json_path` is where it sits in the
+// study file (e.g. "/phases/4/block") and prefixes every error path.
+[[nodiscard]] BlockParse parse_block(const nlohmann::json& block, const std::string& json_path);
+
+[[nodiscard]] const char* domain_name(Domain d);
+[[nodiscard]] const char* learner_kind_name(LearnerKind k);
+
+} // namespace clicker::training

@@ -1,0 +1,4 @@
+clicker_add_test(NAME session_unit_test
+  SOURCES
+    block_check_test.cpp
+  LIBS clicker::server_core SQLiteCpp)
