@@ -32,6 +32,21 @@ VirtualScheduler::VirtualScheduler(SteadyTime start, std::int64_t wall_start_us)
 {
 }
 
+VirtualScheduler::~VirtualScheduler()
+{
+    // Callbacks may own sessions whose timers unregister here as they are
+    // destroyed: take everything out first, destroy it outside the lock.
+    std::map<Key, std::function<void()>> timers;
+    std::deque<std::function<void()>> posted;
+    {
+        const std::lock_guard lock(mutex_);
+        destroying_ = true;
+        timers.swap(timers_);
+        posted.swap(posted_);
+        timer_keys_.clear();
+    }
+}
+
 SteadyTime VirtualScheduler::now() const
 {
     const std::lock_guard lock(mutex_);
@@ -48,6 +63,9 @@ void VirtualScheduler::post(std::function<void()> fn)
 {
     {
         const std::lock_guard lock(mutex_);
+        if (destroying_) {
+            return;
+        }
         posted_.push_back(std::move(fn));
     }
     changed_.notify_all();
@@ -73,6 +91,9 @@ void VirtualScheduler::release()
 std::uint64_t VirtualScheduler::add_timer(SteadyTime deadline, std::function<void()> fn)
 {
     const std::lock_guard lock(mutex_);
+    if (destroying_) {
+        return 0;
+    }
     const std::uint64_t id = next_id_++;
     const Key key{deadline, id};
     timers_.emplace(key, std::move(fn));
@@ -83,6 +104,9 @@ std::uint64_t VirtualScheduler::add_timer(SteadyTime deadline, std::function<voi
 void VirtualScheduler::remove_timer(std::uint64_t id)
 {
     const std::lock_guard lock(mutex_);
+    if (destroying_) {
+        return;
+    }
     const auto it = timer_keys_.find(id);
     if (it != timer_keys_.end()) {
         timers_.erase(it->second);

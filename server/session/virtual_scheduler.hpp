@@ -22,6 +22,11 @@ public:
     explicit VirtualScheduler(SteadyTime start = SteadyTime{} + std::chrono::hours(1),
                               std::int64_t wall_start_us = 1'700'000'000'000'000);
 
+    // Drops what is still scheduled (a session ended mid-block simply stops).
+    ~VirtualScheduler() override;
+    VirtualScheduler(const VirtualScheduler&) = delete;
+    VirtualScheduler& operator=(const VirtualScheduler&) = delete;
+
     [[nodiscard]] SteadyTime now() const override;
     [[nodiscard]] std::int64_t wall_now_us() const override;
     void post(std::function<void()> fn) override;
@@ -55,6 +60,7 @@ private:
     std::map<std::uint64_t, Key> timer_keys_;
     std::uint64_t next_id_ = 1;
     int holds_ = 0;
+    bool destroying_ = false;
 };
 
 } // namespace clicker::session

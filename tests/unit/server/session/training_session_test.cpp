@@ -1,0 +1,351 @@
+// The step loop in virtual time, through the real protocol text, with a real
+// SQLite file: LAMBDAS attribution, speed-model intervals, pauses, reconnects
+// and rebuilding a session from its stored rows.
+#include "../temp_dir.hpp"
+
+#include "learner/planning/environment_plans.hpp"
+#include "server/session/peer.hpp"
+#include "server/session/training_session.hpp"
+#include "server/session/virtual_scheduler.hpp"
+#include "server/storage/writer.hpp"
+#include "server/study/study_resources.hpp"
+#include "server/training/plan_cache.hpp"
+
+#include <SQLiteCpp/Database.h>
+#include <SQLiteCpp/Statement.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace {
+
+using namespace clicker;
+using nlohmann::json;
+using std::chrono::milliseconds;
+
+const study::StudyResources& resources()
+{
+    static const study::StudyResources r = [] {
+        study::StudyResources out;
+        out.environments = learner::cleanup::load_environments(std::filesystem::path(CLICKER_SOURCE_DIR) /
+                                                               "studies/need-for-speed/environments.json");
+        return out;
+    }();
+    return r;
+}
+
+// A page: records what the server sent, answers pings, and can press keys
+// at chosen virtual times.
+class ScriptedPage : public session::Peer, public std::enable_shared_from_this<ScriptedPage> {
+public:
+    explicit ScriptedPage(session::VirtualScheduler& s) : scheduler_(s) {}
+    void send(std::string text) override
+    {
+        json m = json::parse(text);
+        if (m["type"] == "ping") {
+            reply({{"v", 1}, {"type", "pong"}, {"id", m["id"]}, {"t", 1000.0}});
+        }
+        if (m["type"] == "step" && on_step) {
+            on_step(m);
+        }
+        messages.push_back(std::move(m));
+    }
+    void close(int code, std::string) override { closed_with = code; }
+    void reply(const json& m)
+    {
+        if (session) {
+            session->receive(this, m.dump());
+        }
+    }
+    // Sends feedback `delay` after now.
+    void press_after(milliseconds delay, std::int64_t step, int value)
+    {
+        auto timer = std::shared_ptr<session::Timer>(scheduler_.make_timer());
+        timers_.push_back(timer);
+        const std::int64_t seq = next_seq++;
+        timer->wait_until(scheduler_.now() + delay, [this, seq, step, value] {
+            reply({{"v", 1}, {"type", "feedback"}, {"seq", seq}, {"step", step}, {"value", value}, {"input", "key"},
+                   {"t", 5.0}});
+        });
+    }
+    [[nodiscard]] std::vector<json> of_type(const std::string& type) const
+    {
+        std::vector<json> out;
+        for (const auto& m : messages) {
+            if (m["type"] == type) {
+                out.push_back(m);
+            }
+        }
+        return out;
+    }
+
+    std::shared_ptr<session::TrainingSession> session;
+    std::function<void(const json&)> on_step;
+    std::vector<json> messages;
+    int closed_with = 0;
+    std::int64_t next_seq = 0;
+
+private:
+    session::VirtualScheduler& scheduler_;
+    std::vector<std::shared_ptr<session::Timer>> timers_;
+};
+
+class TrainingSessionTest : public ::testing::Test {
+protected:
+    void SetUp() override
+    {
+        dir_ = clicker::testing::fresh_temp_dir("session");
+        writer_ = std::make_unique<storage::Writer>(dir_ / "db.sqlite", 10000);
+    }
+    void TearDown() override { writer_->stop(); }
+
+    std::shared_ptr<session::TrainingSession> make_session(const json& block, session::VirtualScheduler& s)
+    {
+        flow::TrainingAssignment a{"participant-1", 3, "training", block, 42, 0};
+        session::SessionServices services{writer_.get(), nullptr, &plans_, &resources(), nullptr, nullptr};
+        auto shared = std::shared_ptr<session::VirtualScheduler>(&s, [](auto*) {});
+        return std::make_shared<session::TrainingSession>(services, a, shared);
+    }
+
+    SQLite::Database db() { return SQLite::Database((dir_ / "db.sqlite").string(), SQLite::OPEN_READONLY); }
+
+    std::filesystem::path dir_;
+    std::unique_ptr<storage::Writer> writer_;
+    training::PlanCache plans_{1};
+};
+
+json scripted_block(int interval_ms, int max_steps)
+{
+    return {{"domain", "cleanup"},
+            {"environment", "Move to the blue room"},
+            {"learner", {{"type", "scripted"}, {"script", {"east", "west"}}}},
+            {"speed", {{"model", "fixed"}, {"interval_ms", interval_ms}}},
+            {"stop", {{"max_steps", max_steps}, {"finish_button", true}}}};
+}
+
+json sabl_block(const std::string& environment)
+{
+    return {{"domain", "cleanup"},
+            {"environment", environment},
+            {"learner", {{"type", "goal_sabl"}}},
+            {"speed", {{"model", "linear"}, {"theta_f_ms", 500}, {"theta_s_ms", 2000}}},
+            {"stop", {{"learned", true}, {"max_steps", 300}}}};
+}
+
+TEST_F(TrainingSessionTest, CreditsTheLastPressInEachWindow)
+{
+    session::VirtualScheduler s;
+    auto page = std::make_shared<ScriptedPage>(s);
+    auto session = make_session(scripted_block(1000, 4), s);
+    page->session = session;
+    page->on_step = [&](const json& m) {
+        const auto k = m["index"].get<std::int64_t>();
+        if (k == 0) { // early and late in the window: the last one counts
+            page->press_after(milliseconds(10), 0, 1);
+            page->press_after(milliseconds(990), 0, -1);
+        }
+        // step 1: none
+        if (k == 2) { // shown step 2 but arrives after its window: belongs to step 3
+            page->press_after(milliseconds(1001), 2, 1);
+        }
+    };
+    session->start();
+    session->attach(page);
+    s.run();
+    const auto snap = session->snapshot();
+    ASSERT_TRUE(snap.ended);
+    EXPECT_EQ(snap.stop_reason, "step_limit");
+    EXPECT_EQ(snap.credited, (std::vector<int>{-1, 0, 0, 1}));
+    EXPECT_EQ(page->of_type("ack").size(), 3U); // every press stored and acknowledged
+    auto d = db();
+    SQLite::Statement q(d, "SELECT shown_step, credited_step FROM training_feedback ORDER BY client_seq");
+    std::vector<std::pair<int, int>> rows;
+    while (q.executeStep()) {
+        rows.emplace_back(q.getColumn(0).getInt(), q.getColumn(1).getInt());
+    }
+    EXPECT_EQ(rows, (std::vector<std::pair<int, int>>{{0, 0}, {0, 0}, {2, 3}}));
+    EXPECT_EQ(page->of_type("ended").size(), 1U);
+    EXPECT_EQ(page->closed_with, session::close_code::ended);
+}
+
+TEST_F(TrainingSessionTest, DeadlinesAreAbsoluteAndPausesFreezeTheWindow)
+{
+    session::VirtualScheduler s;
+    auto page = std::make_shared<ScriptedPage>(s);
+    auto session = make_session(scripted_block(500, 3), s);
+    page->session = session;
+    session->start();
+    session->attach(page);
+    s.advance_to(s.now() + milliseconds(200)); // inside step 0's window
+    page->reply({{"v", 1}, {"type", "pause"}, {"reason", "hidden"}, {"t", 1.0}});
+    s.advance_to(s.now() + std::chrono::seconds(30));
+    EXPECT_EQ(page->of_type("step").size(), 1U); // nothing advanced while hidden
+    page->reply({{"v", 1}, {"type", "resume"}, {"t", 2.0}});
+    s.run();
+    ASSERT_TRUE(session->snapshot().ended);
+    auto d = db();
+    SQLite::Statement q(d, "SELECT scheduled_us, closed_us, paused_us, interval_ms FROM training_steps ORDER BY step_index");
+    std::vector<std::array<std::int64_t, 3>> rows;
+    while (q.executeStep()) {
+        rows.push_back({q.getColumn(0).getInt64(), q.getColumn(1).getInt64(), q.getColumn(2).getInt64()});
+        EXPECT_EQ(q.getColumn(3).getDouble(), 500.0);
+    }
+    ASSERT_EQ(rows.size(), 3U);
+    EXPECT_EQ(rows[0][2], 30'000'000); // the pause, to the microsecond
+    EXPECT_EQ(rows[0][1] - rows[0][0], 500'000 + 30'000'000);
+    EXPECT_EQ(rows[1][0], rows[0][1]); // the next step is due when the window closed
+    EXPECT_EQ(rows[2][0] - rows[1][0], 500'000);
+    SQLite::Statement p(d, "SELECT duration_us, reason FROM training_pauses");
+    ASSERT_TRUE(p.executeStep());
+    EXPECT_EQ(p.getColumn(0).getInt64(), 30'000'000);
+    EXPECT_EQ(p.getColumn(1).getString(), "hidden");
+}
+
+// A trainer who rewards actions that are optimal for the true task and
+// punishes the rest, pressing 300 ms after each step.
+void attach_oracle(ScriptedPage& page, const learner::cleanup::Environment& env)
+{
+    auto plans = std::make_shared<learner::planning::EnvironmentPlans>(env.layout, std::vector<std::string>{env.true_task});
+    auto world = std::make_shared<learner::cleanup::CleanupWorld>(env.layout);
+    auto positions = std::make_shared<learner::cleanup::Positions>(world->start());
+    page.on_step = [&page, plans, world, positions](const json& m) {
+        const auto s = plans->space()->find(*positions).value();
+        const auto a = learner::cleanup::parse_action(m["action"].get<std::string>()).value();
+        const auto optimal = plans->planner(0)->optimal_actions(s);
+        const bool right = std::find(optimal.begin(), optimal.end(), a) != optimal.end();
+        *positions = world->apply(*positions, a);
+        page.press_after(milliseconds(300), m["index"].get<std::int64_t>(), right ? 1 : -1);
+    };
+}
+
+TEST_F(TrainingSessionTest, SablLearnsTheTaskAndItsIntervalsFollowTheSpeedModel)
+{
+    const auto& env = *resources().environment("Move the blue chair to the purple room");
+    session::VirtualScheduler s;
+    auto page = std::make_shared<ScriptedPage>(s);
+    auto session = make_session(sabl_block(env.command), s);
+    page->session = session;
+    attach_oracle(*page, env);
+    session->start();
+    session->attach(page);
+    s.run();
+    const auto snap = session->snapshot();
+    ASSERT_TRUE(snap.ended);
+    EXPECT_EQ(snap.stop_reason, "learned");
+    EXPECT_GT(snap.beliefs[env.true_task].get<double>(), 0.5);
+    learner::speed::SpeedModel model;
+    model.kind = learner::speed::SpeedKind::linear;
+    auto d = db();
+    SQLite::Statement q(d, "SELECT entropy, interval_ms, scheduled_us, closed_us FROM training_steps ORDER BY step_index");
+    int n = 0;
+    std::int64_t previous_close = -1;
+    while (q.executeStep()) {
+        const double h = q.getColumn(0).getDouble();
+        const double expected_ms = std::llround(model.interval_seconds(h) * 1e6) / 1000.0;
+        EXPECT_EQ(q.getColumn(1).getDouble(), expected_ms);
+        EXPECT_EQ(q.getColumn(3).getInt64() - q.getColumn(2).getInt64(), std::llround(expected_ms * 1000.0));
+        if (previous_close >= 0) {
+            EXPECT_EQ(q.getColumn(2).getInt64(), previous_close);
+        }
+        previous_close = q.getColumn(3).getInt64();
+        ++n;
+    }
+    EXPECT_EQ(n, snap.completed_steps);
+    EXPECT_GT(n, 1);
+}
+
+TEST_F(TrainingSessionTest, ARebuiltSessionHasTheSamePosteriorAndContinues)
+{
+    const auto& env = *resources().environment("Move the blue chair to the purple room");
+    session::SessionSnapshot before;
+    {
+        session::VirtualScheduler s;
+        auto page = std::make_shared<ScriptedPage>(s);
+        auto session = make_session(sabl_block(env.command), s);
+        page->session = session;
+        attach_oracle(*page, env);
+        session->start();
+        session->attach(page);
+        // Stop mid-block, as a kill -9 would: the session object is simply dropped.
+        s.run(s.now() + std::chrono::seconds(6));
+        before = session->snapshot();
+        ASSERT_FALSE(before.ended);
+        ASSERT_GE(before.completed_steps, 2);
+        page->session.reset();
+        page->on_step = nullptr;
+        session->detach(page.get());
+        s.run(s.now()); // let queued writes finish
+    }
+    session::VirtualScheduler s2;
+    auto page = std::make_shared<ScriptedPage>(s2);
+    auto rebuilt = make_session(sabl_block(env.command), s2);
+    page->session = rebuilt;
+    rebuilt->start();
+    s2.run(s2.now());
+    auto after = rebuilt->snapshot();
+    EXPECT_EQ(after.session_id, before.session_id);
+    EXPECT_EQ(after.completed_steps, before.completed_steps);
+    EXPECT_EQ(after.actions, before.actions);
+    EXPECT_EQ(after.beliefs, before.beliefs); // bit-identical posterior
+    rebuilt->attach(page);
+    s2.run(s2.now());
+    const auto welcome = page->of_type("welcome");
+    ASSERT_EQ(welcome.size(), 1U);
+    EXPECT_TRUE(welcome[0]["resumed"].get<bool>());
+    // Presses stored before the "crash" are known: a resend is acknowledged, not counted again.
+    page->next_seq = 0;
+    page->press_after(milliseconds(0), before.completed_steps, 1);
+    s2.run(s2.now() + milliseconds(10));
+    EXPECT_EQ(page->of_type("ack").size(), 1U);
+    auto d = db();
+    SQLite::Statement count(d, "SELECT count(*) FROM training_feedback WHERE client_seq = 0");
+    ASSERT_TRUE(count.executeStep());
+    EXPECT_EQ(count.getColumn(0).getInt(), 1);
+}
+
+TEST_F(TrainingSessionTest, AReconnectWithinTheGracePeriodContinuesTheSameSession)
+{
+    session::VirtualScheduler s;
+    auto first = std::make_shared<ScriptedPage>(s);
+    auto session = make_session(scripted_block(1000, 6), s);
+    first->session = session;
+    session->start();
+    session->attach(first);
+    s.run(s.now() + milliseconds(2500));
+    first->press_after(milliseconds(0), 2, 1);
+    s.run(s.now() + milliseconds(1));
+    session->detach(first.get());
+    s.run(s.now() + std::chrono::seconds(60)); // within the 120 s grace
+    EXPECT_FALSE(session->snapshot().ended);
+    auto second = std::make_shared<ScriptedPage>(s);
+    second->session = session;
+    second->next_seq = 0; // the old page's pending press is resent with its seq
+    session->attach(second);
+    second->press_after(milliseconds(0), 2, 1);
+    s.run();
+    const auto snap = session->snapshot();
+    EXPECT_EQ(snap.stop_reason, "step_limit");
+    EXPECT_EQ(snap.completed_steps, 6);
+    EXPECT_EQ(second->of_type("welcome").at(0)["step"], 2);
+    auto d = db();
+    SQLite::Statement count(d, "SELECT count(*) FROM training_feedback");
+    ASSERT_TRUE(count.executeStep());
+    EXPECT_EQ(count.getColumn(0).getInt(), 1); // no duplicate row
+    EXPECT_EQ(snap.credited[2], 1);
+}
+
+TEST_F(TrainingSessionTest, PastTheGracePeriodTheBlockIsAbandoned)
+{
+    session::VirtualScheduler s;
+    auto page = std::make_shared<ScriptedPage>(s);
+    auto session = make_session(scripted_block(1000, 50), s);
+    page->session = session;
+    session->start();
+    session->attach(page);
+    s.run(s.now() + milliseconds(1500));
+    session->detach(page.get());
+    s.run();
+    EXPECT_EQ(session->snapshot().stop_reason, "abandoned");
+}
+
+} // namespace
