@@ -8,7 +8,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 mode=${1:-run}
-packages=(g++ cmake ninja-build libboost1.81-dev nlohmann-json3-dev libsqlite3-dev libsqlitecpp-dev
+packages=(g++ cmake ninja-build libboost1.81-dev nlohmann-json3-dev libsqlite3-dev libsqlitecpp-dev libsodium-dev
           libeigen3-dev libspdlog-dev sqlite3)
 if [ "$mode" = test ]; then
   packages+=(libgtest-dev libbenchmark-dev chromium)

@@ -21,7 +21,7 @@ add_library(clicker::server_core ALIAS clicker_server_core)
 target_sources(clicker_server_core PRIVATE ${embedded_migrations})
 
 # Each folder adds its own sources; one folder, one concept.
-foreach(part cli app export http net protocol session storage study training)
+foreach(part cli app auth export http metrics net protocol researcher session storage study training)
   add_subdirectory(${part})
 endforeach()
 

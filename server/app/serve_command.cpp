@@ -4,6 +4,7 @@
 #include "server/http/router.hpp"
 #include "server/net/listener.hpp"
 #include "server/net/server_context.hpp"
+#include "server/researcher/researcher_routes.hpp"
 #include "server/storage/writer.hpp"
 #include "server/study/study.hpp"
 
@@ -106,6 +107,7 @@ int serve(const cli::ParsedArgs& args)
     }
     context.writer = writer.get();
     web::add_core_routes(context.routes);
+    researcher::add_researcher_routes(context);
 
     net::asio::io_context ioc(*threads);
     context.session_executor = ioc.get_executor(); // training sessions make their strands on it

@@ -23,6 +23,22 @@ std::string csv_field(std::string_view text)
     return quoted;
 }
 
+std::string neutralise_text(std::string_view text)
+{
+    if (!text.empty() && std::string_view("=+-@\t\r\n'").find(text.front()) != std::string_view::npos) {
+        return "'" + std::string(text);
+    }
+    return std::string(text);
+}
+
+std::string restore_text(std::string_view field)
+{
+    if (!field.empty() && field.front() == '\'') {
+        field.remove_prefix(1);
+    }
+    return std::string(field);
+}
+
 std::string csv_cell(const Cell& cell)
 {
     if (std::holds_alternative<Null>(cell)) {
@@ -38,7 +54,11 @@ std::string csv_cell(const Cell& cell)
         const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), *d);
         return std::string(buffer.data(), result.ptr);
     }
-    return csv_field(std::get<std::string>(cell));
+    const std::string& text = std::get<std::string>(cell);
+    if (text.empty()) {
+        return "\"\"";
+    }
+    return csv_field(neutralise_text(text));
 }
 
 void CsvWriter::write_header(const std::vector<std::string>& names)
@@ -57,14 +77,19 @@ void CsvWriter::write_row(const std::vector<Cell>& cells)
     out_ << "\r\n";
 }
 
-bool parse_csv(std::string_view text, std::vector<std::vector<std::string>>& rows)
+bool parse_csv_fields(std::string_view text, std::vector<std::vector<ParsedField>>& rows)
 {
     rows.clear();
-    std::vector<std::string> row;
+    std::vector<ParsedField> row;
     std::string field;
     bool quoted = false;      // inside a quoted field
     bool was_quoted = false;  // the current field began with a quote
     bool field_started = false;
+    const auto end_field = [&] {
+        row.push_back(ParsedField{restore_text(field), was_quoted});
+        field.clear();
+        was_quoted = field_started = false;
+    };
     for (std::size_t i = 0; i < text.size(); ++i) {
         const char c = text[i];
         if (quoted) {
@@ -86,18 +111,14 @@ bool parse_csv(std::string_view text, std::vector<std::vector<std::string>>& row
             }
             quoted = was_quoted = field_started = true;
         } else if (c == ',') {
-            row.push_back(std::move(field));
-            field.clear();
-            was_quoted = field_started = false;
+            end_field();
         } else if (c == '\r' || c == '\n') {
             if (c == '\r' && i + 1 < text.size() && text[i + 1] == '\n') {
                 ++i;
             }
-            row.push_back(std::move(field));
+            end_field();
             rows.push_back(std::move(row));
             row.clear();
-            field.clear();
-            was_quoted = field_started = false;
         } else {
             if (was_quoted) {
                 return false; // text after a closing quote
@@ -110,8 +131,27 @@ bool parse_csv(std::string_view text, std::vector<std::vector<std::string>>& row
         return false;
     }
     if (field_started || !row.empty()) {
-        row.push_back(std::move(field));
+        end_field();
         rows.push_back(std::move(row));
+    }
+    return true;
+}
+
+bool parse_csv(std::string_view text, std::vector<std::vector<std::string>>& rows)
+{
+    std::vector<std::vector<ParsedField>> parsed;
+    rows.clear();
+    if (!parse_csv_fields(text, parsed)) {
+        return false;
+    }
+    rows.reserve(parsed.size());
+    for (auto& r : parsed) {
+        std::vector<std::string> out;
+        out.reserve(r.size());
+        for (auto& f : r) {
+            out.push_back(std::move(f.text));
+        }
+        rows.push_back(std::move(out));
     }
     return true;
 }

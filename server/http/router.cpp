@@ -45,7 +45,10 @@ http::message_generator static_file(net::ServerContext& ctx, Request&& req)
     if (file.status == Resolution::bad_request) {
         return text_response(http::status::bad_request, req.version(), req.keep_alive(), "bad request path\n");
     }
-    if (file.status == Resolution::not_found) {
+    // web/researcher/ is served only by the researcher routes (behind sign-in),
+    // whatever spelling of the path reached this fallback.
+    if (file.status == Resolution::not_found ||
+        file.path.lexically_relative(ctx.web_root).begin()->string() == "researcher") {
         return text_response(http::status::not_found, req.version(), req.keep_alive(), "not found\n");
     }
     http::file_body::value_type body;

@@ -75,6 +75,11 @@ void HttpSession::on_read(error_code ec, std::size_t)
         }
     }
     const bool keep_alive = request.keep_alive();
+    // The peer address, for per-address limits (researcher sign-in); set
+    // here so a client can never supply it.
+    error_code peer_ec;
+    const auto peer = stream_.socket().remote_endpoint(peer_ec);
+    request.set("X-Clicker-Peer", peer_ec ? std::string() : peer.address().to_string());
     // The handler may answer from another thread (after a commit): hop back
     // to this connection's strand to write.
     auto self = shared_from_this();

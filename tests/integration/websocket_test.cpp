@@ -71,7 +71,7 @@ TEST(WebSocket, FeedbackIsStoredAcknowledgedAndExported)
 
     const auto exported = run_clicker({"export", "--db", server.db_file().string(), "--out", (dir / "csv").string()});
     ASSERT_EQ(exported.exit_code, 0) << exported.output;
-    const auto rows = read_csv(dir / "csv" / "feedback.csv");
+    const auto rows = read_csv(dir / "csv" / "tables" / "feedback.csv");
     ASSERT_EQ(rows.size(), 3u);
     EXPECT_EQ(rows[0], (std::vector<std::string>{"session_id", "client_seq", "step_index", "value", "input",
                                                  "client_time_ms", "received_us"}));

@@ -1,0 +1,111 @@
+#include "server/researcher/request_auth.hpp"
+
+#include "server/auth/random_token.hpp"
+
+#include <chrono>
+
+namespace clicker::researcher {
+
+namespace http = boost::beast::http;
+
+std::int64_t now_us()
+{
+    return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch())
+        .count();
+}
+
+std::string session_token(const web::Request& request)
+{
+    // Our own token is 64 hex digits, so anything else is simply no session
+    // (no RFC 6265 generality needed here).
+    const auto header = request[http::field::cookie];
+    std::string_view rest(header.data(), header.size());
+    while (!rest.empty()) {
+        const auto semi = rest.find(';');
+        std::string_view pair = rest.substr(0, semi);
+        rest = semi == std::string_view::npos ? std::string_view{} : rest.substr(semi + 1);
+        while (!pair.empty() && pair.front() == ' ') {
+            pair.remove_prefix(1);
+        }
+        const auto eq = pair.find('=');
+        if (eq == std::string_view::npos || pair.substr(0, eq) != researcher_cookie) {
+            continue;
+        }
+        std::string_view value = pair.substr(eq + 1);
+        while (!value.empty() && value.back() == ' ') {
+            value.remove_suffix(1);
+        }
+        if (value.size() != 64 || value.find_first_not_of("0123456789abcdef") != std::string_view::npos) {
+            return {};
+        }
+        return std::string(value);
+    }
+    return {};
+}
+
+std::optional<auth::SignInSession> signed_in(const auth::SignInSessions& sessions, const web::Request& request)
+{
+    return sessions.find(session_token(request), now_us());
+}
+
+bool csrf_matches(const web::Request& request, const auth::SignInSession& session)
+{
+    const auto header = request[csrf_header];
+    return !header.empty() && auth::constant_time_equal(std::string_view(header.data(), header.size()), session.csrf_token);
+}
+
+bool same_origin(const web::Request& request)
+{
+    const auto origin = request[http::field::origin];
+    if (origin.empty()) {
+        return true; // same-origin fetches from old browsers; CSRF token still required
+    }
+    const auto host = request[http::field::host];
+    const std::string_view o(origin.data(), origin.size());
+    const std::string_view h(host.data(), host.size());
+    return o == "http://" + std::string(h) || o == "https://" + std::string(h);
+}
+
+bool over_tls(const web::Request& request) { return request["X-Forwarded-Proto"] == "https"; }
+
+std::string client_address(const web::Request& request)
+{
+    const std::string peer(request["X-Clicker-Peer"]);
+    const bool local_proxy = peer == "127.0.0.1" || peer == "::1" || peer == "::ffff:127.0.0.1";
+    const std::string forwarded(request["X-Forwarded-For"]);
+    if (local_proxy && !forwarded.empty()) {
+        std::string last = forwarded.substr(forwarded.rfind(',') == std::string::npos ? 0 : forwarded.rfind(',') + 1);
+        while (!last.empty() && last.front() == ' ') {
+            last.erase(0, 1);
+        }
+        if (!last.empty() && last.size() <= 64) {
+            return last;
+        }
+    }
+    return peer.empty() ? std::string("unknown") : peer;
+}
+
+std::string session_set_cookie(std::string_view token, bool secure)
+{
+    std::string out(researcher_cookie);
+    out += '=';
+    out += token;
+    out += "; Path=/; Max-Age=" + std::to_string(auth::SignInSessions::lifetime_us / 1000000) +
+           "; HttpOnly; SameSite=Strict";
+    if (secure) {
+        out += "; Secure";
+    }
+    return out;
+}
+
+std::string session_clear_cookie(bool secure)
+{
+    std::string out(researcher_cookie);
+    out += "=; Path=/; Max-Age=0; HttpOnly; SameSite=Strict";
+    if (secure) {
+        out += "; Secure";
+    }
+    return out;
+}
+
+} // namespace clicker::researcher

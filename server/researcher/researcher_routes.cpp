@@ -1,0 +1,380 @@
+#include "server/researcher/researcher_routes.hpp"
+
+#include "server/auth/password_hash.hpp"
+#include "server/auth/random_token.hpp"
+#include "server/auth/researcher_accounts.hpp"
+#include "server/export/study_export.hpp"
+#include "server/http/responses.hpp"
+#include "server/http/static_files.hpp"
+#include "server/net/server_context.hpp"
+#include "server/researcher/dashboard_query.hpp"
+#include "server/researcher/protected_files.hpp"
+#include "server/researcher/request_auth.hpp"
+#include "server/researcher/researcher_area.hpp"
+#include "server/storage/database.hpp"
+#include "server/storage/writer.hpp"
+
+#include <SQLiteCpp/Database.h>
+#include <SQLiteCpp/Statement.h>
+
+#include <boost/asio/post.hpp>
+#include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
+
+#include <fstream>
+#include <memory>
+
+namespace clicker::researcher {
+
+namespace http = boost::beast::http;
+using web::Request;
+using web::Respond;
+
+namespace {
+
+using Area = std::shared_ptr<ResearcherArea>;
+using RequestPtr = std::shared_ptr<Request>;
+
+http::response<http::string_body> json_answer(const Request& req, http::status status, const nlohmann::json& body)
+{
+    return web::text_response(status, req.version(), req.keep_alive(), body.dump() + "\n", "application/json");
+}
+
+http::response<http::string_body> error_answer(const Request& req, http::status status, std::string_view message)
+{
+    return json_answer(req, status, nlohmann::json{{"error", message}});
+}
+
+bool researcher_tables_exist(SQLite::Database& db)
+{
+    SQLite::Statement q(db, "SELECT 1 FROM sqlite_schema WHERE type = 'table' AND name = 'researcher_sessions'");
+    return q.executeStep();
+}
+
+// A hash of a password nobody has, so an unknown name costs the same time
+// as a wrong password and does not reveal which names exist.
+const std::string& decoy_hash()
+{
+    static const std::string hash = auth::hash_password("clicker decoy password, never valid");
+    return hash;
+}
+
+void record_attempt(ResearcherArea& area, const std::string& name, const std::string& address,
+                    auth::SignInOutcome outcome)
+{
+    if (outcome != auth::SignInOutcome::signed_in) {
+        spdlog::warn("researcher sign-in refused: name '{}' from {}: {}", name, address, auth::outcome_name(outcome));
+    }
+    const bool queued = area.writer->submit(storage::WriteJob{
+        [name, address, outcome](SQLite::Database& db) { auth::record_sign_in(db, name, address, outcome, now_us()); },
+        [](bool ok, const std::string& error) {
+            if (!ok) {
+                spdlog::error("recording a sign-in attempt failed: {}", error);
+            }
+        }});
+    if (!queued) {
+        spdlog::error("recording a sign-in attempt failed: the write queue is full");
+    }
+}
+
+void sign_in(const Area& area, RequestPtr req, Respond respond)
+{
+    const auto body = nlohmann::json::parse(req->body(), nullptr, false);
+    if (!body.is_object() || !body.contains("name") || !body["name"].is_string() || !body.contains("password") ||
+        !body["password"].is_string()) {
+        respond(error_answer(*req, http::status::bad_request, "send JSON {\"name\": ..., \"password\": ...}"));
+        return;
+    }
+    const std::string name = body["name"].get<std::string>();
+    const std::string password = body["password"].get<std::string>();
+    const std::string address = client_address(*req);
+    if (!auth::valid_researcher_name(name) || password.size() > auth::maximum_password_length) {
+        respond(error_answer(*req, http::status::unauthorized, "the name or the password is wrong"));
+        return;
+    }
+    if (!area->limiter.allow(name, address, auth::SignInLimiter::Clock::now())) {
+        record_attempt(*area, name, address, auth::SignInOutcome::rate_limited);
+        auto res = error_answer(*req, http::status::too_many_requests,
+                                "too many sign-in attempts for this name; wait a minute and try again");
+        res.set(http::field::retry_after, "60");
+        respond(std::move(res));
+        return;
+    }
+    std::optional<std::string> stored;
+    try {
+        auto db = storage::open_database(area->db_file, storage::Access::read_only);
+        if (!researcher_tables_exist(*db)) {
+            respond(error_answer(*req, http::status::service_unavailable, "this database has no researcher accounts yet"));
+            return;
+        }
+        stored = auth::password_hash_of(*db, name);
+    } catch (const std::exception& e) {
+        spdlog::error("sign-in: reading the researcher table failed: {}", e.what());
+        respond(error_answer(*req, http::status::internal_server_error, "the account could not be read"));
+        return;
+    }
+    const bool match = auth::verify_password(password, stored ? *stored : decoy_hash()) && stored.has_value();
+    if (!match) {
+        record_attempt(*area, name, address,
+                       stored ? auth::SignInOutcome::wrong_password : auth::SignInOutcome::unknown_user);
+        respond(error_answer(*req, http::status::unauthorized, "the name or the password is wrong"));
+        return;
+    }
+    auto issued = std::make_shared<auth::IssuedSession>(area->sessions.issue(name, now_us()));
+    const bool secure = over_tls(*req);
+    // The cookie goes out only after the session row committed, so a
+    // restart never forgets a session a browser holds.
+    const bool queued = area->writer->submit(storage::WriteJob{
+        [issued, address](SQLite::Database& db) {
+            auth::store_session(db, issued->session);
+            auth::record_sign_in(db, issued->session.researcher, address, auth::SignInOutcome::signed_in, now_us());
+        },
+        [area, issued, req, respond, secure](bool ok, const std::string& error) {
+            if (!ok) {
+                spdlog::error("storing a sign-in session failed: {}", error);
+                (void)area->sessions.end(issued->token);
+                respond(error_answer(*req, http::status::internal_server_error, "the sign-in could not be stored"));
+                return;
+            }
+            spdlog::info("researcher '{}' signed in", issued->session.researcher);
+            auto res = json_answer(*req, http::status::ok,
+                                   {{"researcher", issued->session.researcher}, {"csrf_token", issued->session.csrf_token}});
+            res.set(http::field::set_cookie, session_set_cookie(issued->token, secure));
+            respond(std::move(res));
+        }});
+    if (!queued) {
+        (void)area->sessions.end(issued->token);
+        respond(error_answer(*req, http::status::service_unavailable, "the server is busy; try again"));
+    }
+}
+
+void sign_out(const Area& area, const Request& req, const auth::SignInSession& session, Respond respond)
+{
+    (void)area->sessions.end(session_token(req));
+    const std::string hash = session.token_hash;
+    const auto version = req.version();
+    const bool keep_alive = req.keep_alive();
+    const bool secure = over_tls(req);
+    const bool queued = area->writer->submit(storage::WriteJob{
+        [hash](SQLite::Database& db) { auth::end_session(db, hash, now_us()); },
+        [respond, version, keep_alive, secure](bool ok, const std::string& error) {
+            if (!ok) {
+                spdlog::error("ending a sign-in session failed: {}", error);
+            }
+            auto res = web::text_response(http::status::ok, version, keep_alive, "{\"signed_out\":true}\n",
+                                          "application/json");
+            res.set(http::field::set_cookie, session_clear_cookie(secure));
+            respond(std::move(res));
+        }});
+    if (!queued) {
+        auto res = web::text_response(http::status::ok, version, keep_alive, "{\"signed_out\":true}\n", "application/json");
+        res.set(http::field::set_cookie, session_clear_cookie(secure));
+        respond(std::move(res));
+    }
+}
+
+// Wraps a handler: 401 without a session; for POST also same origin and the
+// CSRF token (403).
+using AuthedHandler = std::function<void(const Area&, RequestPtr, const auth::SignInSession&, Respond)>;
+
+web::RouteHandler guarded(const Area& area, AuthedHandler handler)
+{
+    return [area, handler = std::move(handler)](net::ServerContext&, Request&& request, Respond respond) {
+        auto req = std::make_shared<Request>(std::move(request));
+        const auto session = signed_in(area->sessions, *req);
+        if (!session) {
+            respond(error_answer(*req, http::status::unauthorized, "sign in first"));
+            return;
+        }
+        if (req->method() != http::verb::get && (!same_origin(*req) || !csrf_matches(*req, *session))) {
+            respond(error_answer(*req, http::status::forbidden, "missing or wrong CSRF token"));
+            return;
+        }
+        handler(area, req, *session, respond);
+    };
+}
+
+// Runs `work` on the area's pool; an exception there becomes a 500.
+template <class Work>
+void on_pool(const Area& area, RequestPtr req, Respond respond, Work work)
+{
+    boost::asio::post(area->pool, [area, req, respond, work = std::move(work)]() mutable {
+        try {
+            work();
+        } catch (const std::exception& e) {
+            spdlog::error("researcher {}: {}", std::string(req->target()), e.what());
+            respond(error_answer(*req, http::status::internal_server_error, "internal error"));
+        }
+    });
+}
+
+void dashboard(const Area& area, RequestPtr req, const auth::SignInSession&, Respond respond)
+{
+    on_pool(area, req, respond, [area, req, respond] {
+        auto db = storage::open_database(area->db_file, storage::Access::read_only);
+        respond(json_answer(*req, http::status::ok, dashboard_snapshot(*db, now_us())));
+    });
+}
+
+void download(const Area& area, RequestPtr req, const auth::SignInSession& session, Respond respond)
+{
+    const std::string path(web::path_of(req->target()));
+    const std::string file_name = path.substr(std::string_view("/api/researcher/export/").size());
+    const exporting::ExportFile* file = exporting::find_export_file(file_name);
+    if (file == nullptr) {
+        respond(error_answer(*req, http::status::not_found, "no export file named '" + file_name + "'"));
+        return;
+    }
+    std::optional<std::string> study;
+    const std::string_view query = web::query_of(req->target());
+    if (query.substr(0, 6) == "study=" && query.size() > 6) {
+        std::string decoded;
+        if (!web::percent_decode(query.substr(6), decoded)) {
+            respond(error_answer(*req, http::status::bad_request, "malformed study name"));
+            return;
+        }
+        study = decoded;
+    }
+    spdlog::info("researcher '{}' downloads {}", session.researcher, file_name);
+    on_pool(area, req, respond, [area, req, respond, file, study] {
+        // Written to a temporary file first, then streamed from disk: a
+        // million-step export never sits in memory.
+        const auto tmp = std::filesystem::temp_directory_path() / ("clicker-export-" + auth::random_token() + ".csv");
+        {
+            auto db = storage::open_database(area->db_file, storage::Access::read_only);
+            std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+            exporting::write_export_file(*db, *file, study, out);
+            out.flush();
+            if (!out) {
+                std::filesystem::remove(tmp);
+                throw std::runtime_error("writing the temporary export failed");
+            }
+        }
+        http::file_body::value_type body;
+        boost::beast::error_code ec;
+        body.open(tmp.c_str(), boost::beast::file_mode::scan, ec);
+        std::filesystem::remove(tmp); // the open descriptor keeps the data until sent
+        if (ec) {
+            throw std::runtime_error("reopening the temporary export failed");
+        }
+        const auto size = body.size();
+        http::response<http::file_body> res{std::piecewise_construct, std::make_tuple(std::move(body)),
+                                            std::make_tuple(http::status::ok, req->version())};
+        web::add_security_headers(res);
+        res.set(http::field::content_type, "text/csv; charset=utf-8; header=present");
+        res.set(http::field::content_disposition, "attachment; filename=\"" + file->name + "\"");
+        res.set(http::field::cache_control, "no-store");
+        res.content_length(size);
+        res.keep_alive(req->keep_alive());
+        respond(std::move(res));
+    });
+}
+
+// The area's pages: the sign-in page for everyone, the rest for signed-in
+// researchers. Without a session a page request gets the sign-in page with
+// status 401, so the address bar keeps the page to return to.
+void pages(const Area& area, net::ServerContext&, Request&& request, Respond respond)
+{
+    const std::string path(web::path_of(request.target()));
+    std::string relative = path.substr(std::string_view("/researcher/").size());
+    if (relative.empty() || relative.back() == '/') {
+        relative += "index.html";
+    }
+    const auto folder = area->web_root / "researcher";
+    const bool is_signed_in = signed_in(area->sessions, request).has_value();
+    if (!is_signed_in && !is_public_researcher_file(relative)) {
+        const bool page = relative.size() > 5 && relative.substr(relative.size() - 5) == ".html";
+        const auto sign_in_page = file_under(folder, "sign-in.html");
+        if (page && sign_in_page) {
+            respond(file_response(request, *sign_in_page, http::status::unauthorized));
+        } else {
+            respond(error_answer(request, http::status::unauthorized, "sign in first"));
+        }
+        return;
+    }
+    const auto file = file_under(folder, relative);
+    if (!file) {
+        respond(error_answer(request, http::status::not_found, "not found"));
+        return;
+    }
+    respond(file_response(request, *file, http::status::ok));
+}
+
+// /vendor/<name> -> web/node_modules/uplot/dist/<name>: the plotting
+// library, installed by scripts/setup.sh (npm ci in web/), never a CDN.
+void vendor(const Area& area, net::ServerContext&, Request&& request, Respond respond)
+{
+    const std::string path(web::path_of(request.target()));
+    const std::string relative = path.substr(std::string_view("/vendor/").size());
+    const auto file = file_under(area->web_root / "node_modules" / "uplot" / "dist", relative);
+    if (!file) {
+        respond(web::text_response(http::status::not_found, request.version(), request.keep_alive(), "not found\n"));
+        return;
+    }
+    respond(file_response(request, *file, http::status::ok));
+}
+
+void load_sessions(ResearcherArea& area)
+{
+    try {
+        auto db = storage::open_database(area.db_file, storage::Access::read_only);
+        if (!researcher_tables_exist(*db)) {
+            return;
+        }
+        for (const auto& s : auth::active_sessions(*db, now_us())) {
+            area.sessions.restore(s);
+        }
+    } catch (const std::exception& e) {
+        spdlog::warn("researcher sessions not restored: {}", e.what());
+    }
+}
+
+} // namespace
+
+void add_researcher_routes(net::ServerContext& context)
+{
+    auto area = std::make_shared<ResearcherArea>();
+    area->db_file = context.db_file;
+    area->web_root = context.web_root;
+    area->writer = context.writer;
+    load_sessions(*area);
+
+    auto& routes = context.routes;
+    routes.add(web::Route{http::verb::post, "/api/researcher/sign-in", false,
+                          [area](net::ServerContext&, Request&& request, Respond respond) {
+                              auto req = std::make_shared<Request>(std::move(request));
+                              if (!same_origin(*req)) {
+                                  respond(error_answer(*req, http::status::forbidden, "cross-site sign-in refused"));
+                                  return;
+                              }
+                              // Hashing takes a tenth of a second: never on an I/O thread.
+                              on_pool(area, req, respond, [area, req, respond] { sign_in(area, req, respond); });
+                          }});
+    routes.add(web::Route{http::verb::post, "/api/researcher/sign-out", false,
+                          guarded(area, [](const Area& a, RequestPtr req, const auth::SignInSession& s, Respond respond) {
+                              sign_out(a, *req, s, std::move(respond));
+                          })});
+    routes.add(web::Route{http::verb::get, "/api/researcher/session", false,
+                          guarded(area, [](const Area&, RequestPtr req, const auth::SignInSession& s, Respond respond) {
+                              respond(json_answer(*req, http::status::ok,
+                                                  {{"researcher", s.researcher}, {"csrf_token", s.csrf_token}}));
+                          })});
+    routes.add(web::Route{http::verb::get, "/api/researcher/dashboard", false, guarded(area, dashboard)});
+    routes.add(web::Route{http::verb::get, "/api/researcher/export/", true, guarded(area, download)});
+    // Any other /api/researcher/ path: 401 without a session, 404 with one.
+    for (const auto verb : {http::verb::get, http::verb::post}) {
+        routes.add(web::Route{verb, "/api/researcher/", true,
+                              guarded(area, [](const Area&, RequestPtr req, const auth::SignInSession&, Respond respond) {
+                                  respond(error_answer(*req, http::status::not_found, "no such researcher route"));
+                              })});
+    }
+    routes.add(web::Route{http::verb::get, "/researcher/", true,
+                          [area](net::ServerContext& c, Request&& r, Respond respond) {
+                              pages(area, c, std::move(r), std::move(respond));
+                          }});
+    routes.add(web::Route{http::verb::get, "/vendor/", true, [area](net::ServerContext& c, Request&& r, Respond respond) {
+                              vendor(area, c, std::move(r), std::move(respond));
+                          }});
+}
+
+} // namespace clicker::researcher

@@ -1,0 +1,5 @@
+clicker_add_test(NAME researcher_unit_test
+  SOURCES
+    auth_test.cpp
+    export_test.cpp
+  LIBS clicker::server_core SQLiteCpp)
