@@ -34,6 +34,10 @@ http::message_generator healthz(net::ServerContext& ctx, Request&& req)
           {"failed_jobs", stats.failed_jobs},
           {"transactions", stats.transactions},
           {"queued", stats.queued}}},
+        {"training",
+         {{"live_sessions", ctx.training_sessions.size()},
+          {"plans_cached", ctx.plans.size()},
+          {"step_lateness", ctx.step_lateness.to_json()}}},
     };
     return text_response(db_ok ? http::status::ok : http::status::service_unavailable, req.version(),
                          req.keep_alive(), body.dump() + "\n", "application/json");

@@ -7,6 +7,7 @@
 #include "server_process.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 using namespace clicker::testing;
 using namespace std::chrono_literals;
@@ -26,6 +27,22 @@ TEST(WebSocket, WithoutAParticipantTheUpgradeIsClosedWithAReason)
     EXPECT_EQ(ec, websocket::error::closed);
     EXPECT_EQ(client.stream().reason().code, 4001);
     EXPECT_NE(std::string(client.stream().reason().reason.c_str()).find("no participant"), std::string::npos);
+}
+
+} // namespace
+
+namespace {
+
+TEST(WebSocket, HealthzReportsTheStepLatenessHistogram)
+{
+    const auto dir = temp_dir("ws");
+    ServerProcess server(dir / "db.sqlite");
+    const auto res = http_get(server.port(), "/healthz");
+    const auto body = nlohmann::json::parse(res.body());
+    ASSERT_TRUE(body.contains("training"));
+    EXPECT_EQ(body["training"]["live_sessions"], 0);
+    EXPECT_EQ(body["training"]["step_lateness"]["count"], 0);
+    EXPECT_EQ(body["training"]["step_lateness"]["buckets"].size(), 10U);
 }
 
 } // namespace
