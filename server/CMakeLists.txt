@@ -5,6 +5,7 @@ find_package(SQLiteCpp REQUIRED)
 # The schema ships inside the binary: migrations/ is compiled in, in order.
 set(CLICKER_MIGRATIONS
   0001_init.sql
+  0002_participants.sql
   0003_training.sql)
 list(TRANSFORM CLICKER_MIGRATIONS PREPEND ${PROJECT_SOURCE_DIR}/migrations/ OUTPUT_VARIABLE migration_files)
 set(embedded_migrations ${CMAKE_CURRENT_BINARY_DIR}/embedded_migrations.cpp)
@@ -13,7 +14,8 @@ add_custom_command(
   COMMAND ${CMAKE_COMMAND} -DOUTPUT=${embedded_migrations} -DDIR=${PROJECT_SOURCE_DIR}/migrations
           "-DFILES=${CLICKER_MIGRATIONS}" -P ${PROJECT_SOURCE_DIR}/cmake/EmbedMigrations.cmake
   DEPENDS ${migration_files} ${PROJECT_SOURCE_DIR}/cmake/EmbedMigrations.cmake
-  COMMENT "Embedding migrations/")
+  COMMENT "Embedding migrations/"
+  VERBATIM)
 
 add_library(clicker_server_core STATIC)
 add_library(clicker::server_core ALIAS clicker_server_core)
@@ -21,7 +23,7 @@ add_library(clicker::server_core ALIAS clicker_server_core)
 target_sources(clicker_server_core PRIVATE ${embedded_migrations})
 
 # Each folder adds its own sources; one folder, one concept.
-foreach(part cli app auth export http metrics net protocol researcher session storage study training)
+foreach(part cli api app auth export flow http metrics net participants protocol researcher session storage study training)
   add_subdirectory(${part})
 endforeach()
 

@@ -1,6 +1,7 @@
 # server/app: the clicker subcommands.
 target_sources(clicker_server_core PRIVATE
   admin_command.cpp
+  check_command.cpp
   commands.cpp
   resource_paths.cpp
   serve_command.cpp

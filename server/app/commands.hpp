@@ -27,6 +27,7 @@ int run_command(const Command& command, const std::vector<std::string>& argv);
 Command serve_command();
 Command export_command();
 Command replay_burlap_command();
+Command check_command();
 Command admin_command();
 
 } // namespace clicker::app

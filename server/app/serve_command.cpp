@@ -1,13 +1,17 @@
 // clicker serve: run the study server until SIGINT or SIGTERM.
 #include "server/app/commands.hpp"
 #include "server/app/resource_paths.hpp"
+#include "server/api/participant_routes.hpp"
+#include "server/flow/flow_engine.hpp"
 #include "server/http/router.hpp"
 #include "server/net/listener.hpp"
 #include "server/net/server_context.hpp"
 #include "server/researcher/researcher_routes.hpp"
+#include "server/storage/database.hpp"
 #include "server/storage/writer.hpp"
 #include "server/study/study.hpp"
 
+#include <SQLiteCpp/Database.h>
 #include <spdlog/spdlog.h>
 
 #include <charconv>
@@ -106,6 +110,17 @@ int serve(const cli::ParsedArgs& args)
         return 1;
     }
     context.writer = writer.get();
+    // The participants' flow state, rebuilt from the database before serving.
+    auto flow_engine = std::make_unique<flow::FlowEngine>(context.study, *writer);
+    try {
+        const auto db = storage::open_database(db_file, storage::Access::read_only);
+        flow_engine->restore(*db);
+    } catch (const std::exception& e) {
+        std::cerr << "clicker serve: cannot read the participants from " << db_file.string() << ": " << e.what() << "\n";
+        return 1;
+    }
+    context.training_gateway = flow_engine.get();
+    api::add_participant_routes(context.routes, *flow_engine);
     web::add_core_routes(context.routes);
     researcher::add_researcher_routes(context);
 

@@ -1,5 +1,6 @@
 # server/http: HTTP routes, static files and responses.
 target_sources(clicker_server_core PRIVATE
+  cookies.cpp
   responses.cpp
   route_table.cpp
   router.cpp

@@ -20,6 +20,10 @@ namespace clicker::storage {
 class Writer;
 }
 
+namespace clicker::flow {
+class TrainingGateway;
+}
+
 namespace clicker::net {
 
 struct ServerCounters {
@@ -34,6 +38,7 @@ struct ServerContext {
     std::filesystem::path db_file;
     study::Study study;
     storage::Writer* writer = nullptr;
+    flow::TrainingGateway* training_gateway = nullptr; // the study engine's flow (set by clicker serve)
     web::RouteTable routes; // filled before the listener starts, read-only after
     std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
     ServerCounters counters;

@@ -1,38 +1,75 @@
 #pragma once
-// A study as Clicker runs it, loaded from studies/<name>/study.json.
-// docs/STUDY_FORMAT.md describes the file.
+// A study as Clicker runs it, loaded from studies/<name>/study.json (format 2).
+// docs/STUDY_FORMAT.md describes the file; `clicker check` prints what
+// load_study finds wrong.
 
-#include "learner/cleanup/layout.hpp"
-#include "learner/core/types.hpp"
+#include "server/study/design.hpp"
+#include "server/study/study_error.hpp"
+#include "server/study/study_resources.hpp"
+
+#include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace clicker::study {
 
-struct TrainingBlock {
-    std::string environment;             // the environment's name (its command in the 2015 data)
-    learner::cleanup::Layout layout;
-    int step_interval_ms = 1000;
-    std::vector<learner::ActionId> scripted_actions; // the agent's fixed policy, cycled
-    std::string reward_key = "r";        // KeyboardEvent.key, lower case
-    std::string punish_key = "p";
+// How the study ends for a participant: "completed", "screened_out",
+// "excluded", "declined", plus the "already_done" and "abandoned" pages.
+struct Outcome {
+    std::string code;  // the panel's completion code; empty: none (ask to return the submission)
+    std::string page;  // rich-text file in the study folder shown on the completion page
+};
+
+// A generic panel (CloudResearch Connect, SONA, ...): which query parameters
+// carry the ids, and where to send the participant at the end.
+struct PanelAdapter {
+    std::string id_param;                 // e.g. "participantId"
+    std::string session_param;            // optional, e.g. "assignmentId"
+    std::string redirect;                 // template with {code}, {id}, {session}
+};
+
+struct Recruitment {
+    bool prolific = true;
+    bool direct = true;                   // pilots and lab use: no external id
+    std::optional<PanelAdapter> panel;
+    bool mturk = false;                   // legacy: MTurk closed to new requesters in 2026
+};
+
+// A bonus declared in the study, evaluated on the server at completion over
+// the summaries the training phases stored.
+struct BonusRule {
+    std::string id;
+    std::string phase_type = "training"; // which phases' summaries count
+    std::string metric;                   // a key of the training summary, e.g. "accuracy"
+    std::string aggregate = "max";        // "max", "min", "mean", "last"
+    std::string op = ">";                 // ">", ">=", "<", "<="
+    double threshold = 0.0;
+    std::string amount;                   // decimal string in the study currency, e.g. "1.00"
+    std::string currency = "GBP";
+    std::string reason;
 };
 
 struct Study {
+    int format = 2;
     std::string name;
     std::string title;
     std::filesystem::path folder;
-    TrainingBlock training;
-};
-
-// One problem in a study file: where (a JSON pointer such as
-// "/training/step_interval_ms") and what was expected.
-struct StudyError {
-    std::string path;
-    std::string message;
+    int timeout_minutes = 90;             // inactive longer: abandoned, slot released
+    int estimated_minutes = 0;            // for the summary and the consent text
+    Recruitment recruitment;
+    std::map<std::string, Outcome> outcomes;
+    Design design;
+    std::vector<Cell> cells;              // enumerate_cells(design)
+    nlohmann::json phases = nlohmann::json::array(); // validated phase definitions (unresolved)
+    std::vector<BonusRule> bonuses;
+    nlohmann::json strings = nlohmann::json::object(); // the shell's wording ("strings" in study.json)
+    nlohmann::json scales = nlohmann::json::object();  // named Likert scales: name -> [point labels]
+    std::map<std::string, std::string> texts;          // every text file the study names, read at load
+    StudyResources resources;
 };
 
 struct StudyLoad {
@@ -42,5 +79,13 @@ struct StudyLoad {
 
 // Never throws: every problem becomes a StudyError.
 [[nodiscard]] StudyLoad load_study(const std::filesystem::path& folder);
+
+// The phase types the format knows, and which of them run an agent (their
+// "block" goes to the training session).
+[[nodiscard]] bool is_known_phase_type(const std::string& type);
+[[nodiscard]] bool is_training_phase_type(const std::string& type);
+
+// The keys "strings" must define (the wording of the participant shell).
+[[nodiscard]] const std::vector<std::string>& required_string_keys();
 
 } // namespace clicker::study

@@ -1,75 +1,57 @@
-#include "server/study/study.hpp"
-
-#include "temp_dir.hpp"
+// Study-format pieces: the safe rich-text subset and condition references.
+#include "server/study/rich_text.hpp"
+#include "server/study/substitution.hpp"
 
 #include <gtest/gtest.h>
 
-#include <filesystem>
-#include <fstream>
-
 using namespace clicker::study;
-namespace fs = std::filesystem;
+using nlohmann::json;
 
-namespace {
-
-fs::path shipped_study() { return fs::path(CLICKER_SOURCE_DIR) / "studies" / "need-for-speed"; }
-
-// A copy of the shipped study with study.json replaced.
-fs::path study_with(const std::string& json)
+TEST(RichText, ParagraphsListsHeadingsEmphasisAndImages)
 {
-    const auto dir = clicker::testing::fresh_temp_dir("study");
-    fs::copy_file(shipped_study() / "environments.json", dir / "environments.json");
-    std::ofstream(dir / "study.json") << json;
-    return dir;
+    const json nodes = parse_rich_text("# Title\n\nOne *two* **three**\nfour\n\n- a\n- b\n1. x\n\n![A dog](img/dog.png)\n");
+    ASSERT_EQ(nodes.size(), 5u);
+    EXPECT_EQ(nodes[0]["kind"], "h1");
+    EXPECT_EQ(nodes[1]["kind"], "p");
+    EXPECT_EQ(nodes[1]["inline"][1], (json{{"text", "two"}, {"style", "em"}}));
+    EXPECT_EQ(nodes[1]["inline"][3], (json{{"text", "three"}, {"style", "strong"}}));
+    EXPECT_EQ(nodes[1]["inline"][4]["text"], " four");
+    EXPECT_EQ(nodes[2]["kind"], "ul");
+    EXPECT_EQ(nodes[2]["items"].size(), 2u);
+    EXPECT_EQ(nodes[3]["kind"], "ol");
+    EXPECT_EQ(nodes[4], (json{{"kind", "img"}, {"alt", "A dog"}, {"src", "img/dog.png"}}));
+    EXPECT_EQ(rich_text_images(nodes), std::vector<std::string>{"img/dog.png"});
 }
 
-std::vector<std::string> paths_of(const StudyLoad& load)
+TEST(RichText, MarkupIsNeverInterpreted)
 {
-    std::vector<std::string> paths;
-    for (const auto& e : load.errors) {
-        paths.push_back(e.path);
-    }
-    return paths;
+    const json nodes = parse_rich_text("<script>alert(1)</script> *unclosed");
+    ASSERT_EQ(nodes.size(), 1u);
+    EXPECT_EQ(nodes[0]["inline"][0]["text"], "<script>alert(1)</script> *unclosed");
 }
 
-const std::string good = R"({"format":1,"name":"t","title":"T","environments":"environments.json",
-  "training":{"environment":"Move to the blue room","step_interval_ms":500,"scripted_actions":["north"]}})";
-
-} // namespace
-
-TEST(Study, LoadsTheShippedDefaultStudy)
+TEST(Substitution, WholeValuesSplicesAndSelects)
 {
-    const StudyLoad load = load_study(shipped_study());
-    ASSERT_TRUE(load.study) << (load.errors.empty() ? "" : load.errors[0].path + ": " + load.errors[0].message);
-    EXPECT_EQ(load.study->name, "need-for-speed");
-    EXPECT_EQ(load.study->training.environment, "Move to the blue room");
-    EXPECT_EQ(load.study->training.layout.rooms.size(), 3u);
-    EXPECT_FALSE(load.study->training.scripted_actions.empty());
+    const Scope scope{{"condition", {{"ms", 500}, {"name", "Rex"}}}, {"dog", {{"id", "adaptive"}}}};
+    std::vector<StudyError> errors;
+    const json in = {{"a", "$condition.ms"},
+                     {"b", "Train ${condition.name} now"},
+                     {"c", {{"$select", "dog.id"}, {"cases", {{"adaptive", 1}, {"constant", 2}}}}},
+                     {"d", {{"$select", "dog.id"}, {"cases", json::object()}, {"default", "x"}}},
+                     {"e", "costs $5"}};
+    const json out = substitute(in, scope, "/p", errors);
+    EXPECT_TRUE(errors.empty());
+    EXPECT_EQ(out["a"], 500);
+    EXPECT_EQ(out["b"], "Train Rex now");
+    EXPECT_EQ(out["c"], 1);
+    EXPECT_EQ(out["d"], "x");
+    EXPECT_EQ(out["e"], "costs $5");
 }
 
-TEST(Study, AValidMinimalStudyLoads) { EXPECT_TRUE(load_study(study_with(good)).study); }
-
-TEST(Study, EachErrorNamesItsJsonPath)
+TEST(Substitution, UnknownReferencesAreReportedWithTheirPath)
 {
-    auto replace = [](std::string text, const std::string& from, const std::string& to) {
-        text.replace(text.find(from), from.size(), to);
-        return text;
-    };
-    EXPECT_EQ(paths_of(load_study(study_with(replace(good, R"("format":1,)", "")))),
-              std::vector<std::string>{"/format"});
-    EXPECT_EQ(paths_of(load_study(study_with(replace(good, R"("step_interval_ms":500)", R"("step_interval_ms":"fast")")))),
-              std::vector<std::string>{"/training/step_interval_ms"});
-    EXPECT_EQ(paths_of(load_study(study_with(replace(good, R"(["north"])", R"(["north","jump"])")))),
-              std::vector<std::string>{"/training/scripted_actions/1"});
-    EXPECT_EQ(paths_of(load_study(study_with(replace(good, "Move to the blue room", "Move to Mars")))),
-              std::vector<std::string>{"/training/environment"});
-    EXPECT_EQ(paths_of(load_study(study_with(replace(good, R"("name":"t")", R"("name":"Bad Name!")")))),
-              std::vector<std::string>{"/name"});
-}
-
-TEST(Study, UnreadableOrNonJsonFilesAreErrorsNotCrashes)
-{
-    EXPECT_FALSE(load_study("/nonexistent/folder").study);
-    EXPECT_FALSE(load_study(study_with("{ not json")).study);
-    EXPECT_FALSE(load_study(study_with("[]")).study);
+    std::vector<StudyError> errors;
+    (void)substitute(json{{"x", {"$condition.nope"}}}, Scope{{"condition", json::object()}}, "/phases/2", errors);
+    ASSERT_EQ(errors.size(), 1u);
+    EXPECT_EQ(errors[0].path, "/phases/2/x/0");
 }

@@ -1,0 +1,18 @@
+#pragma once
+// The participant HTTP API (docs/PARTICIPANT_API.md):
+//   POST /api/participants     start or resume; body {"query": "<landing query string>"}; sets the cookie
+//   GET  /api/flow             the current phase, resolved, with its wording
+//   POST /api/phases/<index>   submit that phase's result; answered after the commit
+
+#include "server/http/route_table.hpp"
+
+namespace clicker::flow {
+class FlowEngine;
+}
+
+namespace clicker::api {
+
+// `engine` must outlive the routes.
+void add_participant_routes(web::RouteTable& routes, flow::FlowEngine& engine);
+
+} // namespace clicker::api

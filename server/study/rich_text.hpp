@@ -1,0 +1,24 @@
+#pragma once
+// The safe rich-text subset of study text files, parsed on the server into
+// plain JSON nodes the page builds with createElement/textContent (never
+// HTML). docs/STUDY_FORMAT.md, "Text files":
+//   blank line          paragraph break        "# " / "## "   headings
+//   "- " lines          bulleted list          "1. " lines    numbered list
+//   *text* / **text**   emphasis / strong      ![alt](file.png) an image from the study folder
+// Output: [{"kind":"p"|"h1"|"h2"|"ul"|"ol"|"img", "inline":[...]|"items":[[...]]|"src","alt"}]
+// with inline runs {"text": "...", "style": "plain"|"em"|"strong"}.
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace clicker::study {
+
+[[nodiscard]] nlohmann::json parse_rich_text(std::string_view text);
+
+// The image files a text names, to check they exist.
+[[nodiscard]] std::vector<std::string> rich_text_images(const nlohmann::json& nodes);
+
+} // namespace clicker::study
