@@ -129,6 +129,15 @@ TEST(ResearcherRoutes, SignInCookieCsrfAndSignOut)
     const auto dash = request(server.port(), http::verb::get, "/api/researcher/dashboard", {{"Cookie", cookie}});
     ASSERT_EQ(dash.result(), http::status::ok) << dash.body();
     EXPECT_TRUE(nlohmann::json::parse(dash.body()).contains("studies"));
+    // The dashboard page for a signed-in researcher; the sign-in page (status 401) for anyone else.
+    const auto page = request(server.port(), http::verb::get, "/researcher/", {{"Cookie", cookie}});
+    EXPECT_EQ(page.result(), http::status::ok);
+    EXPECT_NE(page.body().find("dashboard.js"), std::string::npos);
+    const auto anonymous = request(server.port(), http::verb::get, "/researcher/");
+    EXPECT_EQ(anonymous.result(), http::status::unauthorized);
+    EXPECT_NE(anonymous.body().find("sign-in-form"), std::string::npos);
+    EXPECT_EQ(anonymous.body().find("dashboard.js"), std::string::npos);
+    EXPECT_EQ(request(server.port(), http::verb::get, "/researcher/sign_in.js").result(), http::status::ok);
 
     const auto codebook = request(server.port(), http::verb::get, "/api/researcher/export/codebook.csv", {{"Cookie", cookie}});
     ASSERT_EQ(codebook.result(), http::status::ok);
