@@ -4,6 +4,10 @@
 // outlives every session.
 
 #include "server/http/route_table.hpp"
+#include "server/net/beast.hpp"
+#include "server/session/lateness_histogram.hpp"
+#include "server/session/session_registry.hpp"
+#include "server/training/plan_cache.hpp"
 #include "server/study/study.hpp"
 
 #include <atomic>
@@ -14,6 +18,10 @@
 
 namespace clicker::storage {
 class Writer;
+}
+
+namespace clicker::flow {
+class TrainingGateway;
 }
 
 namespace clicker::net {
@@ -30,9 +38,17 @@ struct ServerContext {
     std::filesystem::path db_file;
     study::Study study;
     storage::Writer* writer = nullptr;
+    flow::TrainingGateway* training_gateway = nullptr; // the study engine's flow (set by clicker serve)
     web::RouteTable routes; // filled before the listener starts, read-only after
     std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
     ServerCounters counters;
+    // Live training (server/session): the sessions by participant block, the
+    // shared planning precompute with its pool, the step-lateness histogram
+    // for /healthz, and the executor whose strands the sessions run on.
+    session::SessionRegistry training_sessions;
+    training::PlanCache plans{1};
+    session::LatenessHistogram step_lateness;
+    asio::any_io_executor session_executor;
 };
 
 } // namespace clicker::net
