@@ -19,7 +19,8 @@ for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
 # Node.js may come from Debian or elsewhere: only install it if there is none.
-if [ "$mode" = test ] && ! command -v npm >/dev/null 2>&1; then
+# Both modes need npm: web/ installs the dashboard's plotting library.
+if ! command -v npm >/dev/null 2>&1; then
   missing+=(nodejs npm)
 fi
 
@@ -29,6 +30,12 @@ if [ ${#missing[@]} -gt 0 ]; then
   [ "$(id -u)" -eq 0 ] || sudo="sudo"
   $sudo apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+# The researcher dashboard's plotting library (uPlot), pinned by
+# web/package-lock.json and served by clicker from web/node_modules (no CDN).
+if [ ! -d web/node_modules/uplot ] || [ web/package-lock.json -nt web/node_modules/.package-lock.json ]; then
+  (cd web && npm ci --no-audit --no-fund --loglevel=error)
 fi
 
 if [ "$mode" = test ]; then

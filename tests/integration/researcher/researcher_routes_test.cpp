@@ -138,6 +138,11 @@ TEST(ResearcherRoutes, SignInCookieCsrfAndSignOut)
     EXPECT_NE(anonymous.body().find("sign-in-form"), std::string::npos);
     EXPECT_EQ(anonymous.body().find("dashboard.js"), std::string::npos);
     EXPECT_EQ(request(server.port(), http::verb::get, "/researcher/sign_in.js").result(), http::status::ok);
+    // The plotting library from our own origin (scripts/setup.sh runs npm ci in web/).
+    const auto uplot = request(server.port(), http::verb::get, "/vendor/uPlot.esm.js");
+    EXPECT_EQ(uplot.result(), http::status::ok);
+    EXPECT_NE(std::string(uplot[http::field::content_type]).find("javascript"), std::string::npos);
+    EXPECT_NE(request(server.port(), http::verb::get, "/vendor/../package.json").result(), http::status::ok);
 
     const auto codebook = request(server.port(), http::verb::get, "/api/researcher/export/codebook.csv", {{"Cookie", cookie}});
     ASSERT_EQ(codebook.result(), http::status::ok);
