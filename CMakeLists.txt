@@ -30,8 +30,9 @@ if(CLICKER_BUILD_TESTS)
 endif()
 
 # `cmake --install build --prefix /usr/local` (deploy/install.sh): the binary,
-# and the web front end and studies where `clicker serve` looks for them.
+# and the web front end and studies where `clicker serve` looks for them. The
+# front end includes web/node_modules (the plotting library scripts/setup.sh
+# installed from npm), which /vendor/ serves.
 include(GNUInstallDirs)
 install(TARGETS clicker RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY web studies DESTINATION ${CMAKE_INSTALL_DATADIR}/clicker
-        PATTERN "node_modules" EXCLUDE)
+install(DIRECTORY web studies DESTINATION ${CMAKE_INSTALL_DATADIR}/clicker)
