@@ -142,6 +142,7 @@ int serve(const cli::ParsedArgs& args)
     const std::string base = "http://" + host + ":" + std::to_string(bound.port());
     std::cout << "clicker " << CLICKER_VERSION << " serving study '" << context.study.name << "'\n"
               << "  participant URL: " << base << "/\n"
+              << "  researcher URL:  " << base << "/researcher/\n"
               << "  health:          " << base << "/healthz\n"
               << "  database:        " << std::filesystem::absolute(db_file).string() << "\n"
               << "listening on " << base << "/" << std::endl;
