@@ -8,7 +8,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-scripts/setup.sh run
+bash scripts/setup.sh run
 cmake --preset release >/dev/null
 cmake --build --preset release --target clicker
 cmake --install build --prefix /usr/local

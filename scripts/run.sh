@@ -5,7 +5,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-scripts/setup.sh run
+bash scripts/setup.sh run
 cmake --preset release >/dev/null
 cmake --build --preset release --target clicker
 mkdir -p data

@@ -6,7 +6,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-scripts/setup.sh test
+bash scripts/setup.sh test
 
 jobs=$(nproc)
 echo "== Release build: unit, integration and browser tests"
