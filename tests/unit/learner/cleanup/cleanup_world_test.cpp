@@ -1,6 +1,8 @@
 #include "learner/cleanup/ascii_map.hpp"
 #include "learner/cleanup/cleanup_world.hpp"
 
+#include "tests/unit/learner/support/cleanup_maps.hpp"
+
 #include <gtest/gtest.h>
 
 #include <stdexcept>
@@ -8,25 +10,8 @@
 namespace clicker::learner::cleanup {
 namespace {
 
-constexpr ActionId N = id(Action::north);
-constexpr ActionId S = id(Action::south);
-constexpr ActionId E = id(Action::east);
-constexpr ActionId W = id(Action::west);
-constexpr ActionId P = id(Action::pull);
-constexpr ActionId X = id(Action::noop);
+using namespace clicker::learner::testing;
 
-// "Move to the blue room" of 2015: green room0, blue room1, red room2.
-const std::vector<std::string> blue_room_map{
-    "#########", // 8
-    "#ggg#bbb#", // 7
-    "#ggg#bbb#", // 6
-    "#ggg#bbb#", // 5
-    "##+###+##", // 4
-    "#rrrrrrr#", // 3
-    "#rrrArrr#", // 2
-    "#rrrrrrr#", // 1
-    "#########", // 0
-};
 
 Positions at(const CleanupWorld& w, int ax, int ay)
 {

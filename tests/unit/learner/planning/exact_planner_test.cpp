@@ -4,6 +4,8 @@
 #include "learner/planning/exact_planner.hpp"
 #include "learner/planning/exact_task_policy.hpp"
 
+#include "tests/unit/learner/support/cleanup_maps.hpp"
+
 #include <gtest/gtest.h>
 
 #include <map>
@@ -12,26 +14,8 @@
 namespace clicker::learner::planning {
 namespace {
 
-using cleanup::Action;
-using cleanup::id;
-constexpr ActionId N = id(Action::north);
-constexpr ActionId S = id(Action::south);
-constexpr ActionId E = id(Action::east);
-constexpr ActionId W = id(Action::west);
-constexpr ActionId P = id(Action::pull);
-constexpr ActionId X = id(Action::noop);
+using namespace clicker::learner::testing;
 
-const std::vector<std::string> blue_room_map{
-    "#########", // 8
-    "#ggg#bbb#", // 7
-    "#ggg#bbb#", // 6
-    "#ggg#bbb#", // 5
-    "##+###+##", // 4
-    "#rrrrrrr#", // 3
-    "#rrrArrr#", // 2
-    "#rrrrrrr#", // 1
-    "#########", // 0
-};
 
 // Hand-computed steps to the blue room (room1) from every cell, base 36:
 // the red room's cells need |x - 6| + |y - 3| to (6,3) plus 2 through
