@@ -7,7 +7,8 @@ set(CLICKER_MIGRATIONS
   0001_init.sql
   0002_participants.sql
   0003_training.sql
-  0004_researchers.sql)
+  0004_researchers.sql
+  0005_step_scoring.sql)
 list(TRANSFORM CLICKER_MIGRATIONS PREPEND ${PROJECT_SOURCE_DIR}/migrations/ OUTPUT_VARIABLE migration_files)
 set(embedded_migrations ${CMAKE_CURRENT_BINARY_DIR}/embedded_migrations.cpp)
 add_custom_command(
