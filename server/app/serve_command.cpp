@@ -3,6 +3,7 @@
 #include "server/app/resource_paths.hpp"
 #include "server/api/participant_routes.hpp"
 #include "server/flow/flow_engine.hpp"
+#include "server/language/language_gateway.hpp"
 #include "server/http/router.hpp"
 #include "server/net/listener.hpp"
 #include "server/net/server_context.hpp"
@@ -112,14 +113,18 @@ int serve(const cli::ParsedArgs& args)
     context.writer = writer.get();
     // The participants' flow state, rebuilt from the database before serving.
     auto flow_engine = std::make_unique<flow::FlowEngine>(context.study, *writer);
+    // Blocks whose task prior is a dog's language model are resolved on their way to the session.
+    auto language_gateway =
+        std::make_unique<language::LanguageGateway>(*flow_engine, context.study.resources, *writer);
     try {
         const auto db = storage::open_database(db_file, storage::Access::read_only);
         flow_engine->restore(*db);
+        language_gateway->restore(*db);
     } catch (const std::exception& e) {
         std::cerr << "clicker serve: cannot read the participants from " << db_file.string() << ": " << e.what() << "\n";
         return 1;
     }
-    context.training_gateway = flow_engine.get();
+    context.training_gateway = language_gateway.get();
     api::add_participant_routes(context.routes, *flow_engine);
     web::add_core_routes(context.routes);
     researcher::add_researcher_routes(context);

@@ -1,6 +1,7 @@
 #include "server/session/block_check.hpp"
 
 #include "learner/cleanup/cleanup_world.hpp"
+#include "server/language/language_check.hpp"
 
 #include <algorithm>
 
@@ -59,6 +60,14 @@ std::vector<study::StudyError> check_runnable(const BlockSpec& spec, const std::
         spec.learner.task_prior_probabilities.size() != tasks.size()) {
         fail("learner/task_prior/probabilities", "needs one probability for each of the environment's " +
                                                      std::to_string(tasks.size()) + " task_hypotheses");
+    }
+    if (spec.learner.task_prior == training::TaskPriorSource::language) {
+        if (spec.learner.kind != LearnerKind::goal_sabl) {
+            fail("learner/task_prior/source", "a language prior needs the goal_sabl learner");
+        } else {
+            auto language = language::check_language_prior(spec, *env, resources, json_path);
+            errors.insert(errors.end(), language.begin(), language.end());
+        }
     }
     for (std::size_t i = 0; i < spec.learner.script.size(); ++i) {
         if (!learner::cleanup::parse_action(spec.learner.script[i])) {

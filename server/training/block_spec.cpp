@@ -218,7 +218,7 @@ void parse_learner(const Reader& outer, const json& obj, LearnerSpec& out, std::
         if (!tp->is_object()) {
             t.fail("", "expected an object {\"source\": \"uniform\" | \"given\" | \"language\"}");
         } else {
-            t.unknown_keys(*tp, {"source", "probabilities"});
+            t.unknown_keys(*tp, {"source", "probabilities", "dog", "pretrained", "language"});
             if (auto src = choice<TaskPriorSource>(t, *tp, "source",
                                                    {{"uniform", TaskPriorSource::uniform},
                                                     {"given", TaskPriorSource::given},
@@ -227,8 +227,24 @@ void parse_learner(const Reader& outer, const json& obj, LearnerSpec& out, std::
                 out.task_prior = *src;
             }
             if (out.task_prior == TaskPriorSource::language) {
-                t.fail("source", "\"language\" needs the language model (issue 8), which is not available yet; use "
-                                 "\"uniform\" or \"given\"");
+                // Which of the participant's dogs hears the command: each dog
+                // keeps its own language model across blocks (server/language).
+                out.language_dog = t.text(*tp, "dog", true).value_or("");
+                if (out.language_dog.empty() && tp->contains("dog")) {
+                    t.fail("dog", "expected a non-empty name");
+                }
+                out.language_pretrained = t.text(*tp, "pretrained", false).value_or("");
+            }
+            if (out.task_prior == TaskPriorSource::given) {
+                // A prior the language model resolved carries where it came
+                // from, so the stored block says which dog's model made it.
+                if (const json* lang = t.find(*tp, "language")) {
+                    if (!lang->is_object() || !lang->contains("dog") || !(*lang)["dog"].is_string()) {
+                        t.fail("language", "expected {\"dog\": name, ...} (written by the server)");
+                    } else {
+                        out.language_dog = (*lang)["dog"].get<std::string>();
+                    }
+                }
             }
             if (out.task_prior == TaskPriorSource::given) {
                 const json* p = t.object(*tp, "probabilities", true);

@@ -21,8 +21,9 @@ enum class InputMode { feedback, action };
 enum class LearnerKind { goal_sabl, contextual_sabl, isabl, m0, m_plus0, tamer, coach, q_sfra, q_sfaa, scripted };
 enum class PolicyMode { exact, burlap_2015 };
 // Where the prior over task hypotheses comes from. `given` carries explicit
-// probabilities; the language model (issue 8) resolves `language` into
-// `given` when the block is assigned, so sessions only ever see those two.
+// probabilities; server/language resolves `language` (the dog's command-
+// language model) into `given` when the block is assigned, so sessions only
+// ever see uniform or given.
 enum class TaskPriorSource { uniform, given, language };
 
 struct StrategySpec {
@@ -39,6 +40,8 @@ struct LearnerSpec {
     std::vector<StrategySpec> strategies; // empty: the July-2015 set (default_2015_strategies)
     TaskPriorSource task_prior = TaskPriorSource::uniform;
     std::map<std::string, double> task_prior_probabilities; // for `given`, by task name
+    std::string language_dog;        // `language`: the participant's dog whose model gives the prior
+    std::string language_pretrained; // `language`: a study resource the dog's model starts from (empty: fresh)
     double alpha = 0.1, gamma = 0.95, epsilon = 0.0;         // Q-learning (SfRA/SfAA)
     std::vector<std::string> script;                          // scripted: action names, cycled
 };

@@ -116,8 +116,20 @@ TEST(BlockCheck, SaysPlainlyWhatLiveSessionsDoNotRunYet)
     json b = good_block();
     b["domain"] = "chase";
     EXPECT_EQ(only_error_path(b), "/phases/3/block/domain");
-    b = good_block();
+}
+
+TEST(BlockCheck, ALanguagePriorNamesItsDogAndAnExistingPretrainedModel)
+{
+    json b = good_block();
     b["learner"]["task_prior"] = {{"source", "language"}};
+    EXPECT_EQ(only_error_path(b), "/phases/3/block/learner/task_prior/dog");
+    b["learner"]["task_prior"] = {{"source", "language"}, {"dog", "first"}};
+    EXPECT_TRUE(check_block(b, "/phases/3/block", catalog()).empty());
+    b["learner"]["task_prior"]["pretrained"] = "no_such_resource";
+    EXPECT_EQ(only_error_path(b), "/phases/3/block/learner/task_prior/pretrained");
+    b["learner"]["task_prior"] = {{"source", "language"}, {"dog", "first"}};
+    b["learner"]["type"] = "scripted";
+    b["learner"]["script"] = {"east"};
     EXPECT_EQ(only_error_path(b), "/phases/3/block/learner/task_prior/source");
 }
 

@@ -1,0 +1,70 @@
+#include "server/language/dog_models.hpp"
+
+#include <SQLiteCpp/SQLiteCpp.h>
+
+#include <stdexcept>
+
+namespace clicker::language {
+
+using learner::language::LanguageModel;
+
+DogModels::DogModels(std::map<std::string, nlohmann::json> pretrained) : pretrained_json_(std::move(pretrained)) {}
+
+const LanguageModel& DogModels::pretrained_locked(const std::string& name)
+{
+    if (auto it = pretrained_.find(name); it != pretrained_.end()) {
+        return it->second;
+    }
+    const auto it = pretrained_json_.find(name);
+    if (it == pretrained_json_.end()) {
+        throw std::invalid_argument("the study has no resource called \"" + name + "\" for a pre-trained dog");
+    }
+    // A pre-trained set runs EM once; every dog that starts from it copies the result.
+    return pretrained_.emplace(name, LanguageModel::deserialise(it->second.dump())).first->second;
+}
+
+LanguageModel& DogModels::model_locked(const DogKey& dog, const std::string& pretrained)
+{
+    if (auto it = dogs_.find(dog); it != dogs_.end()) {
+        return it->second;
+    }
+    if (pretrained.empty()) {
+        return dogs_.emplace(dog, LanguageModel{}).first->second;
+    }
+    return dogs_.emplace(dog, pretrained_locked(pretrained)).first->second;
+}
+
+std::vector<learner::language::TaskProbability> DogModels::prior(const DogKey& dog, const std::string& pretrained,
+                                                                 const std::string& command,
+                                                                 const learner::cleanup::Layout& start)
+{
+    std::scoped_lock lock(mutex_);
+    return model_locked(dog, pretrained).prior(command, start);
+}
+
+std::string DogModels::learn(const DogKey& dog, const std::string& pretrained, const std::string& command,
+                             const learner::cleanup::Layout& start,
+                             const std::vector<learner::language::TaskProbability>& posterior)
+{
+    std::scoped_lock lock(mutex_);
+    auto& model = model_locked(dog, pretrained);
+    model.learn(command, start, posterior);
+    return model.serialise();
+}
+
+void DogModels::restore(SQLite::Database& db)
+{
+    // The last block of each dog holds its current model.
+    SQLite::Statement s(db, "SELECT participant_id, dog, model FROM language_models AS m WHERE at_us = "
+                            "(SELECT MAX(at_us) FROM language_models WHERE participant_id = m.participant_id AND "
+                            "dog = m.dog) ORDER BY participant_id, dog, phase_index DESC, attempt DESC");
+    std::scoped_lock lock(mutex_);
+    while (s.executeStep()) {
+        DogKey key{s.getColumn(0).getString(), s.getColumn(1).getString()};
+        if (!dogs_.contains(key)) {
+            dogs_.emplace(std::move(key), LanguageModel::deserialise(s.getColumn(2).getString()));
+        }
+    }
+}
+
+} // namespace clicker::language

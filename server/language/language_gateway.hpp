@@ -1,0 +1,61 @@
+#pragma once
+// Puts the dog's command-language model between the study engine and live
+// training (issue 8). A block whose learner asks for
+// `"task_prior": {"source": "language", "dog": NAME}` gets, when it is
+// assigned, the prior P(task | command, start state) from that participant's
+// dog NAME, written into the block as `"source": "given"` with the dog named
+// under "language" (so the stored block shows where the prior came from).
+// When the block ends, the dog learns from the task posterior it ended with,
+// and the prior, the posterior and the model after learning are stored
+// (language_models) before the study engine hears the outcome.
+//
+// It decorates the study engine's TrainingGateway, so neither the flow nor
+// the session knows language models exist.
+
+#include "server/flow/training_gateway.hpp"
+#include "server/language/dog_models.hpp"
+#include "server/study/study_resources.hpp"
+
+#include <cstdint>
+#include <functional>
+#include <mutex>
+#include <set>
+#include <string>
+#include <tuple>
+
+namespace SQLite {
+class Database;
+}
+
+namespace clicker::storage {
+class Writer;
+}
+
+namespace clicker::language {
+
+class LanguageGateway final : public flow::TrainingGateway {
+public:
+    using Clock = std::function<std::int64_t()>; // microseconds since the Unix epoch
+
+    LanguageGateway(flow::TrainingGateway& study_engine, const study::StudyResources& resources,
+                    storage::Writer& writer, Clock clock = {});
+
+    // Reads every dog's latest model and the blocks already learned from
+    // (before serving; blocking is fine then).
+    void restore(SQLite::Database& db);
+
+    std::optional<flow::TrainingAssignment> current_training(std::string_view participant_token) override;
+    void training_finished(const flow::TrainingAssignment& assignment, const flow::TrainingOutcome& outcome,
+                           std::function<void(bool ok)> done) override;
+
+private:
+    flow::TrainingGateway& study_engine_;
+    const study::StudyResources& resources_;
+    storage::Writer& writer_;
+    Clock clock_;
+    DogModels dogs_;
+    std::mutex mutex_;
+    std::set<std::tuple<std::string, int, int>> learned_; // (participant, phase, attempt) already learned from
+};
+
+} // namespace clicker::language
