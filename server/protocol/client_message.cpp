@@ -31,6 +31,32 @@ bool read_counter(const json& obj, const char* key, std::int64_t& out, std::stri
     return true;
 }
 
+bool read_time(const json& obj, const char* key, double& out, std::string& error)
+{
+    const auto t = obj.find(key);
+    if (t == obj.end() || !t->is_number() || !std::isfinite(t->get<double>()) || t->get<double>() < 0.0) {
+        error = std::string("'") + key + "' must be the page's performance.now() in milliseconds";
+        return false;
+    }
+    out = t->get<double>();
+    return true;
+}
+
+bool read_input(const json& obj, InputDevice& out, std::string& error)
+{
+    const auto input = obj.find("input");
+    const std::string* device = input != obj.end() && input->is_string() ? &input->get_ref<const std::string&>() : nullptr;
+    if (device && *device == "button") {
+        out = InputDevice::button;
+    } else if (device && *device == "key") {
+        out = InputDevice::key;
+    } else {
+        error = "'input' must be \"button\" or \"key\"";
+        return false;
+    }
+    return true;
+}
+
 ClientMessage parse_feedback(const json& obj)
 {
     FeedbackMessage m;
@@ -44,35 +70,28 @@ ClientMessage parse_feedback(const json& obj)
         return ParseError{"'value' must be 1 (reward) or -1 (punish)"};
     }
     m.value = static_cast<int>(value->get<std::int64_t>());
-    const auto input = obj.find("input");
-    if (input == obj.end() || !input->is_string()) {
-        return ParseError{"'input' must be \"button\" or \"key\""};
+    if (!read_input(obj, m.input, error) || !read_time(obj, "t", m.client_time_ms, error)) {
+        return ParseError{error};
     }
-    const auto& device = input->get_ref<const std::string&>();
-    if (device == "button") {
-        m.input = InputDevice::button;
-    } else if (device == "key") {
-        m.input = InputDevice::key;
-    } else {
-        return ParseError{"'input' must be \"button\" or \"key\""};
-    }
-    const auto t = obj.find("t");
-    if (t == obj.end() || !t->is_number() || !std::isfinite(t->get<double>()) || t->get<double>() < 0.0) {
-        return ParseError{"'t' must be the page's performance.now() in milliseconds"};
-    }
-    m.client_time_ms = t->get<double>();
     return m;
 }
 
-bool read_time(const json& obj, const char* key, double& out, std::string& error)
+ClientMessage parse_suggest(const json& obj)
 {
-    const auto t = obj.find(key);
-    if (t == obj.end() || !t->is_number() || !std::isfinite(t->get<double>()) || t->get<double>() < 0.0) {
-        error = std::string("'") + key + "' must be the page's performance.now() in milliseconds";
-        return false;
+    SuggestMessage m;
+    std::string error;
+    if (!read_counter(obj, "seq", m.seq, error) || !read_counter(obj, "step", m.step, error)) {
+        return ParseError{error};
     }
-    out = t->get<double>();
-    return true;
+    const auto action = obj.find("action");
+    if (action == obj.end() || !action->is_string() || action->get_ref<const std::string&>().size() > 16) {
+        return ParseError{"'action' must be the name of a direction, e.g. \"north\""};
+    }
+    m.action = action->get<std::string>();
+    if (!read_input(obj, m.input, error) || !read_time(obj, "t", m.client_time_ms, error)) {
+        return ParseError{error};
+    }
+    return m;
 }
 
 ClientMessage parse_finish(const json& obj)
@@ -160,6 +179,9 @@ ClientMessage parse_client_message(std::string_view text)
     const auto& name = type->get_ref<const std::string&>();
     if (name == "feedback") {
         return parse_feedback(doc);
+    }
+    if (name == "suggest") {
+        return parse_suggest(doc);
     }
     if (name == "rendered") {
         return parse_rendered(doc);

@@ -23,6 +23,16 @@ struct FeedbackMessage {
     double client_time_ms = 0.0; // performance.now() at the press
 };
 
+// An action suggestion (Raza et al.'s action assignment): the action the
+// participant wants the agent to take from the state on screen.
+struct SuggestMessage {
+    std::int64_t seq = 0;        // the same counter as feedback
+    std::int64_t step = 0;       // the step index on screen at the press
+    std::string action;          // a direction name; the session checks it against the domain
+    InputDevice input = InputDevice::button;
+    double client_time_ms = 0.0;
+};
+
 // The participant pressed "Finish training" (LAMBDAS' stop rule).
 struct FinishMessage {
     std::int64_t seq = 0;
@@ -61,7 +71,7 @@ struct ParseError {
     std::string reason;
 };
 
-using ClientMessage = std::variant<FeedbackMessage, FinishMessage, RenderedMessage, PongMessage, PauseMessage,
+using ClientMessage = std::variant<FeedbackMessage, SuggestMessage, FinishMessage, RenderedMessage, PongMessage, PauseMessage,
                                    ResumeMessage, ParseError>;
 
 [[nodiscard]] ClientMessage parse_client_message(std::string_view text);

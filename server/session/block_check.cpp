@@ -17,17 +17,35 @@ std::vector<study::StudyError> check_runnable(const BlockSpec& spec, const std::
     auto fail = [&](const std::string& key, std::string message) {
         errors.push_back({json_path + "/" + key, std::move(message)});
     };
-    // What the live step loop runs today; the format already describes the
-    // rest, and this says plainly when a study asks for more.
-    if (spec.domain != Domain::cleanup) {
-        fail("domain", std::string("live sessions do not run the ") + training::domain_name(spec.domain) +
-                           " domain yet; use \"cleanup\"");
+    // Which learners each domain's live agent runs (server/training/*_agent).
+    const auto kind = spec.learner.kind;
+    if (spec.domain == Domain::chase) {
+        const bool runs = kind == LearnerKind::contextual_sabl || kind == LearnerKind::isabl || kind == LearnerKind::m0 ||
+                          kind == LearnerKind::m_plus0 || kind == LearnerKind::tamer || kind == LearnerKind::coach;
+        if (!runs) {
+            fail("learner/type", std::string("the chase task runs contextual_sabl, isabl, m0, m+0, tamer or coach, not ") +
+                                     training::learner_kind_name(kind));
+        }
+        if (kind == LearnerKind::contextual_sabl && spec.learner.strategies.size() != 1) {
+            fail("learner/strategies", "contextual_sabl knows the trainer's strategy: give exactly one "
+                                       "{name, mu_plus, mu_minus, epsilon, prior}");
+        }
+        if (kind == LearnerKind::isabl && !spec.learner.strategies.empty() &&
+            !(spec.learner.strategies[0].epsilon > 0.0)) {
+            fail("learner/strategies/0/epsilon", "isabl needs a trainer error rate above 0");
+        }
         return errors;
     }
-    if (spec.learner.kind != LearnerKind::goal_sabl && spec.learner.kind != LearnerKind::scripted) {
-        fail("learner/type", std::string("live sessions do not run the ") +
-                                 training::learner_kind_name(spec.learner.kind) +
-                                 " learner in Cleanup yet; use \"goal_sabl\" or \"scripted\"");
+    if (spec.domain == Domain::sokoban) {
+        if (kind != LearnerKind::q_sfra && kind != LearnerKind::q_sfaa) {
+            fail("learner/type", std::string("a Sokoban block runs q_sfra or q_sfaa, not ") +
+                                     training::learner_kind_name(kind));
+        }
+        return errors;
+    }
+    if (kind != LearnerKind::goal_sabl && kind != LearnerKind::scripted) {
+        fail("learner/type", std::string("live sessions do not run the ") + training::learner_kind_name(kind) +
+                                 " learner in Cleanup; use \"goal_sabl\" or \"scripted\"");
     }
     const auto* env = resources.environment(spec.environment);
     if (!env) {

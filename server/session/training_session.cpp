@@ -1,6 +1,5 @@
 #include "server/session/training_session.hpp"
 
-#include "learner/cleanup/cleanup_world.hpp"
 #include "server/protocol/server_message.hpp"
 #include "server/session/lateness_histogram.hpp"
 #include "server/session/session_id.hpp"
@@ -8,6 +7,7 @@
 #include "server/session/state_json.hpp"
 #include "server/storage/writer.hpp"
 #include "server/study/study_resources.hpp"
+#include "server/training/make_agent.hpp"
 #include "server/training/plan_cache.hpp"
 
 #include <SQLiteCpp/Database.h>
@@ -22,7 +22,6 @@ namespace clicker::session {
 namespace {
 
 using nlohmann::json;
-namespace lc = learner::cleanup;
 
 constexpr auto ping_every = std::chrono::seconds(2);
 constexpr std::size_t top_actions = 3;
@@ -33,7 +32,7 @@ ClockSource clock_of(const std::shared_ptr<Scheduler>& s)
     return ClockSource{[s] { return s->now(); }, [s] { return s->wall_now_us(); }};
 }
 
-json top_probabilities(const Eigen::VectorXd& p)
+json top_probabilities(const Eigen::VectorXd& p, const training::Agent& agent)
 {
     std::vector<std::size_t> order(static_cast<std::size_t>(p.size()));
     std::iota(order.begin(), order.end(), 0);
@@ -45,7 +44,7 @@ json top_probabilities(const Eigen::VectorXd& p)
         if (v <= 0.0) {
             break;
         }
-        out.push_back({std::string(lc::action_name(order[i])), v});
+        out.push_back({agent.action_name(order[i]), v});
     }
     return out;
 }
@@ -74,6 +73,7 @@ SessionSnapshot TrainingSession::snapshot() const
     s.stop_reason = stop_reason_;
     s.passed = passed_;
     s.beliefs = agent_ ? agent_->beliefs() : json(nullptr);
+    s.learner_state = agent_ ? agent_->learner_state() : json(nullptr);
     s.actions = actions_;
     s.credited = credited_;
     return s;
@@ -125,6 +125,13 @@ void TrainingSession::start()
                 p.received_us = fb.getColumn(6).getInt64();
                 stored->feedback.emplace_back(fb.getColumn(2).getInt64(), p);
             }
+            SQLite::Statement sg(db, "SELECT credited_step, client_seq, action FROM training_suggestions WHERE "
+                                     "session_id = ? ORDER BY received_us, client_seq");
+            sg.bind(1, stored->session_id);
+            while (sg.executeStep()) {
+                stored->suggestions.emplace_back(sg.getColumn(0).getInt64(), sg.getColumn(1).getInt64(),
+                                                 sg.getColumn(2).getString());
+            }
         },
         [self = shared_from_this(), stored](bool ok) {
             if (!ok) {
@@ -159,9 +166,16 @@ void TrainingSession::on_loaded(std::shared_ptr<Stored> stored)
                                                                                               parsed.errors[0].message));
     }
     spec_ = std::move(parsed.spec);
-    environment_ = services_.resources ? services_.resources->environment(spec_->environment) : nullptr;
-    if (!environment_) {
-        return fail("the study has no environment called " + spec_->environment);
+    if (spec_->domain == training::Domain::cleanup) {
+        environment_ = services_.resources ? services_.resources->environment(spec_->environment) : nullptr;
+        if (!environment_) {
+            return fail("the study has no environment called " + spec_->environment);
+        }
+    }
+    if (ended_) {
+        // Nothing to rebuild: a reconnect only hears how the block ended.
+        ready_ = true;
+        return;
     }
     if (!stored->found) {
         store(
@@ -190,28 +204,47 @@ void TrainingSession::on_loaded(std::shared_ptr<Stored> stored)
             carried_[credited_step].push_back(press);
         }
     }
+    for (const auto& sg : stored->suggestions) {
+        seen_seqs_.insert(std::get<1>(sg));
+        ++presses_;
+    }
     auto steps = std::make_shared<std::vector<StoredStep>>(std::move(stored->steps));
-    auto replay = [self = shared_from_this(), steps](std::shared_ptr<const learner::planning::EnvironmentPlans> plans,
-                                                    const std::string& error) {
+    auto suggestions = std::make_shared<decltype(stored->suggestions)>(std::move(stored->suggestions));
+    auto replay = [self = shared_from_this(), steps, suggestions](
+                      std::shared_ptr<const learner::planning::EnvironmentPlans> plans, const std::string& error) {
         self->on_plans(std::move(plans), error);
         if (!self->agent_) {
             return;
         }
+        for (const auto& [credited_step, seq, name] : *suggestions) {
+            if (const auto a = self->agent_->suggestible_action(name)) {
+                self->suggestions_[credited_step].push_back({seq, *a});
+            }
+        }
+        // The same calls, in the same order, as the live steps made.
         for (const auto& s : *steps) {
-            const auto choice = self->agent_->choose();
-            const std::string name(lc::action_name(choice.action));
+            const auto choice = self->take_choice();
+            const std::string name = self->agent_->action_name(choice.action);
             if (name != s.action || s.index != self->completed_) {
                 return self->fail("the stored steps do not replay (step " + std::to_string(s.index) + ": stored " +
                                   s.action + ", replayed " + name + ")");
             }
+            const std::int64_t window = self->window_of(std::llround(s.interval_ms * 1000.0));
             self->agent_->apply(choice.action);
-            self->agent_->credit(static_cast<learner::Feedback>(s.credited));
+            if (self->action_input()) {
+                const int omega = self->credit_suggestion(s.index);
+                if (omega != s.credited) {
+                    return self->fail("the stored suggestions do not replay (step " + std::to_string(s.index) + ")");
+                }
+            } else {
+                self->agent_->credit(static_cast<learner::Feedback>(s.credited));
+            }
             if (!self->goal_step_ && self->agent_->at_target_goal()) {
                 self->goal_step_ = s.index;
             }
             self->actions_.push_back(name);
             self->credited_.push_back(s.credited);
-            self->active_us_ += static_cast<std::int64_t>(s.interval_ms * 1000.0);
+            self->active_us_ += window;
             ++self->completed_;
         }
         self->ready_ = true;
@@ -220,7 +253,7 @@ void TrainingSession::on_loaded(std::shared_ptr<Stored> stored)
         }
         self->maybe_begin();
     };
-    if (spec_->learner.kind == training::LearnerKind::goal_sabl && !ended_) {
+    if (spec_->learner.kind == training::LearnerKind::goal_sabl) {
         if (!services_.plans) {
             return fail("no planner is available");
         }
@@ -245,7 +278,7 @@ void TrainingSession::on_plans(std::shared_ptr<const learner::planning::Environm
         return fail("planning failed: " + error);
     }
     try {
-        agent_.emplace(*spec_, *environment_, std::move(plans), seed_);
+        agent_ = training::make_agent(*spec_, environment_, std::move(plans), seed_);
     } catch (const std::exception& e) {
         fail(std::string("the learner could not be built: ") + e.what());
     }
@@ -314,11 +347,11 @@ void TrainingSession::detach(const Peer* peer)
         }
         self->pause_window("disconnected");
         const auto grace = std::chrono::seconds(self->spec_ ? self->spec_->resume_grace_s : 120);
-        self->grace_timer_->wait_until(self->scheduler_->now() + grace, [self] {
-            if (!self->peer_ && !self->ended_) {
-                self->end("abandoned", false);
+        self->grace_timer_->wait_until(self->scheduler_->now() + grace, self->weakly([](TrainingSession& me) {
+            if (!me.peer_ && !me.ended_) {
+                me.end("abandoned", false);
             }
-        });
+        }));
     });
 }
 
@@ -334,6 +367,8 @@ void TrainingSession::receive(const Peer* peer, std::string text)
             self->send(protocol::error_message(e->reason));
         } else if (const auto* f = std::get_if<protocol::FeedbackMessage>(&message)) {
             self->on_feedback(*f, received);
+        } else if (const auto* sg = std::get_if<protocol::SuggestMessage>(&message)) {
+            self->on_suggest(*sg, received);
         } else if (const auto* r = std::get_if<protocol::RenderedMessage>(&message)) {
             self->on_rendered(*r, received);
         } else if (const auto* p = std::get_if<protocol::PongMessage>(&message)) {
@@ -376,7 +411,7 @@ void TrainingSession::send_welcome()
         prompts.push_back({{"at_step", p.at_step}, {"text", p.text}});
     }
     json block = {{"domain", training::domain_name(s.domain)},
-                  {"command", s.command.empty() ? environment_->command : s.command},
+                  {"command", s.command.empty() && environment_ ? environment_->command : s.command},
                   {"keys", keys},
                   {"labels", s.labels},
                   {"finish_allowed", s.stop.finish_button},
@@ -385,13 +420,18 @@ void TrainingSession::send_welcome()
     if (s.stop.max_steps) {
         block["max_steps"] = *s.stop.max_steps;
     }
+    json environment = agent_->environment_json();
+    if (s.domain == training::Domain::chase) {
+        block["sprites"] = s.chase_sprites;
+        environment["sprites"] = s.chase_sprites;
+    }
     const std::int64_t shown = stepping_ ? open_.index : completed_ - 1;
     const std::int64_t next_seq = seen_seqs_.empty() ? 0 : *seen_seqs_.rbegin() + 1;
     send(protocol::encode("welcome", {{"session_id", id_},
                                       {"resumed", resumed_ || completed_ > 0 || stepping_},
                                       {"block", block},
-                                      {"environment", layout_json(environment_->layout)},
-                                      {"state", positions_json(agent_->positions())},
+                                      {"environment", environment},
+                                      {"state", agent_->state_json()},
                                       {"step", shown},
                                       {"next_seq", next_seq}}));
     send_ping();
@@ -412,18 +452,31 @@ void TrainingSession::begin_step(SteadyTime scheduled)
     OpenStep step;
     step.index = completed_;
     step.state_before = agent_->state_key();
-    // H is computed in the state where the action is chosen, before acting.
-    const training::Choice choice = agent_->choose();
+    // H is computed in the state where the action is chosen, before acting
+    // (with action input, the action was chosen when the previous step was
+    // taken, in this same state, after that step's update).
+    const training::Choice choice = take_choice();
     step.entropy = choice.entropy;
     step.num_applicable = choice.num_applicable;
-    step.top = top_probabilities(choice.distribution);
+    step.top = top_probabilities(choice.distribution, *agent_);
+    step.optimal = agent_->optimal(choice.action);
     const double seconds = s.speed.interval_seconds(choice.entropy);
     const auto interval = interval_duration(seconds);
-    step.interval_ms = static_cast<double>(std::chrono::duration_cast<std::chrono::microseconds>(interval).count()) / 1000.0;
+    const std::int64_t interval_us = std::chrono::duration_cast<std::chrono::microseconds>(interval).count();
+    step.interval_ms = static_cast<double>(interval_us) / 1000.0;
+    step.window_us = window_of(interval_us);
     agent_->apply(choice.action);
-    step.action = std::string(lc::action_name(choice.action));
-    step.state_after = positions_json(agent_->positions());
-    clock_.start(scheduled, interval);
+    step.action = agent_->action_name(choice.action);
+    if (action_input()) {
+        // The suggestions for this action were given while the previous
+        // step was on screen (Raza's Algorithm 2): they are all in.
+        step.credited = credit_suggestion(step.index);
+    }
+    json message = agent_->step_fields();
+    step.state_after = message.contains("state") ? message["state"] : json(nullptr);
+    message["index"] = step.index;
+    message["action"] = step.action;
+    clock_.start(scheduled, std::chrono::microseconds(step.window_us));
     window_.open(step.index);
     if (const auto it = carried_.find(step.index); it != carried_.end()) {
         for (const auto& p : it->second) {
@@ -436,10 +489,45 @@ void TrainingSession::begin_step(SteadyTime scheduled)
     if (services_.lateness) {
         services_.lateness->add(step.sent_us - step.scheduled_us);
     }
-    send(protocol::encode("step", {{"index", step.index}, {"action", step.action}, {"state", step.state_after}}));
+    send(protocol::encode("step", std::move(message)));
     open_ = std::move(step);
     stepping_ = true;
-    step_timer_->wait_until(clock_.deadline(), [self = shared_from_this()] { self->close_step(); });
+    step_timer_->wait_until(clock_.deadline(), weakly([](TrainingSession& me) { me.close_step(); }));
+}
+
+training::Choice TrainingSession::take_choice()
+{
+    if (pending_) {
+        training::Choice c = std::move(*pending_);
+        pending_.reset();
+        return c;
+    }
+    return agent_->choose();
+}
+
+int TrainingSession::credit_suggestion(std::int64_t index)
+{
+    std::optional<learner::ActionId> suggested;
+    if (const auto it = suggestions_.find(index); it != suggestions_.end()) {
+        if (!it->second.empty()) {
+            suggested = it->second.back().action; // the last one counts, as with presses
+        }
+        suggestions_.erase(it);
+    }
+    const int omega = agent_->suggest(suggested);
+    pending_ = agent_->choose();
+    return omega;
+}
+
+std::int64_t TrainingSession::window_of(std::int64_t interval_us) const
+{
+    if (!spec_->stop.time_limit_s) {
+        return interval_us;
+    }
+    // The block ends at its time limit: the step that reaches it gets only
+    // what is left (the presses inside still count for it).
+    const auto limit_us = static_cast<std::int64_t>(std::llround(*spec_->stop.time_limit_s * 1e6));
+    return std::max<std::int64_t>(1, std::min(interval_us, limit_us - active_us_));
 }
 
 void TrainingSession::close_step()
@@ -449,18 +537,24 @@ void TrainingSession::close_step()
     }
     stepping_ = false;
     step_timer_->cancel();
-    const learner::Feedback f = window_.credited();
-    agent_->credit(f);
+    int credited = 0;
+    if (open_.credited) {
+        credited = *open_.credited;
+    } else {
+        const learner::Feedback f = window_.credited();
+        agent_->credit(f);
+        credited = static_cast<int>(f);
+    }
     const std::int64_t closed = now_us();
     const std::int64_t paused = std::chrono::duration_cast<std::chrono::microseconds>(clock_.paused_for()).count();
     const json beliefs = agent_->beliefs();
     store(
-        [id = id_, st = open_, f, closed, paused, beliefs = beliefs.is_null() ? std::string() : beliefs.dump()](
+        [id = id_, st = open_, credited, closed, paused, beliefs = beliefs.is_null() ? std::string() : beliefs.dump()](
             SQLite::Database& db) {
             SQLite::Statement s(db, "INSERT INTO training_steps (session_id, step_index, state_before, action, "
                                     "state_after, entropy, num_applicable, top_probabilities, interval_ms, "
-                                    "scheduled_us, sent_us, closed_us, paused_us, credited_value, beliefs) "
-                                    "VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
+                                    "scheduled_us, sent_us, closed_us, paused_us, credited_value, beliefs, optimal) "
+                                    "VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
             s.bind(1, id);
             s.bind(2, st.index);
             s.bind(3, st.state_before);
@@ -474,18 +568,23 @@ void TrainingSession::close_step()
             s.bind(11, st.sent_us);
             s.bind(12, closed);
             s.bind(13, paused);
-            s.bind(14, static_cast<int>(f));
+            s.bind(14, credited);
             if (beliefs.empty()) {
                 s.bind(15);
             } else {
                 s.bind(15, beliefs);
             }
+            if (st.optimal) {
+                s.bind(16, *st.optimal ? 1 : 0);
+            } else {
+                s.bind(16);
+            }
             s.exec();
         },
         [](bool) {});
     actions_.push_back(open_.action);
-    credited_.push_back(static_cast<int>(f));
-    active_us_ += static_cast<std::int64_t>(open_.interval_ms * 1000.0);
+    credited_.push_back(credited);
+    active_us_ += open_.window_us;
     ++completed_;
     if (!goal_step_ && agent_->at_target_goal()) {
         goal_step_ = open_.index;
@@ -509,7 +608,7 @@ void TrainingSession::close_step()
     if (stop.max_steps && completed_ >= *stop.max_steps) {
         return end("step_limit", true);
     }
-    if (stop.time_limit_s && static_cast<double>(active_us_) >= *stop.time_limit_s * 1e6) {
+    if (stop.time_limit_s && active_us_ >= std::llround(*stop.time_limit_s * 1e6)) {
         return end("time_limit", true);
     }
     if (!peer_ || client_paused_) {
@@ -551,7 +650,7 @@ void TrainingSession::resume_window()
         },
         [](bool) {});
     send(protocol::encode("resumed", json::object()));
-    step_timer_->wait_until(clock_.deadline(), [self = shared_from_this()] { self->close_step(); });
+    step_timer_->wait_until(clock_.deadline(), weakly([](TrainingSession& me) { me.close_step(); }));
 }
 
 void TrainingSession::end(const std::string& reason, bool passed)
@@ -574,6 +673,11 @@ void TrainingSession::end(const std::string& reason, bool passed)
                     {"goal_reached_step", goal_step_ ? json(*goal_step_) : json(nullptr)},
                     {"learned", agent_ && agent_->learned()},
                     {"beliefs", agent_ ? agent_->beliefs() : json(nullptr)}};
+    if (agent_) {
+        for (const auto& [key, value] : agent_->facts().items()) {
+            summary[key] = value;
+        }
+    }
     if (best_clock_) {
         summary["clock"] = {{"rtt_us", best_clock_->first}, {"offset_ms", best_clock_->second}};
     }
@@ -622,16 +726,25 @@ void TrainingSession::end(const std::string& reason, bool passed)
 
 // ---- client events -----------------------------------------------------------------------
 
+void TrainingSession::ack_after_queue(std::int64_t seq)
+{
+    // A resend (or a press after the end): its row, if any, is stored
+    // already or queued ahead of this no-op, so ack once that committed.
+    store([](SQLite::Database&) {}, [self = shared_from_this(), seq](bool ok) {
+        if (ok) {
+            self->send(protocol::ack_message(seq));
+        }
+    });
+}
+
 void TrainingSession::on_feedback(const protocol::FeedbackMessage& m, std::int64_t received_us)
 {
     if (seen_seqs_.contains(m.seq) || ended_ || ending_) {
-        // A resend (or a press after the end): its row, if any, is stored
-        // already or queued ahead of this no-op, so ack once that committed.
-        store([](SQLite::Database&) {}, [self = shared_from_this(), seq = m.seq](bool ok) {
-            if (ok) {
-                self->send(protocol::ack_message(seq));
-            }
-        });
+        return ack_after_queue(m.seq);
+    }
+    if (action_input()) {
+        send(protocol::error_message("this block takes action suggestions, not reward and punishment; feedback " +
+                                     std::to_string(m.seq) + " was not counted"));
         return;
     }
     if (!stepping_) {
@@ -647,10 +760,16 @@ void TrainingSession::on_feedback(const protocol::FeedbackMessage& m, std::int64
     window_.add(p);
     seen_seqs_.insert(m.seq);
     ++presses_;
+    // Scored against the action of the window it is credited to.
+    std::optional<bool> correct;
+    if (open_.optimal) {
+        correct = (m.value == 1) == *open_.optimal;
+    }
     store(
-        [id = id_, p, credited = open_.index](SQLite::Database& db) {
+        [id = id_, p, credited = open_.index, correct](SQLite::Database& db) {
             SQLite::Statement s(db, "INSERT OR IGNORE INTO training_feedback (session_id, client_seq, shown_step, "
-                                    "credited_step, value, input, client_time_ms, received_us) VALUES (?,?,?,?,?,?,?,?)");
+                                    "credited_step, value, input, client_time_ms, received_us, correct) "
+                                    "VALUES (?,?,?,?,?,?,?,?,?)");
             s.bind(1, id);
             s.bind(2, p.seq);
             s.bind(3, p.shown_step);
@@ -659,11 +778,77 @@ void TrainingSession::on_feedback(const protocol::FeedbackMessage& m, std::int64
             s.bind(6, std::string(protocol::to_string(p.input)));
             s.bind(7, p.client_time_ms);
             s.bind(8, p.received_us);
+            if (correct) {
+                s.bind(9, *correct ? 1 : 0);
+            } else {
+                s.bind(9);
+            }
             s.exec();
         },
         [self = shared_from_this(), seq = m.seq](bool ok) {
             self->send(ok ? protocol::ack_message(seq)
                           : protocol::error_message("feedback " + std::to_string(seq) + " was not stored; resend it"));
+        });
+}
+
+void TrainingSession::on_suggest(const protocol::SuggestMessage& m, std::int64_t received_us)
+{
+    if (seen_seqs_.contains(m.seq) || ended_ || ending_) {
+        return ack_after_queue(m.seq);
+    }
+    if (!action_input()) {
+        send(protocol::error_message("this block takes reward and punishment, not action suggestions; suggestion " +
+                                     std::to_string(m.seq) + " was not counted"));
+        return;
+    }
+    const auto action = agent_->suggestible_action(m.action);
+    if (!action) {
+        send(protocol::error_message("\"" + m.action + "\" is not an action you can suggest here"));
+        return;
+    }
+    // The suggestion is for the agent's next action, from the state on
+    // screen (docs/PROTOCOL.md): the step after the one shown.
+    if (!stepping_ && completed_ == 0) {
+        send(protocol::error_message("no step is on screen yet; suggestion " + std::to_string(m.seq) +
+                                     " was not counted"));
+        return;
+    }
+    const std::int64_t shown = stepping_ ? open_.index : completed_ - 1;
+    if (m.step > shown) {
+        send(protocol::error_message("suggestion names step " + std::to_string(m.step) +
+                                     " but the last step shown is " + std::to_string(shown)));
+        return;
+    }
+    const std::int64_t credited = shown + 1;
+    const bool matched = pending_ && pending_->action == *action;
+    const std::optional<bool> correct = agent_->optimal(*action); // in the state on screen
+    suggestions_[credited].push_back({m.seq, *action});
+    seen_seqs_.insert(m.seq);
+    ++presses_;
+    store(
+        [id = id_, m, received_us, credited, matched, correct](SQLite::Database& db) {
+            SQLite::Statement s(db, "INSERT OR IGNORE INTO training_suggestions (session_id, client_seq, shown_step, "
+                                    "credited_step, action, matched, correct, input, client_time_ms, received_us) "
+                                    "VALUES (?,?,?,?,?,?,?,?,?,?)");
+            s.bind(1, id);
+            s.bind(2, m.seq);
+            s.bind(3, m.step);
+            s.bind(4, credited);
+            s.bind(5, m.action);
+            s.bind(6, matched ? 1 : 0);
+            if (correct) {
+                s.bind(7, *correct ? 1 : 0);
+            } else {
+                s.bind(7);
+            }
+            s.bind(8, std::string(protocol::to_string(m.input)));
+            s.bind(9, m.client_time_ms);
+            s.bind(10, received_us);
+            s.exec();
+        },
+        [self = shared_from_this(), seq = m.seq](bool ok) {
+            self->send(ok ? protocol::ack_message(seq)
+                          : protocol::error_message("suggestion " + std::to_string(seq) + " was not stored; resend it"));
         });
 }
 
@@ -694,7 +879,7 @@ void TrainingSession::send_ping()
         pings_.erase(pings_.begin());
     }
     send(protocol::encode("ping", {{"id", id}}));
-    ping_timer_->wait_until(scheduler_->now() + ping_every, [self = shared_from_this()] { self->send_ping(); });
+    ping_timer_->wait_until(scheduler_->now() + ping_every, weakly([](TrainingSession& me) { me.send_ping(); }));
 }
 
 void TrainingSession::on_pong(const protocol::PongMessage& m, std::int64_t received_us)

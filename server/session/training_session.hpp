@@ -22,7 +22,9 @@
 #include "server/session/scheduler.hpp"
 #include "server/session/step_clock.hpp"
 #include "server/training/block_spec.hpp"
-#include "server/training/cleanup_agent.hpp"
+#include "learner/cleanup/layout_json.hpp"
+#include "learner/planning/environment_plans.hpp"
+#include "server/training/agent.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -33,6 +35,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace SQLite {
@@ -69,7 +72,8 @@ struct SessionSnapshot {
     bool ended = false;
     std::string stop_reason;
     bool passed = false;
-    nlohmann::json beliefs;                    // P(t | F) by task, or null
+    nlohmann::json beliefs;                    // the agent's beliefs() (P(t | F) by task for goal_sabl), or null
+    nlohmann::json learner_state;              // the agent's learner_state(): everything its choices depend on
     std::vector<std::string> actions;          // every completed step's action
     std::vector<int> credited;                 // every completed step's credited value
 };
@@ -103,6 +107,11 @@ private:
         int credited = 0;
         double interval_ms = 0;
     };
+    // An action suggestion, as it is kept for the step it is credited to.
+    struct Suggestion {
+        std::int64_t seq = 0;
+        learner::ActionId action = 0;
+    };
     struct Stored {
         bool found = false;
         std::string session_id;
@@ -113,6 +122,7 @@ private:
         bool passed = false;
         std::vector<StoredStep> steps;
         std::vector<std::pair<std::int64_t, Press>> feedback; // (credited_step, press)
+        std::vector<std::tuple<std::int64_t, std::int64_t, std::string>> suggestions; // (credited_step, seq, action)
         std::int64_t pause_count = 0;
     };
     struct OpenStep {
@@ -124,8 +134,11 @@ private:
         std::size_t num_applicable = 0;
         nlohmann::json top;
         double interval_ms = 0;
+        std::int64_t window_us = 0;       // the feedback window: T, or less where the time limit cuts it
         std::int64_t scheduled_us = 0;
         std::int64_t sent_us = 0;
+        std::optional<bool> optimal;      // the action, for the target task
+        std::optional<int> credited;      // set when the step is taken (action input), else at the close
     };
 
     void on_loaded(std::shared_ptr<Stored> stored);
@@ -140,11 +153,33 @@ private:
     void end(const std::string& reason, bool passed);
     void send_ping();
     void on_feedback(const protocol::FeedbackMessage& m, std::int64_t received_us);
+    void on_suggest(const protocol::SuggestMessage& m, std::int64_t received_us);
+    // A client event seen before (or after the end): ack it once its row committed.
+    void ack_after_queue(std::int64_t seq);
+    // Takes the next action: the pending one (action input) or a new choice.
+    training::Choice take_choice();
+    // Action input: credits step `index` (the last applied action) with its
+    // last suggestion and chooses the next action. Returns Omega.
+    int credit_suggestion(std::int64_t index);
+    // The window of a step with interval T: T, or what is left of the time limit.
+    [[nodiscard]] std::int64_t window_of(std::int64_t interval_us) const;
+    [[nodiscard]] bool action_input() const { return spec_->input == training::InputMode::action; }
     void on_pong(const protocol::PongMessage& m, std::int64_t received_us);
     void on_rendered(const protocol::RenderedMessage& m, std::int64_t received_us);
     void send(const std::string& text);
     void store(std::function<void(SQLite::Database&)> apply, std::function<void(bool ok)> then);
     [[nodiscard]] std::int64_t now_us() const { return timeline_.to_us(scheduler_->now()); }
+    // A timer handler that does not own the session: a pending timer must
+    // never keep a dropped session (and its plans) alive, so it holds a weak
+    // reference and does nothing once the session is gone.
+    template <class F> [[nodiscard]] std::function<void()> weakly(F f)
+    {
+        return [weak = weak_from_this(), f = std::move(f)] {
+            if (const auto self = weak.lock()) {
+                f(*self);
+            }
+        };
+    }
 
     SessionServices services_;
     flow::TrainingAssignment assignment_;
@@ -160,7 +195,8 @@ private:
     nlohmann::json block_json_;
     std::optional<training::BlockSpec> spec_;
     const learner::cleanup::Environment* environment_ = nullptr;
-    std::optional<training::CleanupAgent> agent_;
+    std::unique_ptr<training::Agent> agent_;
+    std::optional<training::Choice> pending_; // action input: the next action, chosen when the previous step was taken
     std::shared_ptr<Peer> peer_;
 
     bool ready_ = false;
@@ -180,11 +216,12 @@ private:
     FeedbackWindow window_;
     OpenStep open_;
     std::int64_t completed_ = 0;
-    std::int64_t active_us_ = 0;          // sum of completed windows' intervals
+    std::int64_t active_us_ = 0;          // sum of completed windows (unpaused), what the time limit counts
     std::optional<std::int64_t> goal_step_;
     std::vector<std::string> actions_;
     std::vector<int> credited_;
     std::map<std::int64_t, std::vector<Press>> carried_; // stored presses for windows not yet closed
+    std::map<std::int64_t, std::vector<Suggestion>> suggestions_; // by credited step, in arrival order, until taken
     std::set<std::int64_t> seen_seqs_;
     std::int64_t presses_ = 0;
     std::int64_t next_ping_id_ = 0;

@@ -439,8 +439,9 @@ BlockParse parse_block(const json& block, const std::string& json_path)
     if (spec.learner.kind == LearnerKind::q_sfaa && spec.input != InputMode::action) {
         r.fail("input", "the q_sfaa learner needs \"input\": \"action\"");
     }
-    if (spec.stop.learned && spec.learner.kind != LearnerKind::goal_sabl) {
-        r.fail("stop/learned", "the \"learned\" rule needs a goal_sabl learner (its MAP task)");
+    if (spec.stop.learned && (spec.domain == Domain::sokoban || spec.learner.kind == LearnerKind::scripted)) {
+        r.fail("stop/learned", "the \"learned\" rule needs a learner with a target to compare (goal_sabl's MAP task, "
+                               "or a chase learner's greedy policy)");
     }
     if (errors.empty()) {
         result.spec = std::move(spec);

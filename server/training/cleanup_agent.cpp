@@ -5,6 +5,7 @@
 #include "learner/speed/entropy.hpp"
 #include "server/session/state_json.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace clicker::training {
@@ -145,6 +146,28 @@ void CleanupAgent::credit(learner::Feedback feedback)
         sabl_->observe(learner::Transition{previous_state_, last_action_, state_, 0.0, false},
                        learner::HumanInput{feedback, std::nullopt});
     }
+}
+
+nlohmann::json CleanupAgent::environment_json() const
+{
+    nlohmann::json out = session::layout_json(world_.layout());
+    out["domain"] = "cleanup";
+    return out;
+}
+
+nlohmann::json CleanupAgent::state_json() const { return session::positions_json(positions_); }
+
+nlohmann::json CleanupAgent::step_fields() const { return {{"state", state_json()}}; }
+
+std::string CleanupAgent::action_name(learner::ActionId a) const { return std::string(lc::action_name(a)); }
+
+std::optional<bool> CleanupAgent::optimal(learner::ActionId a) const
+{
+    if (!sabl_ || !target_index_) {
+        return std::nullopt;
+    }
+    const auto best = plans_->planner(*target_index_)->optimal_actions(state_);
+    return std::find(best.begin(), best.end(), a) != best.end();
 }
 
 std::string CleanupAgent::state_key() const

@@ -10,6 +10,7 @@
 #include "learner/cleanup/layout_json.hpp"
 #include "learner/planning/environment_plans.hpp"
 #include "learner/sabl/goal_sabl.hpp"
+#include "server/training/agent.hpp"
 #include "server/training/block_spec.hpp"
 
 #include <Eigen/Core>
@@ -23,14 +24,7 @@
 
 namespace clicker::training {
 
-struct Choice {
-    learner::ActionId action = 0;
-    double entropy = 0.0;           // normalised, in the state where the action is chosen
-    std::size_t num_applicable = 0; // |A(s)|, the entropy's log base
-    Eigen::VectorXd distribution;   // P(a | s, F) over all actions
-};
-
-class CleanupAgent {
+class CleanupAgent final : public Agent {
 public:
     // `plans` must cover environment.task_hypotheses (in that order) for
     // goal_sabl; it may be null for scripted. Throws std::invalid_argument
@@ -38,21 +32,26 @@ public:
     CleanupAgent(const BlockSpec& spec, const learner::cleanup::Environment& environment,
                  std::shared_ptr<const learner::planning::EnvironmentPlans> plans, std::uint64_t seed);
 
-    // The learner's action in the current state, with its uncertainty.
-    [[nodiscard]] Choice choose();
-    // Takes the action: the environment moves on.
-    void apply(learner::ActionId action);
-    // The window's credited value for the last applied action.
-    void credit(learner::Feedback feedback);
+    [[nodiscard]] Choice choose() override;
+    void apply(learner::ActionId action) override;
+    void credit(learner::Feedback feedback) override;
+
+    [[nodiscard]] nlohmann::json environment_json() const override;
+    [[nodiscard]] nlohmann::json state_json() const override;
+    [[nodiscard]] nlohmann::json step_fields() const override;
+    // Its id in the state space, or the positions' JSON.
+    [[nodiscard]] std::string state_key() const override;
+    [[nodiscard]] std::string action_name(learner::ActionId a) const override;
+    [[nodiscard]] bool at_target_goal() const override;
+    // The learner's most likely task is the target task (goal_sabl only).
+    [[nodiscard]] bool learned() const override;
+    // P(t | F) by task name (goal_sabl), or null.
+    [[nodiscard]] nlohmann::json beliefs() const override;
+    // On some shortest plan to the target task's goal (goal_sabl with the
+    // target among the environment's tasks), else unknown.
+    [[nodiscard]] std::optional<bool> optimal(learner::ActionId a) const override;
 
     [[nodiscard]] const learner::cleanup::Positions& positions() const { return positions_; }
-    // A compact encoding of the state: its id in the state space, or the positions' JSON.
-    [[nodiscard]] std::string state_key() const;
-    [[nodiscard]] bool at_target_goal() const;
-    // The learner's most likely task is the target task (goal_sabl only).
-    [[nodiscard]] bool learned() const;
-    // P(t | F) by task name (goal_sabl), or null.
-    [[nodiscard]] nlohmann::json beliefs() const;
     [[nodiscard]] const std::string& target_task_name() const { return target_name_; }
     [[nodiscard]] const learner::cleanup::CleanupWorld& world() const { return world_; }
     [[nodiscard]] std::int64_t steps_taken() const { return steps_; }

@@ -111,12 +111,28 @@ TEST(BlockCheck, GivenTaskPriorMustCoverTheEnvironmentsTasks)
     EXPECT_TRUE(check_block(b, "/b", catalog()).empty());
 }
 
+TEST(BlockCheck, EachDomainRunsItsOwnLearners)
+{
+    json b = good_block();
+    b["domain"] = "chase"; // with the Cleanup block's goal_sabl
+    EXPECT_EQ(only_error_path(b), "/phases/3/block/learner/type");
+    b["learner"] = {{"type", "m0"}};
+    EXPECT_TRUE(check_block(b, "/b", catalog()).empty());
+    b["learner"] = {{"type", "contextual_sabl"}}; // needs the one known strategy
+    EXPECT_EQ(only_error_path(b), "/phases/3/block/learner/strategies");
+    b["learner"]["strategies"] = {{{"name", "balanced"}, {"mu_plus", 0.2}, {"mu_minus", 0.2}, {"epsilon", 0.1}, {"prior", 1.0}}};
+    EXPECT_TRUE(check_block(b, "/b", catalog()).empty());
+    b["domain"] = "sokoban";
+    b["learner"] = {{"type", "m0"}};
+    EXPECT_EQ(only_error_path(b), "/phases/3/block/learner/type");
+    b["learner"] = {{"type", "q_sfra"}, {"alpha", 0.1}, {"gamma", 0.9}, {"epsilon", 0.1}};
+    b["stop"] = {{"max_steps", 200}};
+    EXPECT_TRUE(check_block(b, "/b", catalog()).empty());
+}
+
 TEST(BlockCheck, SaysPlainlyWhatLiveSessionsDoNotRunYet)
 {
     json b = good_block();
-    b["domain"] = "chase";
-    EXPECT_EQ(only_error_path(b), "/phases/3/block/domain");
-    b = good_block();
     b["learner"]["task_prior"] = {{"source", "language"}};
     EXPECT_EQ(only_error_path(b), "/phases/3/block/learner/task_prior/source");
 }

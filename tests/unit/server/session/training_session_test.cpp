@@ -53,8 +53,8 @@ public:
     void close(int code, std::string) override { closed_with = code; }
     void reply(const json& m)
     {
-        if (session) {
-            session->receive(this, m.dump());
+        if (const auto s = session.lock()) {
+            s->receive(this, m.dump());
         }
     }
     // Sends feedback `delay` after now.
@@ -79,7 +79,9 @@ public:
         return out;
     }
 
-    std::shared_ptr<session::TrainingSession> session;
+    // Weak, as a WebSocket connection's peer is: the session holds its
+    // peer, so a peer that owned its session would keep both alive forever.
+    std::weak_ptr<session::TrainingSession> session;
     std::function<void(const json&)> on_step;
     std::vector<json> messages;
     int closed_with = 0;
