@@ -43,15 +43,27 @@ export class CleanupRenderer {
       this.canvas.height = side;
     }
     const { width, height } = this.environment;
-    return side / Math.max(width, height);
+    const cell = side / Math.max(width, height);
+    // A grid that is not square is centred in the square canvas.
+    return { cell, left: (side - cell * width) / 2, top: (side - cell * height) / 2 };
+  }
+
+  // The trainer page's renderer interface (see renderers.js). Cleanup moves
+  // are drawn at once: the acknowledged frame is the one that shows them.
+  drawState(state) {
+    this.draw(state);
+  }
+
+  drawStep(step) {
+    this.draw(step.state);
   }
 
   draw(state) {
-    const cell = this.#fit();
+    const { cell, left, top } = this.#fit();
     const ctx = this.context;
     const { width, height, rooms, doors, blocks } = this.environment;
-    const px = (x) => x * cell;
-    const py = (y) => (height - 1 - y) * cell;
+    const px = (x) => left + x * cell;
+    const py = (y) => top + (height - 1 - y) * cell;
     ctx.clearRect(0, 0, this.canvas.width, this.canvas.height);
 
     for (let y = 0; y < height; y += 1) {

@@ -38,6 +38,7 @@ export class PauseGuard {
     if (this.paused || this.#stopped) return;
     this.paused = true;
     this.overlay.hidden = false;
+    this.button.focus(); // keyboard users continue with Enter or Space
     this.onPause(reason);
   }
 

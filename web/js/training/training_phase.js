@@ -4,155 +4,185 @@
 // ({stop_reason, passed}) once the server says the block ended (which it
 // does only after the outcome is committed).
 //
-// `phase` may carry {block_number, block_count} ("Block k of n"). Every word
+// `phase` may carry {block_number, block_count} ("Block k of n"). The
+// renderer follows the block's domain (renderers.js); the controls follow its
+// input: Reward/Punish for `feedback`, arrow keys and arrow buttons for
+// `action`, plus "Finish training" where the block allows it. Every word
 // shown comes from the server's welcome (the study's labels), with the
 // defaults below only for fields a study leaves out.
 import { Connection } from './connection.js';
-import { CleanupRenderer } from './cleanup_renderer.js';
-import { FeedbackControls } from './feedback_controls.js';
+import { createRenderer } from './renderers.js';
+import { FeedbackControls, REWARD_ICON, PUNISH_ICON } from './feedback_controls.js';
+import { ActionControls, ACTIONS } from './action_controls.js';
+import { FinishControl, FINISH_ICON } from './finish_control.js';
+import { PressConfirmation } from './press_confirmation.js';
 import { PauseGuard } from './pause_guard.js';
 import { socketUrl } from './protocol.js';
+import { el, buildPage } from './training_page.js';
 
 const DEFAULT_LABELS = {
   reward: 'Reward', punish: 'Punish', finish: 'Finish training',
-  reward_sent: 'Reward sent', punish_sent: 'Punish sent',
+  reward_sent: 'Reward sent', punish_sent: 'Punish sent', finish_sent: 'Finishing…',
+  up: 'Up', down: 'Down', left: 'Left', right: 'Right',
+  suggest: 'Suggest the next move', suggestion_sent: '{action} suggested',
   keys: 'Keys', paused: 'Paused', continue: 'Click to continue',
   block: 'Block', of: 'of', step: 'Step', connecting: 'Connecting…',
   reconnecting: 'Connection lost. Reconnecting…', ended: 'This block is over.',
   focus_hint: 'Keys work while the training area has focus.',
+  round_win: 'The box is on the goal. A new round starts.',
+  round_loss: 'The box is stuck. A new round starts.',
 };
 
-function el(tag, attrs = {}, text = '') {
-  const node = document.createElement(tag);
-  for (const [k, v] of Object.entries(attrs)) {
-    if (k === 'class') node.className = v;
-    else node.setAttribute(k, v);
-  }
-  if (text) node.textContent = text;
-  return node;
-}
-
-function buildPage(root) {
-  const ui = {};
-  ui.header = el('div', { class: 'training-header' });
-  ui.blockLabel = el('p', { class: 'training-block', id: 'training-block' });
-  ui.command = el('p', { class: 'command', id: 'command' });
-  ui.stepCount = el('p', { class: 'training-steps', id: 'training-steps' });
-  ui.header.append(ui.blockLabel, ui.command, ui.stepCount);
-  ui.area = el('section', { class: 'trainer', id: 'trainer', tabindex: '0' });
-  ui.stage = el('div', { class: 'stage' });
-  ui.canvas = el('canvas', { class: 'world', id: 'world', width: '540', height: '540', role: 'img' });
-  ui.overlay = el('div', { class: 'pause-overlay', id: 'pause-overlay', hidden: '' });
-  ui.overlayText = el('p', { class: 'pause-title' });
-  ui.continueButton = el('button', { type: 'button', id: 'continue', class: 'continue' });
-  ui.overlay.append(ui.overlayText, ui.continueButton);
-  ui.stage.append(ui.canvas, ui.overlay);
-  ui.prompt = el('p', { class: 'tutorial-prompt', id: 'tutorial-prompt', role: 'status', 'aria-live': 'polite' });
-  ui.controls = el('div', { class: 'controls' });
-  ui.reward = el('button', { type: 'button', id: 'reward', class: 'feedback reward', disabled: '' });
-  ui.punish = el('button', { type: 'button', id: 'punish', class: 'feedback punish', disabled: '' });
-  ui.finish = el('button', { type: 'button', id: 'finish', class: 'feedback finish', disabled: '' });
-  ui.controls.append(ui.reward, ui.punish);
-  ui.legend = el('p', { class: 'legend', id: 'legend' });
-  ui.confirm = el('p', { class: 'confirm', id: 'confirm', role: 'status', 'aria-live': 'polite' });
-  ui.area.append(ui.stage, ui.prompt, ui.controls, ui.legend, ui.confirm);
-  ui.status = el('p', { class: 'connection', id: 'connection', role: 'status', 'aria-live': 'polite' });
-  root.replaceChildren(ui.header, ui.area, ui.status);
-  return ui;
-}
-
 function labelButton(button, icon, word, key) {
-  const iconSpan = el('span', { class: 'icon', 'aria-hidden': 'true' }, icon);
-  const parts = [iconSpan, document.createTextNode(` ${word}`)];
+  const parts = [el('span', { class: 'icon', 'aria-hidden': 'true' }, icon), document.createTextNode(` ${word}`)];
   if (key) parts.push(el('kbd', { class: 'key-hint' }, key.toUpperCase()));
   button.replaceChildren(...parts);
 }
 
-function fillLegend(legend, labels, keys) {
-  const parts = [document.createTextNode(`${labels.keys}: `)];
-  const add = (key, word) => {
-    parts.push(el('kbd', {}, key.toUpperCase()), document.createTextNode(` ${word}  `));
-  };
-  add(keys.reward, labels.reward);
-  add(keys.punish, labels.punish);
-  if (keys.finish) add(keys.finish, labels.finish);
-  parts.push(document.createTextNode(labels.focus_hint));
-  legend.replaceChildren(...parts);
+function legendItem(keys, word) {
+  const item = el('li');
+  for (const key of keys) item.append(el('kbd', {}, key), document.createTextNode(' '));
+  item.append(document.createTextNode(word));
+  return item;
+}
+
+function fillLegend(ui, labels, block) {
+  const items = [];
+  if (block.input === 'action') {
+    items.push(legendItem(ACTIONS.map((a) => a.icon), labels.suggest));
+  } else {
+    items.push(legendItem([block.keys.reward.toUpperCase()], labels.reward));
+    items.push(legendItem([block.keys.punish.toUpperCase()], labels.punish));
+  }
+  if (block.finish_allowed && block.keys.finish) {
+    items.push(legendItem([block.keys.finish.toUpperCase()], labels.finish));
+  }
+  ui.legendTitle.textContent = `${labels.keys}:`;
+  ui.legendList.replaceChildren(...items);
+  ui.focusHint.textContent = labels.focus_hint;
 }
 
 export function runTrainingPhase(root, phase = {}) {
   return new Promise((resolve, reject) => {
     const ui = buildPage(root);
     let labels = { ...DEFAULT_LABELS };
+    labelButton(ui.reward, REWARD_ICON, labels.reward);
+    labelButton(ui.punish, PUNISH_ICON, labels.punish);
     let renderer = null;
     let shownStep = -1; // the step the participant has seen drawn
     let maxSteps = null;
     let prompts = [];
+    let note = null; // a renderer's words for the current step (a label key)
+    let inputs = []; // the block's controls, built on the first welcome
+    let ended = false;
     const connection = new Connection(socketUrl(window.location));
+    const confirmation = new PressConfirmation(ui.confirm);
     ui.status.textContent = labels.connecting;
 
-    const controls = new FeedbackControls({
-      area: ui.area, rewardButton: ui.reward, punishButton: ui.punish, finishButton: ui.finish,
-      confirm: ui.confirm, keys: { reward: 'p', punish: 'n' }, labels,
-      onPress: ({ value, input, t }) => {
-        if (shownStep < 0 || pause.paused) return false;
-        connection.sendReliable('feedback', { step: shownStep, value, input, t });
-        return true;
-      },
-      onFinish: () => connection.sendReliable('finish', { step: shownStep, t: performance.now() }),
-    });
-    controls.setEnabled(false);
+    const setEnabled = (enabled) => {
+      for (const control of inputs) control.setEnabled(enabled && !ended);
+    };
+    const canPress = () => shownStep >= 0 && !pause.paused && !ended;
 
     const pause = new PauseGuard({
       area: ui.area, overlay: ui.overlay, button: ui.continueButton,
       onPause: (reason) => {
-        controls.setEnabled(false);
+        setEnabled(false);
         connection.sendPlain('pause', { reason, t: performance.now() });
       },
       onResume: () => {
         connection.sendPlain('resume', { t: performance.now() });
-        if (shownStep >= 0) controls.setEnabled(true);
+        if (shownStep >= 0) setEnabled(true);
         ui.area.focus();
       },
     });
 
-    const showStep = (index) => {
-      if (maxSteps) ui.stepCount.textContent = `${labels.step} ${Math.min(index + 1, maxSteps)} ${labels.of} ${maxSteps}`;
+    // The controls of this block (built once; a resumed session's welcome
+    // carries the same block).
+    const buildControls = (block) => {
+      if (block.input === 'action') {
+        const buttons = {};
+        const pad = el('div', { class: 'arrow-pad', role: 'group', 'aria-label': labels.suggest });
+        for (const entry of ACTIONS) {
+          const button = el('button', { type: 'button', class: `arrow ${entry.action}`, id: `suggest-${entry.action}`, disabled: '' });
+          labelButton(button, entry.icon, labels[entry.label]);
+          buttons[entry.action] = button;
+          pad.append(button);
+        }
+        ui.feedbackPair.replaceWith(pad);
+        inputs.push(new ActionControls({
+          area: ui.area, buttons, confirmation, labels,
+          onSuggest: ({ action, input, t }) => {
+            if (!canPress()) return false;
+            connection.sendReliable('suggest', { step: shownStep, action, input, t });
+            return true;
+          },
+        }));
+      } else {
+        const { reward, punish } = ui;
+        labelButton(reward, REWARD_ICON, labels.reward, block.keys.reward);
+        labelButton(punish, PUNISH_ICON, labels.punish, block.keys.punish);
+        inputs.push(new FeedbackControls({
+          area: ui.area, rewardButton: reward, punishButton: punish, confirmation, keys: block.keys, labels,
+          onPress: ({ value, input, t }) => {
+            if (!canPress()) return false;
+            connection.sendReliable('feedback', { step: shownStep, value, input, t });
+            return true;
+          },
+        }));
+      }
+      if (block.finish_allowed) {
+        const finish = el('button', { type: 'button', id: 'finish', class: 'feedback finish', disabled: '' });
+        labelButton(finish, FINISH_ICON, labels.finish, block.keys.finish);
+        ui.controls.append(finish);
+        inputs.push(new FinishControl({
+          area: ui.area, button: finish, confirmation, key: block.keys.finish, labels,
+          onFinish: (t) => connection.sendReliable('finish', { step: shownStep, t }),
+        }));
+      }
+      fillLegend(ui, labels, block);
+    };
+
+    const showStepText = (index) => {
+      if (maxSteps) {
+        ui.stepCount.textContent = `${labels.step} ${Math.min(index + 1, maxSteps)} ${labels.of} ${maxSteps}`;
+      }
       const prompt = prompts.filter((p) => p.at_step <= index).pop();
-      ui.prompt.textContent = prompt ? prompt.text : '';
+      ui.note.textContent = note ? (labels[note] ?? '') : prompt ? prompt.text : '';
     };
 
     connection.addEventListener('welcome', ({ detail }) => {
       const block = detail.block;
-      labels = { ...DEFAULT_LABELS, ...(block.labels ?? {}) };
-      controls.labels = labels;
-      controls.keys = block.keys;
-      maxSteps = block.max_steps ?? null;
-      prompts = block.tutorial_prompts ?? [];
-      ui.command.textContent = block.command;
-      if (phase.block_number && phase.block_count) {
-        ui.blockLabel.textContent = `${labels.block} ${phase.block_number} ${labels.of} ${phase.block_count}`;
+      const first = inputs.length === 0;
+      if (first) {
+        labels = { ...DEFAULT_LABELS, ...(block.labels ?? {}) };
+        maxSteps = block.max_steps ?? null;
+        prompts = block.tutorial_prompts ?? [];
+        ui.command.textContent = block.command ?? '';
+        if (phase.block_number && phase.block_count) {
+          ui.blockLabel.textContent = `${labels.block} ${phase.block_number} ${labels.of} ${phase.block_count}`;
+        }
+        ui.area.setAttribute('aria-label', `${block.command ?? ''} ${labels.focus_hint}`.trim());
+        ui.canvas.setAttribute('aria-label', block.command ?? '');
+        pause.setLabels(labels);
+        buildControls(block);
       }
-      labelButton(ui.reward, '\u2714', labels.reward, block.keys.reward);
-      labelButton(ui.punish, '\u2716', labels.punish, block.keys.punish);
-      if (block.finish_allowed) {
-        labelButton(ui.finish, '\u23F9', labels.finish, block.keys.finish);
-        ui.controls.append(ui.finish);
-      } else {
-        ui.finish.remove();
-      }
-      fillLegend(ui.legend, labels, block.keys);
-      ui.area.setAttribute('aria-label', `${block.command}. ${labels.focus_hint}`);
-      ui.canvas.setAttribute('aria-label', block.command);
-      pause.setLabels(labels);
-      renderer = new CleanupRenderer(ui.canvas, detail.environment);
-      requestAnimationFrame(() => renderer.draw(detail.state));
+      renderer = createRenderer(ui.canvas, block, detail.environment, {
+        onNote: (key) => { note = key; },
+      });
+      ui.canvas.dataset.domain = block.domain;
+      const state = detail.state;
+      requestAnimationFrame(() => renderer.drawState(state));
       shownStep = detail.step;
-      if (shownStep >= 0) showStep(shownStep);
+      showStepText(Math.max(shownStep, 0));
+      if (shownStep >= 0) ui.canvas.dataset.step = String(shownStep);
       connection.resendAll(detail.next_seq);
       ui.status.textContent = '';
       document.body.dataset.sessionId = detail.session_id;
-      if (!pause.paused) ui.area.focus();
+      if (!pause.paused) {
+        ui.area.focus();
+        if (shownStep >= 0) setEnabled(true);
+      }
       pause.check();
     });
 
@@ -160,12 +190,13 @@ export function runTrainingPhase(root, phase = {}) {
       // The step counts as shown once it is drawn, not when it arrives; the
       // frame's time goes back to the server as the render acknowledgement.
       requestAnimationFrame((frameTime) => {
-        renderer.draw(detail.state);
+        if (!renderer) return;
+        renderer.drawStep(detail, frameTime);
         shownStep = detail.index;
         ui.canvas.dataset.step = String(detail.index);
-        showStep(detail.index);
+        showStepText(detail.index);
         connection.sendPlain('rendered', { step: detail.index, t: frameTime, drawn: performance.now() });
-        if (!pause.paused) controls.setEnabled(true);
+        if (!pause.paused) setEnabled(true);
       });
     });
 
@@ -176,11 +207,12 @@ export function runTrainingPhase(root, phase = {}) {
       ui.status.textContent = detail.reason;
     });
     connection.addEventListener('reconnecting', () => {
-      controls.setEnabled(false);
+      setEnabled(false);
       ui.status.textContent = labels.reconnecting;
     });
     connection.addEventListener('ended', ({ detail }) => {
-      controls.setEnabled(false);
+      setEnabled(false);
+      ended = true;
       pause.stop();
       ui.status.textContent = labels.ended;
       connection.close();
@@ -188,7 +220,8 @@ export function runTrainingPhase(root, phase = {}) {
     });
     connection.addEventListener('close', ({ detail }) => {
       if (detail.code >= 4000 || detail.code === 1008) {
-        controls.setEnabled(false);
+        setEnabled(false);
+        ended = true;
         pause.stop();
         ui.status.textContent = detail.reason;
         reject(new Error(detail.reason || 'the training connection was refused'));

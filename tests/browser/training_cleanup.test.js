@@ -1,0 +1,121 @@
+// The trainer's page in a Cleanup-world block (tests/browser/studies/
+// training-cleanup: 0.5 s fixed steps, keys P/N/F, finish allowed): a
+// Reward click, a Punish key, a held Reward key that counts once, a key
+// pressed while the training area does not have focus that does not count,
+// each press confirmed with an icon and a word, and the Finish key that
+// ends the block. The rows are read back through `clicker export`.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { join } from 'node:path';
+import { freshDir, startServer, launchBrowser, exportTable } from './harness.js';
+
+const study = join(process.env.CLICKER_SOURCE_DIR, 'tests/browser/studies/training-cleanup');
+
+async function enrol(page, url) {
+  const start = await page.request.post(`${url}/api/participants`, { data: { query: '' } });
+  assert.equal(start.status(), 200, await start.text());
+  const consent = await page.request.post(`${url}/api/phases/0`, { data: { agree: true } });
+  assert.equal(consent.status(), 200, await consent.text());
+  assert.equal((await consent.json()).view.phase.type, 'training');
+}
+
+const stepOnScreen = (page) => page.evaluate(() => Number(document.querySelector('#world').dataset.step ?? -1));
+const waitForStepAfter = (page, step) => page.waitForFunction(
+  (s) => Number(document.querySelector('#world').dataset.step ?? -1) > s, step, { timeout: 20000 });
+const waitForAcks = (page, n) => page.waitForFunction(
+  (k) => document.body.dataset.acknowledged === String(k), n, { timeout: 10000 });
+
+test('Cleanup block: clicks and keys are stored with their steps, held keys count once, Finish ends it', async () => {
+  const dir = freshDir('training-cleanup');
+  const server = await startServer(dir, ['--study', study]);
+  const browser = await launchBrowser();
+  try {
+    const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
+    const page = await context.newPage();
+    const errors = [];
+    page.on('pageerror', (e) => errors.push(e.message));
+    await enrol(page, server.url);
+    await page.goto(`${server.url}/`);
+    // Every confirmation the page shows, in order (each lasts ~300 ms).
+    await page.evaluate(() => {
+      window.confirmations = [];
+      const line = document.querySelector('#confirm');
+      new MutationObserver(() => {
+        if (line.textContent) window.confirmations.push(line.textContent);
+      }).observe(line, { childList: true, characterData: true, subtree: true });
+    });
+    await waitForStepAfter(page, 0);
+
+    // The legend names every key; the step count is not shown (no max_steps
+    // label needed: this block has one, 400).
+    const legend = await page.locator('#legend').textContent();
+    for (const word of ['P', 'Reward', 'N', 'Punish', 'F', 'Finish training']) assert.ok(legend.includes(word), legend);
+    assert.match(await page.locator('#training-steps').textContent(), /^Step \d+ of 400$/);
+
+    const clickStep = await stepOnScreen(page);
+    await page.getByRole('button', { name: 'Reward' }).click();
+    await waitForAcks(page, 1);
+
+    await waitForStepAfter(page, clickStep);
+    const keyStep = await stepOnScreen(page);
+    await page.keyboard.press('n');
+    await waitForAcks(page, 2);
+
+    // A held key: one keydown, then auto-repeats (event.repeat), one release.
+    await waitForStepAfter(page, keyStep);
+    const heldStep = await stepOnScreen(page);
+    await page.keyboard.down('p');
+    await page.keyboard.down('p');
+    await page.keyboard.down('p');
+    await page.keyboard.up('p');
+    await waitForAcks(page, 3);
+
+    // Focus outside the training area: keys do not count.
+    await page.evaluate(() => document.activeElement.blur());
+    await page.keyboard.press('p');
+    await page.keyboard.press('n');
+    await page.waitForTimeout(1200);
+    assert.equal(await page.evaluate(() => document.body.dataset.acknowledged), '3');
+
+    // Back in the area, F finishes the block.
+    await page.locator('#trainer').focus();
+    await page.keyboard.press('f');
+    await page.waitForFunction(() => document.body.dataset.blockEnded === 'true', null, { timeout: 10000 });
+    assert.match(await page.locator('#connection').textContent(), /This block is over/);
+
+    const confirmations = await page.evaluate(() => window.confirmations);
+    assert.deepEqual(confirmations, ['\u2714 Reward sent', '\u2716 Punish sent', '\u2714 Reward sent', '\u25A0 Finishing…']);
+    assert.deepEqual(errors, []);
+
+    const feedback = exportTable(server.db, dir, 'tables/training_feedback');
+    const rows = feedback.map((r) => ({ value: r.value, input: r.input, shown: Number(r.shown_step) }));
+    rows.sort((a, b) => a.shown - b.shown);
+    assert.equal(rows.length, 3, JSON.stringify(rows));
+    // A press names the step on screen: the one read just before, or the
+    // next if the agent moved between reading and pressing.
+    const near = (shown, read) => shown >= read && shown <= read + 1;
+    assert.equal(rows[0].value, '1');
+    assert.equal(rows[0].input, 'button');
+    assert.ok(near(rows[0].shown, clickStep), JSON.stringify(rows));
+    assert.equal(rows[1].value, '-1');
+    assert.equal(rows[1].input, 'key');
+    assert.ok(near(rows[1].shown, keyStep), JSON.stringify(rows));
+    assert.equal(rows[2].value, '1');
+    assert.equal(rows[2].input, 'key');
+    assert.ok(near(rows[2].shown, heldStep), JSON.stringify(rows));
+
+    const sessions = exportTable(server.db, dir, 'tables/training_sessions');
+    assert.equal(sessions.length, 1);
+    assert.equal(sessions[0].stop_reason, 'finish_button');
+    // Every step the page drew was acknowledged with its frame time.
+    const steps = exportTable(server.db, dir, 'tables/training_steps');
+    const renders = exportTable(server.db, dir, 'tables/training_renders');
+    assert.ok(steps.length >= 3, `${steps.length} steps`);
+    const rendered = new Set(renders.map((r) => Number(r.step_index)));
+    for (let i = 0; i < steps.length; i += 1) assert.ok(rendered.has(i), `step ${i} has no render row`);
+    for (const r of renders) assert.ok(Number(r.drawn_ms) >= Number(r.frame_time_ms), JSON.stringify(r));
+  } finally {
+    await browser.close();
+    await server.stop();
+  }
+});
