@@ -8,7 +8,8 @@ set(CLICKER_MIGRATIONS
   0002_participants.sql
   0003_training.sql
   0004_researchers.sql
-  0005_step_scoring.sql)
+  0005_step_scoring.sql
+  0006_practice.sql)
 list(TRANSFORM CLICKER_MIGRATIONS PREPEND ${PROJECT_SOURCE_DIR}/migrations/ OUTPUT_VARIABLE migration_files)
 set(embedded_migrations ${CMAKE_CURRENT_BINARY_DIR}/embedded_migrations.cpp)
 add_custom_command(
@@ -25,7 +26,7 @@ add_library(clicker::server_core ALIAS clicker_server_core)
 target_sources(clicker_server_core PRIVATE ${embedded_migrations})
 
 # Each folder adds its own sources; one folder, one concept.
-foreach(part cli api app auth export flow http metrics net participants protocol researcher session storage study training)
+foreach(part cli api app auth export flow http metrics net participants practice protocol researcher session storage study training)
   add_subdirectory(${part})
 endforeach()
 

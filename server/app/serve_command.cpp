@@ -6,6 +6,7 @@
 #include "server/http/router.hpp"
 #include "server/net/listener.hpp"
 #include "server/net/server_context.hpp"
+#include "server/practice/practice_routes.hpp"
 #include "server/researcher/researcher_routes.hpp"
 #include "server/storage/database.hpp"
 #include "server/storage/writer.hpp"
@@ -121,6 +122,7 @@ int serve(const cli::ParsedArgs& args)
     }
     context.training_gateway = flow_engine.get();
     api::add_participant_routes(context.routes, *flow_engine);
+    practice::add_practice_routes(context.routes, *flow_engine, *writer, context.study);
     web::add_core_routes(context.routes);
     researcher::add_researcher_routes(context);
 

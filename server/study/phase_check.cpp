@@ -1,5 +1,6 @@
 #include "server/study/phase_check.hpp"
 
+#include "server/practice/practice_check.hpp"
 #include "server/study/study.hpp"
 
 #if __has_include("server/session/block_check.hpp")
@@ -234,6 +235,8 @@ void check_phase(const ResolvedPhase& phase, const Study& study, Checker& c, std
         text_file(c, p, path, "intro", false, files);
     } else if (t == "completion") {
         c.field(p, path, "title", Kind::string, "the page title");
+    } else if (t == "practice_control" || t == "practice_feedback") {
+        practice::check_practice_phase(t, p, path, c, files); // the server holds the game: no learner block
     } else if (is_training_phase_type(t)) {
         check_block(c, p, path, study);
         if (t == "verification") {
