@@ -1,4 +1,4 @@
--- 0006: every dog's command-language model after each of its blocks (issue
+-- 0007: every dog's command-language model after each of its blocks (issue
 -- 8), with the prior the block started from and the task posterior it ended
 -- with, so a run can be audited and a restart continues every dog's model.
 
