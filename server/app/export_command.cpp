@@ -1,8 +1,12 @@
 // clicker export: the study files (steps.csv ..., codebook.csv) and, under
-// tables/, every table of the database as it is stored.
+// tables/, every table of the database as it is stored (less credentials
+// and external IDs).
 #include "server/app/commands.hpp"
+#include "server/app/resource_paths.hpp"
 #include "server/export/study_export.hpp"
+#include "server/export/study_targets.hpp"
 #include "server/export/table_export.hpp"
+#include "server/study/study.hpp"
 
 #include <unistd.h>
 
@@ -12,6 +16,28 @@ namespace clicker::app {
 
 namespace {
 
+// Every study folder under `studies` that loads adds its environments' true
+// tasks (the target of blocks that name none); a folder that does not load
+// is reported and skipped (its blocks then get empty MAP metrics).
+void add_study_targets(const std::filesystem::path& studies, exporting::ExportOptions& options)
+{
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator(studies, ec)) {
+        if (!std::filesystem::is_regular_file(entry.path() / "study.json")) {
+            continue;
+        }
+        const study::StudyLoad loaded = study::load_study(entry.path());
+        if (loaded.study) {
+            exporting::add_target_tasks(*loaded.study, options);
+        } else {
+            std::cerr << "clicker export: skipping the study in " << entry.path().string() << " (not valid)\n";
+        }
+    }
+    if (ec) {
+        std::cerr << "clicker export: cannot read " << studies.string() << ": " << ec.message() << "\n";
+    }
+}
+
 int run_export(const cli::ParsedArgs& args)
 {
     const auto db = args.get("db");
@@ -20,17 +46,26 @@ int run_export(const cli::ParsedArgs& args)
         std::cerr << "clicker export: --db FILE and --out DIR are both required\n";
         return 2;
     }
-    const std::optional<std::string> study = args.get("study");
+    exporting::ExportOptions options;
+    options.study = args.get("study");
+    if (const auto studies = args.get("studies")) {
+        add_study_targets(*studies, options);
+    } else if (const auto root = find_resource_root(); root && std::filesystem::is_directory(*root / "studies")) {
+        add_study_targets(*root / "studies", options);
+    }
     // Progress on a terminal only (stderr), so piped output stays clean.
     const bool terminal = isatty(STDERR_FILENO) != 0;
     exporting::Progress progress;
     if (terminal) {
-        progress = [](const std::string& file, std::size_t rows) {
-            std::cerr << "\r  " << file << ": " << rows << " rows" << std::flush;
+        progress = [](const std::string& file, std::size_t rows, std::size_t total) {
+            const int percent = total == 0 ? 100 : static_cast<int>(100.0 * static_cast<double>(rows) /
+                                                                    static_cast<double>(total));
+            std::cerr << "\r\033[K  " << file << ": " << rows << " / " << total << " rows (" << percent << "%)"
+                      << std::flush;
         };
     }
     try {
-        for (const auto& file : exporting::export_study(*db, *out, study, progress)) {
+        for (const auto& file : exporting::export_study(*db, *out, options, progress)) {
             if (terminal) {
                 std::cerr << "\r\033[K";
             }
@@ -50,17 +85,22 @@ int run_export(const cli::ParsedArgs& args)
 
 Command export_command()
 {
-    return Command{cli::CommandSpec{"export",
-                                    "Write the study's analysis files (steps.csv, ..., codebook.csv; see docs/DATA.md) "
-                                    "and every raw table under tables/, as RFC 4180 CSV (UTF-8, header row).",
-                                    {
-                                        {"db", "FILE", "the SQLite file to read (opened read-only)"},
-                                        {"out", "DIR", "the folder to write the CSV files into (created)"},
-                                        {"study", "NAME", "only this study's rows in the analysis files (default: all)"},
-                                    },
-                                    {},
-                                    {}},
-                   run_export};
+    return Command{
+        cli::CommandSpec{"export",
+                         "Write the study's analysis files (steps.csv, blocks.csv, participants.csv, responses.csv, "
+                         "events.csv, payments.csv, codebook.csv; see docs/DATA.md) and the raw tables under "
+                         "tables/, as RFC 4180 CSV (UTF-8, header row).",
+                         {
+                             {"db", "FILE", "the SQLite file to read (opened read-only)"},
+                             {"out", "DIR", "the folder to write the CSV files into (created)"},
+                             {"study", "NAME", "only this study's rows in the analysis files (default: all)"},
+                             {"studies", "DIR",
+                              "the folder of study folders, for the environments' true tasks (default: the "
+                              "shipped studies/)"},
+                         },
+                         {},
+                         {}},
+        run_export};
 }
 
 } // namespace clicker::app

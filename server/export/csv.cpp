@@ -39,42 +39,82 @@ std::string restore_text(std::string_view field)
     return std::string(field);
 }
 
-std::string csv_cell(const Cell& cell)
+void append_cell(std::string& out, const Cell& cell)
 {
     if (std::holds_alternative<Null>(cell)) {
-        return {};
+        return;
     }
+    std::array<char, 32> buffer{};
     if (const auto* i = std::get_if<std::int64_t>(&cell)) {
-        return std::to_string(*i);
+        const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), *i);
+        out.append(buffer.data(), result.ptr);
+        return;
     }
     if (const auto* d = std::get_if<double>(&cell)) {
         // to_chars without a precision gives the shortest text that parses
         // back to exactly this double.
-        std::array<char, 32> buffer{};
         const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), *d);
-        return std::string(buffer.data(), result.ptr);
+        out.append(buffer.data(), result.ptr);
+        return;
     }
     const std::string& text = std::get<std::string>(cell);
     if (text.empty()) {
-        return "\"\"";
+        out += "\"\"";
+        return;
     }
-    return csv_field(neutralise_text(text));
+    const bool apostrophe = std::string_view("=+-@\t\r\n'").find(text.front()) != std::string_view::npos;
+    const bool quote = text.find_first_of(",\"\r\n") != std::string::npos;
+    if (!quote) {
+        if (apostrophe) {
+            out.push_back('\'');
+        }
+        out += text;
+        return;
+    }
+    out.push_back('"');
+    if (apostrophe) {
+        out.push_back('\'');
+    }
+    for (char c : text) {
+        if (c == '"') {
+            out.push_back('"');
+        }
+        out.push_back(c);
+    }
+    out.push_back('"');
+}
+
+std::string csv_cell(const Cell& cell)
+{
+    std::string out;
+    append_cell(out, cell);
+    return out;
 }
 
 void CsvWriter::write_header(const std::vector<std::string>& names)
 {
+    record_.clear();
     for (std::size_t i = 0; i < names.size(); ++i) {
-        out_ << (i ? "," : "") << csv_field(names[i]);
+        if (i) {
+            record_.push_back(',');
+        }
+        record_ += csv_field(names[i]);
     }
-    out_ << "\r\n";
+    record_ += "\r\n";
+    out_.write(record_.data(), static_cast<std::streamsize>(record_.size()));
 }
 
 void CsvWriter::write_row(const std::vector<Cell>& cells)
 {
+    record_.clear();
     for (std::size_t i = 0; i < cells.size(); ++i) {
-        out_ << (i ? "," : "") << csv_cell(cells[i]);
+        if (i) {
+            record_.push_back(',');
+        }
+        append_cell(record_, cells[i]);
     }
-    out_ << "\r\n";
+    record_ += "\r\n";
+    out_.write(record_.data(), static_cast<std::streamsize>(record_.size()));
 }
 
 bool parse_csv_fields(std::string_view text, std::vector<std::vector<ParsedField>>& rows)

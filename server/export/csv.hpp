@@ -34,6 +34,12 @@ using Cell = std::variant<Null, std::int64_t, double, std::string>;
 // and quoted; an empty text is written as "" so it differs from NULL.
 [[nodiscard]] std::string csv_cell(const Cell& cell);
 
+// Appends csv_cell(cell) to `out` without temporaries (the export's hot path).
+void append_cell(std::string& out, const Cell& cell);
+
+// Each record is built in one reused buffer and handed to the stream with a
+// single write, so a million rows cost a million writes into the stream's
+// own buffer, not tens of millions of small insertions.
 class CsvWriter {
 public:
     explicit CsvWriter(std::ostream& out) : out_(out) {}
@@ -42,6 +48,7 @@ public:
 
 private:
     std::ostream& out_;
+    std::string record_;
 };
 
 // Parses CSV text back into rows of fields (for round-trip tests and tools),

@@ -24,15 +24,46 @@ std::string quote_identifier(const std::string& name)
     return q + "\"";
 }
 
+// Tables never exported raw: external (panel) IDs belong in payments.csv
+// only, and researcher accounts hold password hashes and session tokens.
+bool withheld_table(const std::string& name)
+{
+    return name == "external_ids" || name.rfind("researcher", 0) == 0;
+}
+
+// Columns never exported raw: a participant's token is their cookie (a
+// credential), not data.
+bool withheld_column(const std::string& table, const std::string& column)
+{
+    return table == "participants" && column == "token";
+}
+
 std::vector<std::string> table_names(SQLite::Database& db)
 {
     std::vector<std::string> names;
     SQLite::Statement q(db, "SELECT name FROM sqlite_schema WHERE type = 'table' AND name NOT LIKE 'sqlite_%' "
                             "ORDER BY name");
     while (q.executeStep()) {
-        names.push_back(q.getColumn(0).getString());
+        if (!withheld_table(q.getColumn(0).getString())) {
+            names.push_back(q.getColumn(0).getString());
+        }
     }
     return names;
+}
+
+// The table's columns in order, without the withheld ones.
+std::string select_list(SQLite::Database& db, const std::string& table)
+{
+    SQLite::Statement info(db, "SELECT name FROM pragma_table_info(?) ORDER BY cid");
+    info.bind(1, table);
+    std::string list;
+    while (info.executeStep()) {
+        const std::string column = info.getColumn(0).getString();
+        if (!withheld_column(table, column)) {
+            list += (list.empty() ? "" : ", ") + quote_identifier(column);
+        }
+    }
+    return list;
 }
 
 // "ORDER BY" the primary key columns (in key order), else by rowid.
@@ -76,7 +107,7 @@ std::vector<ExportedTable> export_tables(const std::filesystem::path& db_file, c
         if (!out) {
             throw std::runtime_error("cannot write " + result.file.string());
         }
-        SQLite::Statement rows(*db, "SELECT * FROM " + quote_identifier(table) + order_clause(*db, table));
+        SQLite::Statement rows(*db, "SELECT " + select_list(*db, table) + " FROM " + quote_identifier(table) + order_clause(*db, table));
         CsvWriter csv(out);
         std::vector<std::string> header;
         for (int i = 0; i < rows.getColumnCount(); ++i) {

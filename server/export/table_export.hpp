@@ -15,7 +15,9 @@ struct ExportedTable {
     std::size_t rows = 0;
 };
 
-// Writes <out_dir>/<table>.csv for every table, rows in primary-key order.
+// Writes <out_dir>/<table>.csv for every table, rows in primary-key order,
+// except external_ids (panel IDs: payments.csv only), the researcher tables
+// (password hashes, session tokens) and participants.token (a credential).
 // Throws std::runtime_error naming the file that failed.
 std::vector<ExportedTable> export_tables(const std::filesystem::path& db_file, const std::filesystem::path& out_dir);
 

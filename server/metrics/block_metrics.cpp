@@ -12,7 +12,7 @@ std::optional<std::size_t> first_optimal_step(const std::vector<bool>& map_is_ta
     return first;
 }
 
-BlockMetrics block_metrics(const std::vector<BlockStep>& steps, std::int64_t fast_below_ms)
+BlockMetrics block_metrics(const std::vector<BlockStep>& steps, double fast_below_ms)
 {
     BlockMetrics m;
     m.total_actions = steps.size();

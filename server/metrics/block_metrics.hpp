@@ -18,7 +18,7 @@ namespace clicker::metrics {
 
 struct BlockStep {
     std::int64_t sent_us = 0;      // when the step was shown
-    std::int64_t interval_ms = 0;  // the step's interval T from the speed model
+    double interval_ms = 0;        // the step's interval T from the speed model
     int feedback = 0;              // credited feedback (+1, -1, 0)
     bool map_is_target = false;    // after this step's update, the MAP task is the target
 };
@@ -41,6 +41,6 @@ struct BlockMetrics {
 
 // fast_below_ms splits "fast" from "slow" steps (Figure 6); need-for-speed
 // uses the middle of its 0.5-2.0 s range, 1250 ms.
-[[nodiscard]] BlockMetrics block_metrics(const std::vector<BlockStep>& steps, std::int64_t fast_below_ms);
+[[nodiscard]] BlockMetrics block_metrics(const std::vector<BlockStep>& steps, double fast_below_ms);
 
 } // namespace clicker::metrics

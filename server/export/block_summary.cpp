@@ -1,0 +1,91 @@
+#include "server/export/block_summary.hpp"
+
+#include "server/export/query_rows.hpp"
+
+#include <SQLiteCpp/Database.h>
+#include <SQLiteCpp/Statement.h>
+
+#include <nlohmann/json.hpp>
+
+namespace clicker::exporting {
+
+std::optional<bool> map_is_target(const std::string& beliefs_json, const std::string& target)
+{
+    const auto beliefs = nlohmann::json::parse(beliefs_json, nullptr, false);
+    if (!beliefs.is_object()) {
+        return std::nullopt;
+    }
+    const auto it = beliefs.find(target);
+    if (it == beliefs.end() || !it->is_number()) {
+        return std::nullopt;
+    }
+    const double p = it->get<double>();
+    for (const auto& [task, q] : beliefs.items()) {
+        if (task != target && (!q.is_number() || q.get<double>() >= p)) {
+            return false;
+        }
+    }
+    return true;
+}
+
+BlockSummary summarise_block(SQLite::Database& db, const TrainingBlock& block, const ExportOptions& options)
+{
+    BlockSummary s;
+    s.block = block;
+    SQLite::Statement steps(db, "SELECT sent_us, interval_ms, credited_value, optimal, beliefs FROM training_steps "
+                                "WHERE session_id = ? ORDER BY step_index");
+    steps.bind(1, block.session_id);
+    std::vector<metrics::BlockStep> block_steps;
+    std::vector<metrics::JudgedStep> judged;
+    bool map_known = block.target_task.has_value() && !block.target_task->empty();
+    while (steps.executeStep()) {
+        metrics::BlockStep step;
+        step.sent_us = steps.getColumn(0).getInt64();
+        step.interval_ms = steps.getColumn(1).getDouble();
+        step.feedback = steps.getColumn(2).getInt();
+        if (map_known) {
+            const auto target = steps.getColumn(4).isNull()
+                                    ? std::nullopt
+                                    : map_is_target(steps.getColumn(4).getString(), *block.target_task);
+            map_known = target.has_value();
+            step.map_is_target = target.value_or(false);
+        }
+        if (!steps.getColumn(3).isNull()) {
+            const bool optimal = steps.getColumn(3).getInt() == 1;
+            ++s.scored_actions;
+            s.optimal_actions += optimal ? 1 : 0;
+            judged.push_back(metrics::JudgedStep{optimal, step.feedback});
+        }
+        block_steps.push_back(step);
+    }
+    s.metrics = metrics::block_metrics(block_steps, options.fast_below_ms);
+    s.map_known = map_known && !block_steps.empty();
+    if (!s.map_known) {
+        s.metrics.trained = false;
+        s.metrics.first_optimal_step.reset();
+        s.metrics.actions_to_optimal.reset();
+        s.metrics.wall_time_to_optimal_us.reset();
+    }
+    s.strategy = metrics::estimate_strategy(judged);
+    SQLite::Statement presses(db, "SELECT value, COUNT(*) FROM training_feedback WHERE session_id = ? GROUP BY value");
+    presses.bind(1, block.session_id);
+    while (presses.executeStep()) {
+        (presses.getColumn(0).getInt() > 0 ? s.reward_presses : s.punish_presses) +=
+            static_cast<std::size_t>(presses.getColumn(1).getInt64());
+    }
+    return s;
+}
+
+std::vector<BlockSummary> block_summaries(SQLite::Database& db, const ExportOptions& options)
+{
+    std::vector<BlockSummary> out;
+    if (!has_tables(db, training_tables())) {
+        return out;
+    }
+    for (const TrainingBlock& b : load_training_blocks(db, options)) {
+        out.push_back(summarise_block(db, b, options));
+    }
+    return out;
+}
+
+} // namespace clicker::exporting

@@ -1,0 +1,57 @@
+#pragma once
+// The papers' per-block metrics read from the database: the one
+// implementation behind blocks.csv and the dashboard's plots.
+//
+// For the dashboard (server/researcher): call
+//   exporting::block_summaries(db, options)            every block of a study, or
+//   exporting::summarise_block(db, block, options)     one block (from load_training_blocks)
+// on a read-only connection, on the pool (never on an I/O thread).
+//
+// MAP task: after a step, the most likely task of the learner's stored task
+// marginal (training_steps.beliefs); the step counts as "MAP is the target"
+// only when the target's probability is strictly greater than every other
+// task's (a tie, such as the uniform prior, is not yet learned). Blocks whose
+// learner stores no marginal, or whose target task is unknown, get empty MAP
+// metrics (trained, first optimal step, actions and wall time to it).
+
+#include "server/export/export_file.hpp"
+#include "server/export/training_blocks.hpp"
+#include "server/metrics/block_metrics.hpp"
+#include "server/metrics/strategy_estimate.hpp"
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace SQLite {
+class Database;
+}
+
+namespace clicker::exporting {
+
+struct BlockSummary {
+    TrainingBlock block;
+    metrics::BlockMetrics metrics;   // counts always; MAP fields only when map_known
+    bool map_known = false;          // every step has a marginal and the target task is known
+    std::size_t scored_actions = 0;  // steps with `optimal` set
+    std::size_t optimal_actions = 0; // of those, optimal ones
+    std::size_t reward_presses = 0;
+    std::size_t punish_presses = 0;
+    // Loftin et al. 2014 over the scored steps (action_correct = optimal).
+    metrics::StrategyEstimate strategy;
+};
+
+// Whether the target is the unique most likely task of a beliefs JSON object
+// ({"task": probability, ...}); empty when the text is not such an object or
+// the target is missing from it.
+[[nodiscard]] std::optional<bool> map_is_target(const std::string& beliefs_json, const std::string& target);
+
+[[nodiscard]] BlockSummary summarise_block(SQLite::Database& db, const TrainingBlock& block,
+                                           const ExportOptions& options);
+
+// Every block of options.study (or all), in load_training_blocks order;
+// empty on a database without the training tables.
+[[nodiscard]] std::vector<BlockSummary> block_summaries(SQLite::Database& db, const ExportOptions& options);
+
+} // namespace clicker::exporting
