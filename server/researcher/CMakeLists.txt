@@ -1,8 +1,15 @@
 # server/researcher: the researcher area's routes (sign-in, dashboard API,
-# downloads, the guarded pages) registered into the route table.
+# downloads and export jobs, the guarded pages) registered into the route table.
 target_sources(clicker_server_core PRIVATE
   dashboard_query.cpp
+  dashboard_routes.cpp
+  export_download.cpp
+  export_jobs.cpp
+  live_participants.cpp
+  plot_data.cpp
   protected_files.cpp
   request_auth.cpp
   researcher_routes.cpp
+  route_helpers.cpp
+  study_overview.cpp
 )

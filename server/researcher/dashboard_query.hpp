@@ -1,7 +1,11 @@
 #pragma once
-// The dashboard's snapshot of a study database, read on a read-only
-// connection (never the writer's): per study, its sessions, steps and
-// feedback; and the sessions that sent a step recently ("live").
+// The dashboard's snapshot of the study database, read in one read
+// transaction on a read-only connection (never the writer's): every study
+// with its participants by state, cell fill and funnel
+// (study_overview.hpp), the live participants (live_participants.hpp), and
+// which plots the served study gets (plot_data.hpp).
+
+#include "server/study/study.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -13,11 +17,8 @@ class Database;
 
 namespace clicker::researcher {
 
-// A session counts as live when its last step went out less than this ago.
-inline constexpr std::int64_t live_window_us = 30LL * 1000 * 1000;
-
-// Reads one consistent snapshot. Tables a later migration adds are used
-// when they exist, so the same code runs on every schema version.
-[[nodiscard]] nlohmann::json dashboard_snapshot(SQLite::Database& db, std::int64_t now_us);
+// {"generated_us","schema_version","served","plots":[kinds],"studies":[...],"live":[...]}.
+// A database without the participant tables (0002) gives empty lists.
+[[nodiscard]] nlohmann::json dashboard_snapshot(SQLite::Database& db, const study::Study& served, std::int64_t now_us);
 
 } // namespace clicker::researcher

@@ -7,10 +7,12 @@
 #include "server/http/responses.hpp"
 #include "server/http/static_files.hpp"
 #include "server/net/server_context.hpp"
-#include "server/researcher/dashboard_query.hpp"
+#include "server/researcher/dashboard_routes.hpp"
+#include "server/researcher/export_download.hpp"
 #include "server/researcher/protected_files.hpp"
 #include "server/researcher/request_auth.hpp"
 #include "server/researcher/researcher_area.hpp"
+#include "server/researcher/route_helpers.hpp"
 #include "server/storage/database.hpp"
 #include "server/storage/writer.hpp"
 
@@ -31,19 +33,6 @@ using web::Request;
 using web::Respond;
 
 namespace {
-
-using Area = std::shared_ptr<ResearcherArea>;
-using RequestPtr = std::shared_ptr<Request>;
-
-http::response<http::string_body> json_answer(const Request& req, http::status status, const nlohmann::json& body)
-{
-    return web::text_response(status, req.version(), req.keep_alive(), body.dump() + "\n", "application/json");
-}
-
-http::response<http::string_body> error_answer(const Request& req, http::status status, std::string_view message)
-{
-    return json_answer(req, status, nlohmann::json{{"error", message}});
-}
 
 bool researcher_tables_exist(SQLite::Database& db)
 {
@@ -173,49 +162,6 @@ void sign_out(const Area& area, const Request& req, const auth::SignInSession& s
     }
 }
 
-// Wraps a handler: 401 without a session; for POST also same origin and the
-// CSRF token (403).
-using AuthedHandler = std::function<void(const Area&, RequestPtr, const auth::SignInSession&, Respond)>;
-
-web::RouteHandler guarded(const Area& area, AuthedHandler handler)
-{
-    return [area, handler = std::move(handler)](net::ServerContext&, Request&& request, Respond respond) {
-        auto req = std::make_shared<Request>(std::move(request));
-        const auto session = signed_in(area->sessions, *req);
-        if (!session) {
-            respond(error_answer(*req, http::status::unauthorized, "sign in first"));
-            return;
-        }
-        if (req->method() != http::verb::get && (!same_origin(*req) || !csrf_matches(*req, *session))) {
-            respond(error_answer(*req, http::status::forbidden, "missing or wrong CSRF token"));
-            return;
-        }
-        handler(area, req, *session, respond);
-    };
-}
-
-// Runs `work` on the area's pool; an exception there becomes a 500.
-template <class Work>
-void on_pool(const Area& area, RequestPtr req, Respond respond, Work work)
-{
-    boost::asio::post(area->pool, [area, req, respond, work = std::move(work)]() mutable {
-        try {
-            work();
-        } catch (const std::exception& e) {
-            spdlog::error("researcher {}: {}", std::string(req->target()), e.what());
-            respond(error_answer(*req, http::status::internal_server_error, "internal error"));
-        }
-    });
-}
-
-void dashboard(const Area& area, RequestPtr req, const auth::SignInSession&, Respond respond)
-{
-    on_pool(area, req, respond, [area, req, respond] {
-        auto db = storage::open_database(area->db_file, storage::Access::read_only);
-        respond(json_answer(*req, http::status::ok, dashboard_snapshot(*db, now_us())));
-    });
-}
-
 void download(const Area& area, RequestPtr req, const auth::SignInSession& session, Respond respond)
 {
     const std::string path(web::path_of(req->target()));
@@ -225,48 +171,16 @@ void download(const Area& area, RequestPtr req, const auth::SignInSession& sessi
         respond(error_answer(*req, http::status::not_found, "no export file named '" + file_name + "'"));
         return;
     }
-    std::optional<std::string> study;
-    const std::string_view query = web::query_of(req->target());
-    if (query.substr(0, 6) == "study=" && query.size() > 6) {
-        std::string decoded;
-        if (!web::percent_decode(query.substr(6), decoded)) {
-            respond(error_answer(*req, http::status::bad_request, "malformed study name"));
-            return;
-        }
-        study = decoded;
+    bool malformed = false;
+    const std::optional<std::string> study = query_param(req->target(), "study", malformed);
+    if (malformed) {
+        respond(error_answer(*req, http::status::bad_request, "malformed study name"));
+        return;
     }
     spdlog::info("researcher '{}' downloads {}", session.researcher, file_name);
     on_pool(area, req, respond, [area, req, respond, file, study] {
-        // Written to a temporary file first, then streamed from disk: a
-        // million-step export never sits in memory.
-        const auto tmp = std::filesystem::temp_directory_path() / ("clicker-export-" + auth::random_token() + ".csv");
-        {
-            auto db = storage::open_database(area->db_file, storage::Access::read_only);
-            std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-            exporting::write_export_file(*db, *file, study, out);
-            out.flush();
-            if (!out) {
-                std::filesystem::remove(tmp);
-                throw std::runtime_error("writing the temporary export failed");
-            }
-        }
-        http::file_body::value_type body;
-        boost::beast::error_code ec;
-        body.open(tmp.c_str(), boost::beast::file_mode::scan, ec);
-        std::filesystem::remove(tmp); // the open descriptor keeps the data until sent
-        if (ec) {
-            throw std::runtime_error("reopening the temporary export failed");
-        }
-        const auto size = body.size();
-        http::response<http::file_body> res{std::piecewise_construct, std::make_tuple(std::move(body)),
-                                            std::make_tuple(http::status::ok, req->version())};
-        web::add_security_headers(res);
-        res.set(http::field::content_type, "text/csv; charset=utf-8; header=present");
-        res.set(http::field::content_disposition, "attachment; filename=\"" + file->name + "\"");
-        res.set(http::field::cache_control, "no-store");
-        res.content_length(size);
-        res.keep_alive(req->keep_alive());
-        respond(std::move(res));
+        const TempExport written = write_export_to_temp(*area, *file, study);
+        respond_with_csv(*req, written.path, file->name, respond);
     });
 }
 
@@ -336,6 +250,7 @@ void add_researcher_routes(net::ServerContext& context)
     auto area = std::make_shared<ResearcherArea>();
     area->db_file = context.db_file;
     area->web_root = context.web_root;
+    area->study = &context.study;
     area->writer = context.writer;
     load_sessions(*area);
 
@@ -359,7 +274,7 @@ void add_researcher_routes(net::ServerContext& context)
                               respond(json_answer(*req, http::status::ok,
                                                   {{"researcher", s.researcher}, {"csrf_token", s.csrf_token}}));
                           })});
-    routes.add(web::Route{http::verb::get, "/api/researcher/dashboard", false, guarded(area, dashboard)});
+    add_dashboard_routes(routes, area);
     routes.add(web::Route{http::verb::get, "/api/researcher/export/", true, guarded(area, download)});
     // Any other /api/researcher/ path: 401 without a session, 404 with one.
     for (const auto verb : {http::verb::get, http::verb::post}) {

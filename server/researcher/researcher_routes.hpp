@@ -3,7 +3,7 @@
 //   POST /api/researcher/sign-in    {"name","password"} -> cookie + {"researcher","csrf_token"}
 //   POST /api/researcher/sign-out   (CSRF)
 //   GET  /api/researcher/session    -> {"researcher","csrf_token"}
-//   GET  /api/researcher/dashboard  -> the dashboard snapshot (JSON)
+//   the dashboard's API (dashboard_routes.hpp: snapshot, plots, export jobs)
 //   GET  /api/researcher/export/<file>.csv[?study=NAME] -> a CSV download
 //   GET  /researcher/...            the area's pages (sign-in page public)
 //   GET  /vendor/...                the plotting library (public, no data)

@@ -1,34 +1,93 @@
-// The dashboard: polls /api/researcher/dashboard every 2 s and fills the
-// tables with textContent only.
-const status = document.getElementById('dashboard-status');
+// The dashboard: polls the snapshot (/api/researcher/dashboard) every 2 s
+// and the plot data (/api/researcher/plots) every 5 s, and fills the page
+// with textContent only.
+import { fillTable } from '/researcher/dom.js';
+import { fillDownloads } from '/researcher/downloads.js';
+import { paperSections } from '/researcher/paper_plots.js';
 
-function fill(tableId, rows, cells) {
-  const body = document.querySelector(`#${tableId} tbody`);
-  body.replaceChildren(...rows.map((row) => {
-    const tr = document.createElement('tr');
-    for (const value of cells(row)) {
-      const td = document.createElement('td');
-      td.textContent = String(value);
-      tr.append(td);
-    }
-    return tr;
-  }));
+const statusLine = document.getElementById('dashboard-status');
+const select = document.getElementById('study-select');
+let served = null;
+let shownPlots = [];
+let lastPlotData = '';
+
+const stateOrder = ['started', 'consented', 'in_tutorial', 'training', 'completed', 'screened_out', 'excluded',
+  'declined', 'abandoned'];
+const stageNames = {
+  started: 'Started', consented: 'Consented', passed_screening: 'Passed screening',
+  began_training: 'Began training', completed: 'Completed',
+};
+
+const currentStudy = () => select.value || served;
+
+async function getJson(url) {
+  const response = await fetch(url, { credentials: 'same-origin' });
+  if (response.status === 401) {
+    window.location.assign('/researcher/sign-in.html');
+    throw new Error('signed out');
+  }
+  if (!response.ok) throw new Error(`status ${response.status}`);
+  return response.json();
+}
+
+function ago(us, nowUs) {
+  const s = Math.max(0, Math.round((nowUs - us) / 1e6));
+  return s < 60 ? `${s} s ago` : `${Math.round(s / 60)} min ago`;
+}
+
+const ms = (v) => (v === null || v === undefined ? '–' : Number(v).toFixed(1));
+
+function showSnapshot(data) {
+  served = data.served;
+  const names = data.studies.map((s) => s.study);
+  if ([...select.options].map((o) => o.value).join('\n') !== names.join('\n')) {
+    const keep = select.value || served;
+    select.replaceChildren(...names.map((n) => new Option(n, n)));
+    select.value = names.includes(keep) ? keep : served;
+  }
+  fillTable(document.getElementById('states'), data.studies, (s) => [s.study, ...stateOrder.map((k) => s.states[k])]);
+  const study = data.studies.find((s) => s.study === currentStudy()) ?? { cells: [], funnel: [] };
+  fillTable(document.getElementById('cells'), study.cells, (c) => [c.cell, c.label, c.fill, c.assigned]);
+  const started = study.funnel[0]?.count ?? 0;
+  fillTable(document.getElementById('funnel'), study.funnel, (f) => [stageNames[f.stage] ?? f.stage, f.count,
+    started ? `${Math.round((100 * f.count) / started)}%` : '–']);
+  fillTable(document.getElementById('live'), data.live, (p) => [
+    p.participant, p.condition || '–',
+    p.phase.type ? `${p.phase.index}: ${p.phase.type} (${p.phase.id})` : `${p.phase.index}`,
+    p.block ? `${p.block.type}: ${p.block.environment}` : '–',
+    p.block ? p.block.steps : '–',
+    ago(p.last_seen_us, data.generated_us),
+    ms(p.block?.rtt_ms), ms(p.block?.clock_offset_ms),
+    p.block && p.block.lateness_mean_ms !== null ? `${ms(p.block.lateness_mean_ms)} / ${ms(p.block.lateness_max_ms)}` : '–',
+  ]);
+  statusLine.textContent = `Updated ${new Date().toLocaleTimeString()}: ${data.live.length} live participant(s).`;
 }
 
 async function refresh() {
   try {
-    const response = await fetch('/api/researcher/dashboard', { credentials: 'same-origin' });
-    if (response.status === 401) {
-      window.location.assign('/researcher/sign-in.html');
-      return;
-    }
-    const data = await response.json();
-    fill('studies', data.studies, (s) => [s.study, s.sessions, s.steps, s.feedback]);
-    fill('live', data.live, (s) => [s.session_id.slice(0, 8), s.study, s.environment, s.steps, s.feedback,
-      new Date(s.last_seen_us / 1000).toLocaleTimeString()]);
-    status.textContent = `Updated ${new Date().toLocaleTimeString()}; ${data.live.length} live session(s).`;
-  } catch {
-    status.textContent = 'The server cannot be reached; retrying.';
+    showSnapshot(await getJson('/api/researcher/dashboard'));
+  } catch (error) {
+    if (error.message !== 'signed out') statusLine.textContent = 'The server cannot be reached; retrying.';
+  }
+}
+
+async function refreshPlots() {
+  const plotStatus = document.getElementById('plots-status');
+  try {
+    const data = await getJson(`/api/researcher/plots?study=${encodeURIComponent(currentStudy() ?? '')}`);
+    const text = JSON.stringify({ ...data, computed_us: 0 });
+    if (text === lastPlotData) return; // nothing new: keep the drawn plots
+    lastPlotData = text;
+    for (const p of shownPlots) p.destroy();
+    const { elements, plots } = paperSections(data);
+    shownPlots = plots;
+    document.getElementById('plots').replaceChildren(...elements);
+    const blocks = data.blocks ? data.blocks.rows.length : 0;
+    plotStatus.textContent = elements.length === 0
+      ? 'This study has no blocks or questions the papers\u2019 plots apply to.'
+      : `From ${blocks} block row(s) of blocks.csv, computed ${new Date(data.computed_us / 1000).toLocaleTimeString()}.`;
+  } catch (error) {
+    if (error.message !== 'signed out') plotStatus.textContent = 'The plot data cannot be read; retrying.';
   }
 }
 
@@ -42,5 +101,13 @@ document.getElementById('sign-out').addEventListener('click', async () => {
   window.location.assign('/researcher/sign-in.html');
 });
 
-refresh();
+select.addEventListener('change', () => { lastPlotData = ''; refresh(); refreshPlots(); });
+
+getJson('/api/researcher/exports')
+  .then((data) => fillDownloads(document.getElementById('downloads'), data.files, currentStudy))
+  .catch(() => { document.getElementById('download-status').textContent = 'The list of export files cannot be read.'; });
+
+await refresh();
+refreshPlots();
 setInterval(refresh, 2000);
+setInterval(refreshPlots, 5000);
