@@ -39,6 +39,21 @@ std::string restore_text(std::string_view field)
     return std::string(field);
 }
 
+namespace {
+
+// The characters that force quoting, as a table: one lookup per byte (the
+// export's hottest loop; find_first_of would call memchr per byte).
+constexpr std::array<bool, 256> quote_table()
+{
+    std::array<bool, 256> t{};
+    t[static_cast<unsigned char>(',')] = t[static_cast<unsigned char>('"')] = true;
+    t[static_cast<unsigned char>('\r')] = t[static_cast<unsigned char>('\n')] = true;
+    return t;
+}
+constexpr std::array<bool, 256> needs_quote = quote_table();
+
+} // namespace
+
 void append_cell(std::string& out, const Cell& cell)
 {
     if (std::holds_alternative<Null>(cell)) {
@@ -63,7 +78,13 @@ void append_cell(std::string& out, const Cell& cell)
         return;
     }
     const bool apostrophe = std::string_view("=+-@\t\r\n'").find(text.front()) != std::string_view::npos;
-    const bool quote = text.find_first_of(",\"\r\n") != std::string::npos;
+    bool quote = false;
+    for (const char c : text) {
+        if (needs_quote[static_cast<unsigned char>(c)]) {
+            quote = true;
+            break;
+        }
+    }
     if (!quote) {
         if (apostrophe) {
             out.push_back('\'');
@@ -75,7 +96,7 @@ void append_cell(std::string& out, const Cell& cell)
     if (apostrophe) {
         out.push_back('\'');
     }
-    for (char c : text) {
+    for (const char c : text) {
         if (c == '"') {
             out.push_back('"');
         }

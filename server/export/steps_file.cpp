@@ -67,6 +67,19 @@ struct PressAggregate {
     std::optional<std::int64_t> last_correct;
 };
 
+// Sets a text cell from a result column, reusing the cell's buffer (one
+// allocation per column for the whole export instead of one per row).
+void set_text(Cell& cell, const SQLite::Column& column)
+{
+    const char* text = column.getText();
+    const auto size = static_cast<std::size_t>(column.getBytes());
+    if (auto* s = std::get_if<std::string>(&cell)) {
+        s->assign(text, size);
+    } else {
+        cell = Cell{std::string(text, size)};
+    }
+}
+
 std::size_t total_steps(SQLite::Database& db, const ExportOptions& options)
 {
     if (!options.study) {
@@ -146,9 +159,9 @@ std::size_t write_steps(SQLite::Database& db, const ExportOptions& options, cons
             }
             std::size_t i = context;
             cells[i++] = Cell{index};
-            cells[i++] = Cell{steps.getColumn(1).getString()};
-            cells[i++] = Cell{steps.getColumn(2).getString()};
-            cells[i++] = Cell{steps.getColumn(3).getString()};
+            set_text(cells[i++], steps.getColumn(1));
+            set_text(cells[i++], steps.getColumn(2));
+            set_text(cells[i++], steps.getColumn(3));
             cells[i++] = Cell{steps.getColumn(4).getDouble()};
             cells[i++] = Cell{steps.getColumn(5).getDouble()};
             cells[i++] = Cell{steps.getColumn(6).getInt64()};

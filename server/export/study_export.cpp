@@ -6,7 +6,6 @@
 #include <SQLiteCpp/Database.h>
 #include <SQLiteCpp/Transaction.h>
 
-#include <array>
 #include <fstream>
 #include <stdexcept>
 
@@ -24,6 +23,9 @@ std::vector<std::string> export_header(SQLite::Database& db, const ExportFile& f
 std::size_t write_export_file(SQLite::Database& db, const ExportFile& file, const ExportOptions& options,
                               std::ostream& out, const Progress& progress)
 {
+    // Reading through a memory map saves a pread per page of a large scan
+    // (a connection setting; harmless for the caller's later queries).
+    db.exec("PRAGMA mmap_size = 1073741824");
     const std::vector<ColumnSpec> columns = file.columns(db, options);
     CsvWriter csv(out);
     std::vector<std::string> header;
