@@ -48,7 +48,7 @@ nlohmann::json block_of(SQLite::Database& db, const Candidate& c, std::int64_t& 
                        {"steps", 0},
                        {"last_step_us", nullptr},
                        {"rtt_ms", nullptr},
-                       {"clock_offset_ms", nullptr},
+                       {"clock_offset_spread_ms", nullptr},
                        {"lateness_mean_ms", nullptr},
                        {"lateness_max_ms", nullptr}};
     {
@@ -73,12 +73,18 @@ nlohmann::json block_of(SQLite::Database& db, const Candidate& c, std::int64_t& 
         q.bind(1, c.session_id);
         q.bind(2, recent_clock_samples);
         std::vector<double> rtts;
+        std::vector<double> offsets;
         while (q.executeStep()) {
             rtts.push_back(static_cast<double>(q.getColumn(0).getInt64()) / 1000.0);
-            if (out["clock_offset_ms"].is_null()) {
-                out["clock_offset_ms"] = q.getColumn(1).getDouble(); // the newest sample
-            }
+            offsets.push_back(q.getColumn(1).getDouble());
             last_seen_us = std::max(last_seen_us, q.getColumn(2).getInt64());
+        }
+        // The offset itself is arbitrary (performance.now() counts from the
+        // page's load); how much it moves between pings says whether the
+        // page's clock, and so its press times, can be trusted.
+        if (offsets.size() >= 2) {
+            const auto [lo, hi] = std::minmax_element(offsets.begin(), offsets.end());
+            out["clock_offset_spread_ms"] = *hi - *lo;
         }
         if (!rtts.empty()) {
             // The median: one slow ping does not make a connection look bad.

@@ -2,7 +2,10 @@
 // The participants the dashboard shows as live: active, and seen (a flow
 // request, a drawn step or a clock sample) within live_window_us. Per
 // participant: phase, condition, the open block and its steps, last seen and
-// connection quality from the block's clock samples and steps. Never an
+// connection quality from the block's clock samples and steps: the median
+// round trip and the spread (max - min) of the clock offset over the newest
+// samples, and the mean and largest step lateness (sent - scheduled) over the
+// newest steps. Never an
 // external ID: the participant appears by the first 8 characters of its
 // random UUID.
 

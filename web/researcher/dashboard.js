@@ -57,7 +57,7 @@ function showSnapshot(data) {
     p.block ? `${p.block.type}: ${p.block.environment}` : '–',
     p.block ? p.block.steps : '–',
     ago(p.last_seen_us, data.generated_us),
-    ms(p.block?.rtt_ms), ms(p.block?.clock_offset_ms),
+    ms(p.block?.rtt_ms), ms(p.block?.clock_offset_spread_ms),
     p.block && p.block.lateness_mean_ms !== null ? `${ms(p.block.lateness_mean_ms)} / ${ms(p.block.lateness_max_ms)}` : '–',
   ]);
   statusLine.textContent = `Updated ${new Date().toLocaleTimeString()}: ${data.live.length} live participant(s).`;

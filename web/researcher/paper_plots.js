@@ -41,18 +41,19 @@ function byEnvironmentAndCondition(blocks, value, scale = 1) {
 function speedFigures(blocks) {
   if (blocks.length === 0) return [el('p', { class: 'note' }, 'No training block has been recorded yet.')];
   const out = [];
+  // [title, y label, value, scale, largest is best, short name for Figure 5]
   const panels = [
-    ['Figure 4a: training accuracy', 'blocks trained (%)', (b) => (b.trained === null ? null : b.trained), 100, true],
+    ['Figure 4a: training accuracy', 'blocks trained (%)', (b) => (b.trained === null ? null : b.trained), 100, true, 'accuracy'],
     ['Figure 4b: wall time to the first optimal policy', 'time (s)',
-      (b) => (b.wall_time_to_optimal_us === null ? null : b.wall_time_to_optimal_us / 1e6), 1, false],
-    ['Figure 4c: actions to the first optimal policy', 'actions', (b) => b.actions_to_optimal, 1, false],
-    ['Figure 4d: explicit feedback', 'steps with feedback', (b) => b.explicit_feedback, 1, true],
+      (b) => (b.wall_time_to_optimal_us === null ? null : b.wall_time_to_optimal_us / 1e6), 1, false, 'time'],
+    ['Figure 4c: actions to the first optimal policy', 'actions', (b) => b.actions_to_optimal, 1, false, 'actions'],
+    ['Figure 4d: explicit feedback', 'steps with feedback', (b) => b.explicit_feedback, 1, true, 'feedback'],
   ];
   const means = {};
   let grouping = null;
-  for (const [title, yLabel, value, scale, largestIsBest] of panels) {
+  for (const [title, yLabel, value, scale, largestIsBest, short] of panels) {
     grouping = byEnvironmentAndCondition(blocks, value, scale);
-    means[title] = { series: grouping.series, largestIsBest };
+    means[short] = { series: grouping.series, largestIsBest };
     out.push(figure({
       title, yLabel, xLabel: 'environment', categories: grouping.environments, series: grouping.series, kind: 'dots',
       caption: `${title}: mean per environment and condition, error bars one standard error; n = blocks.`,
@@ -68,7 +69,7 @@ function speedFigures(blocks) {
     out.push(figure({
       title: `Figure 5: percentage of the optimal value (${env})`,
       yLabel: '% of the best condition', xLabel: 'metric',
-      categories: metrics.map((m) => m.replace(/^Figure 4.: /, '')), series, kind: 'bars',
+      categories: metrics, series, kind: 'bars',
       caption: 'The best condition per metric is 100% (largest accuracy and feedback, smallest time and actions).',
     }));
   });

@@ -141,7 +141,7 @@ std::filesystem::path study_db(const std::filesystem::path& dir)
     step(*db, "s3", 0, now - 2000000, 1000);
     step(*db, "s3", 1, now - 1500000, 2000);
     step(*db, "s3", 2, now - 1000000, 6000);
-    // RTTs 10, 30, 20 ms: median 20 ms; the newest ping (id 3) has offset 12.5 ms.
+    // RTTs 10, 30, 20 ms: median 20 ms; offsets 11.0, 11.5, 12.5 ms: spread 1.5 ms.
     clock_sample(*db, "s3", 1, 10000, 11.0, now - 3000000);
     clock_sample(*db, "s3", 2, 30000, 11.5, now - 2000000);
     clock_sample(*db, "s3", 3, 20000, 12.5, now - 1000000);
@@ -228,7 +228,7 @@ TEST(DashboardApi, SnapshotCountsStatesCellsFunnelAndTheLiveParticipant)
     EXPECT_EQ(p3["block"]["steps"], 3);
     EXPECT_EQ(p3["block"]["environment"], "Move to the blue room");
     EXPECT_DOUBLE_EQ(p3["block"]["rtt_ms"].get<double>(), 20.0);
-    EXPECT_DOUBLE_EQ(p3["block"]["clock_offset_ms"].get<double>(), 12.5);
+    EXPECT_DOUBLE_EQ(p3["block"]["clock_offset_spread_ms"].get<double>(), 1.5);
     EXPECT_DOUBLE_EQ(p3["block"]["lateness_mean_ms"].get<double>(), 3.0);
     EXPECT_DOUBLE_EQ(p3["block"]["lateness_max_ms"].get<double>(), 6.0);
     EXPECT_TRUE(live["p2-conse"]["block"].is_null());
