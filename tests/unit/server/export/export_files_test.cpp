@@ -436,4 +436,12 @@ TEST(MapIsTarget, OnlyAStrictMaximumCounts)
     EXPECT_EQ(map_is_target(R"({"green":1})", "blue"), std::nullopt); // the target is not a hypothesis
     EXPECT_EQ(map_is_target("not json", "blue"), std::nullopt);
     EXPECT_EQ(map_is_target("[0.5]", "blue"), std::nullopt);
+    EXPECT_EQ(map_is_target("{}", "blue"), std::nullopt);
+    // Spacing, exponents, escapes and non-numbers read the same (the last two
+    // through the full JSON parser).
+    EXPECT_EQ(map_is_target(R"( { "blue" : 6e-1 , "green" : 4E-1 } )", "blue"), true);
+    EXPECT_EQ(map_is_target(R"({"blue":0.6,"gr\"een":0.7})", "blue"), false);
+    EXPECT_EQ(map_is_target(R"({"b\u006cue":0.6,"green":0.4})", "blue"), true);
+    EXPECT_EQ(map_is_target(R"({"blue":0.6,"green":null})", "blue"), false);
+    EXPECT_EQ(map_is_target(R"({"blue":0.6,"green":0.4} x)", "blue"), std::nullopt);
 }
