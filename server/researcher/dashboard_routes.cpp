@@ -12,6 +12,8 @@
 #include <SQLiteCpp/Database.h>
 #include <SQLiteCpp/Transaction.h>
 
+#include <algorithm>
+
 namespace clicker::researcher {
 
 namespace http = boost::beast::http;
@@ -33,17 +35,35 @@ nlohmann::json compute_plots(ResearcherArea& area, const std::string& study)
     auto db = storage::open_database(area.db_file, storage::Access::read_only);
     SQLite::Transaction snapshot(*db, SQLite::TransactionBehavior::DEFERRED);
     const exporting::ExportFile* blocks = exporting::find_export_file("blocks.csv");
+    // Only the served study's design says which plots apply; each part is
+    // read only when a plot needs it.
+    const std::vector<std::string> kinds =
+        study == area.study->name ? plot_kinds(*area.study) : std::vector<std::string>{};
+    const auto wants = [&kinds](const char* kind) { return std::find(kinds.begin(), kinds.end(), kind) != kinds.end(); };
     nlohmann::json out{{"study", study},
-                       {"kinds", study == area.study->name ? plot_kinds(*area.study) : std::vector<std::string>{}},
+                       {"kinds", kinds},
                        {"blocks", nullptr},
-                       {"likert", likert_distributions(*db, *area.study, study)},
-                       {"switches", strategy_switches(*db, study)},
-                       {"assignment", assignment_counts(*db, study)}};
-    if (blocks != nullptr) {
+                       {"likert", wants("likert") ? likert_distributions(*db, *area.study, study) : nlohmann::json::array()},
+                       {"switches", wants("strategy") ? strategy_switches(*db, study) : nlohmann::json::array()},
+                       {"assignment", wants("assignment") ? assignment_counts(*db, study) : nlohmann::json::array()}};
+    if (blocks != nullptr && (wants("speed") || wants("strategy"))) {
         out["blocks"] = export_table(*db, *blocks, export_options(area, study));
     }
     return out;
 }
+
+struct ComputingFlag {
+    ResearcherArea& area;
+    std::string study;
+    ComputingFlag(ResearcherArea& a, std::string s) : area(a), study(std::move(s)) {}
+    ComputingFlag(const ComputingFlag&) = delete;
+    ComputingFlag& operator=(const ComputingFlag&) = delete;
+    ~ComputingFlag()
+    {
+        std::lock_guard lock(area.plots.mutex);
+        area.plots.computing.erase(study);
+    }
+};
 
 void plots(const Area& area, RequestPtr req, const auth::SignInSession&, web::Respond respond)
 {
@@ -59,13 +79,19 @@ void plots(const Area& area, RequestPtr req, const auth::SignInSession&, web::Re
         {
             std::lock_guard lock(area->plots.mutex);
             const auto it = area->plots.by_study.find(study);
-            if (it != area->plots.by_study.end() && now - it->second.first < plot_cache_us) {
+            const bool fresh = it != area->plots.by_study.end() &&
+                               now - it->second.first < std::max(plot_cache_us, plot_recompute_factor * it->second.second.value("compute_us", std::int64_t{0}));
+            const bool busy = it != area->plots.by_study.end() && area->plots.computing.count(study) > 0;
+            if (fresh || busy) {
                 respond(json_answer(*req, http::status::ok, it->second.second));
                 return;
             }
+            area->plots.computing.insert(study);
         }
+        const ComputingFlag flag{*area, study}; // cleared however the computation ends
         nlohmann::json data = compute_plots(*area, study);
         data["computed_us"] = now;
+        data["compute_us"] = now_us() - now;
         {
             std::lock_guard lock(area->plots.mutex);
             area->plots.by_study[study] = {now, data};

@@ -236,25 +236,30 @@ nlohmann::json strategy_switches(SQLite::Database& db, const std::string& study_
             ++counts[{condition, sw.begin.strategy, sw.end.strategy}];
         }
     };
-    SQLite::Statement q(db, "SELECT t.session_id, COALESCE(p.cell_label, ''), s.optimal, s.credited_value "
-                            "FROM training_sessions t JOIN participants p USING (participant_id) "
-                            "JOIN training_steps s ON s.session_id = t.session_id "
-                            "WHERE p.study = ? AND t.phase_type = 'training' AND s.optimal IS NOT NULL "
-                            "ORDER BY t.session_id, s.step_index");
-    q.bind(1, study_name);
-    std::string session;
-    std::string condition;
-    std::vector<metrics::JudgedStep> steps;
-    while (q.executeStep()) {
-        if (q.getColumn(0).getString() != session) {
-            close_block(condition, steps);
-            steps.clear();
-            session = q.getColumn(0).getString();
-            condition = q.getColumn(1).getString();
+    // The blocks first, then each block's steps by its primary key in step
+    // order: no sort of every step of the study.
+    std::vector<std::pair<std::string, std::string>> blocks; // session, condition
+    {
+        SQLite::Statement q(db, "SELECT t.session_id, COALESCE(p.cell_label, '') FROM training_sessions t "
+                                "JOIN participants p USING (participant_id) "
+                                "WHERE p.study = ? AND t.phase_type = 'training' ORDER BY t.session_id");
+        q.bind(1, study_name);
+        while (q.executeStep()) {
+            blocks.emplace_back(q.getColumn(0).getString(), q.getColumn(1).getString());
         }
-        steps.push_back(metrics::JudgedStep{q.getColumn(2).getInt() == 1, q.getColumn(3).getInt()});
     }
-    close_block(condition, steps);
+    SQLite::Statement q(db, "SELECT optimal, credited_value FROM training_steps "
+                            "WHERE session_id = ? AND optimal IS NOT NULL ORDER BY step_index");
+    std::vector<metrics::JudgedStep> steps;
+    for (const auto& [session, condition] : blocks) {
+        q.reset();
+        q.bind(1, session);
+        steps.clear();
+        while (q.executeStep()) {
+            steps.push_back(metrics::JudgedStep{q.getColumn(0).getInt() == 1, q.getColumn(1).getInt()});
+        }
+        close_block(condition, steps);
+    }
     for (const auto& [key, n] : counts) {
         out.push_back({{"condition", std::get<0>(key)}, {"begin", std::get<1>(key)}, {"end", std::get<2>(key)}, {"blocks", n}});
     }
@@ -268,10 +273,11 @@ nlohmann::json assignment_counts(SQLite::Database& db, const std::string& study_
         return out;
     }
     // One row per block first (each subquery reads one session's rows by
-    // its primary key), then summed per condition and method.
+    // its primary key; steps are numbered from 0 without gaps, so the last
+    // index gives their count from one seek), then summed per condition and method.
     SQLite::Statement q(
         db, "SELECT COALESCE(p.cell_label, ''), COALESCE(json_extract(t.block, '$.learner.type'), ''), "
-            "  (SELECT COUNT(*) FROM training_steps s WHERE s.session_id = t.session_id), "
+            "  COALESCE((SELECT MAX(step_index) + 1 FROM training_steps s WHERE s.session_id = t.session_id), 0), "
             "  (SELECT COUNT(*) FROM training_feedback f WHERE f.session_id = t.session_id) + "
             "  (SELECT COUNT(*) FROM training_suggestions g WHERE g.session_id = t.session_id), "
             "  (SELECT COUNT(*) FROM training_feedback f WHERE f.session_id = t.session_id AND f.correct = 1) + "

@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <map>
 #include <mutex>
+#include <set>
 #include <string>
 
 namespace clicker::storage {
@@ -25,13 +26,19 @@ class Writer;
 
 namespace clicker::researcher {
 
-// The plots' data is recomputed at most this often per study: blocks.csv
-// reads every step, and several open dashboards poll.
+// The plots' data is recomputed at most every plot_cache_us per study, and
+// never more often than plot_recompute_factor times its last computation
+// took: blocks.csv reads every step (about 4 s for a million on the shared
+// box), and a live study must not spend a core on its dashboard.
 inline constexpr std::int64_t plot_cache_us = 4LL * 1000 * 1000;
+inline constexpr std::int64_t plot_recompute_factor = 10;
 
+// While one request recomputes a study's plot data, the others get the
+// previous data instead of starting the same work again.
 struct PlotCache {
     std::mutex mutex;
     std::map<std::string, std::pair<std::int64_t, nlohmann::json>> by_study; // study -> (computed at, data)
+    std::set<std::string> computing;
 };
 
 struct ResearcherArea {

@@ -75,7 +75,7 @@ async function refreshPlots() {
   const plotStatus = document.getElementById('plots-status');
   try {
     const data = await getJson(`/api/researcher/plots?study=${encodeURIComponent(currentStudy() ?? '')}`);
-    const text = JSON.stringify({ ...data, computed_us: 0 });
+    const text = JSON.stringify({ ...data, computed_us: 0, compute_us: 0 });
     if (text === lastPlotData) return; // nothing new: keep the drawn plots
     lastPlotData = text;
     for (const p of shownPlots) p.destroy();
@@ -85,7 +85,8 @@ async function refreshPlots() {
     const blocks = data.blocks ? data.blocks.rows.length : 0;
     plotStatus.textContent = elements.length === 0
       ? 'This study has no blocks or questions the papers\u2019 plots apply to.'
-      : `From ${blocks} block row(s) of blocks.csv, computed ${new Date(data.computed_us / 1000).toLocaleTimeString()}.`;
+      : `From ${blocks} block row(s) of blocks.csv, computed ${new Date(data.computed_us / 1000).toLocaleTimeString()}`
+        + ` in ${(data.compute_us / 1e6).toFixed(1)} s (recomputed at most every ${Math.max(4, (10 * data.compute_us) / 1e6).toFixed(0)} s).`;
   } catch (error) {
     if (error.message !== 'signed out') plotStatus.textContent = 'The plot data cannot be read; retrying.';
   }
