@@ -132,6 +132,34 @@ test('a signed-in researcher sees a participant train live, downloads blocks.csv
     });
     assert.ok(empty);
     assert.equal(await countColour(researcher, '#empty-plot', [0x1f, 0x4e, 0x9e]), 0);
+
+    // The other papers' sections, drawn from plot data in the server's format
+    // (this study has none of their blocks): Loftin's Table I/III counts two
+    // blocks of c1 (R+/P+ and R+/P-: 1 of 2 each, 50%; trainer error mean
+    // (0.1 + 0.3) / 2 = 0.200), Table II one switch, Raza's Table 2 with 8
+    // steps, 5 feedbacks (62.5% of steps), 3 correct (60.0%), 1 wrong (20.0%).
+    const tables = await researcher.evaluate(async () => {
+      const { paperSections } = await import('/researcher/paper_plots.js');
+      const cols = ['phase_type', 'condition', 'strategy', 'trainer_error'].map((name) => ({ name, type: 'text', unit: '' }));
+      const { elements } = paperSections({
+        kinds: ['strategy', 'assignment'],
+        blocks: { columns: cols, rows: [['training', 'c1', 'R+/P+', 0.1], ['training', 'c1', 'R+/P-', 0.3], ['tutorial', 'c1', 'R-/P-', 0.9]] },
+        switches: [{ condition: 'c1', begin: 'R+/P+', end: 'R-/P-', blocks: 1 }],
+        assignment: [{ condition: 'c1', method: 'q_sfra', steps: 8, feedback: 5, correct: 3, wrong: 1 }],
+      });
+      return elements.flatMap((e) => [...e.querySelectorAll('tr')].map((tr) => [...tr.children].map((c) => c.textContent)));
+    });
+    assert.deepEqual(tables, [
+      ['condition', 'R+/P+', 'R+/P-', 'R-/P+', 'R-/P-', 'blocks', 'mean trainer error'],
+      ['c1', '1 (50%)', '1 (50%)', '0 (0%)', '0 (0%)', '2', '0.200'],
+      ['condition', 'first half', 'second half', 'blocks'],
+      ['c1', 'R+/P+', 'R-/P-', '1'],
+      ['', 'c1 · q_sfra'],
+      ['total steps', '8'],
+      ['total feedbacks', '5 (62.5%)'],
+      ['correct feedbacks', '3 (60.0%)'],
+      ['wrong feedbacks', '1 (20.0%)'],
+    ]);
     assert.deepEqual(errors, []);
   } finally {
     await browser.close();
