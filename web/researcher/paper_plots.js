@@ -54,8 +54,9 @@ function speedFigures(blocks) {
   for (const [title, yLabel, value, scale, largestIsBest, short] of panels) {
     grouping = byEnvironmentAndCondition(blocks, value, scale);
     means[short] = { series: grouping.series, largestIsBest };
+    const percent = scale === 100 ? { yMin: -5, yMax: 105 } : {}; // a share keeps its full 0-100% axis
     out.push(figure({
-      title, yLabel, xLabel: 'environment', categories: grouping.environments, series: grouping.series, kind: 'dots',
+      ...percent, title, yLabel, xLabel: 'environment', categories: grouping.environments, series: grouping.series, kind: 'dots',
       caption: `${title}: mean per environment and condition, error bars one standard error; n = blocks.`,
     }));
   }
