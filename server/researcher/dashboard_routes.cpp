@@ -150,6 +150,7 @@ void start_job(const Area& area, RequestPtr req, const auth::SignInSession& sess
 
 void job(const Area& area, RequestPtr req, const auth::SignInSession& session, web::Respond respond)
 {
+    area->jobs.expire(now_us()); // files nobody fetched go after job_lifetime_us
     const std::string path(web::path_of(req->target()));
     std::string rest = path.substr(jobs_prefix.size());
     const bool wants_file = rest.size() > 5 && rest.substr(rest.size() - 5) == "/file";
