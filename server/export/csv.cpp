@@ -39,42 +39,103 @@ std::string restore_text(std::string_view field)
     return std::string(field);
 }
 
-std::string csv_cell(const Cell& cell)
+namespace {
+
+// The characters that force quoting, as a table: one lookup per byte (the
+// export's hottest loop; find_first_of would call memchr per byte).
+constexpr std::array<bool, 256> quote_table()
+{
+    std::array<bool, 256> t{};
+    t[static_cast<unsigned char>(',')] = t[static_cast<unsigned char>('"')] = true;
+    t[static_cast<unsigned char>('\r')] = t[static_cast<unsigned char>('\n')] = true;
+    return t;
+}
+constexpr std::array<bool, 256> needs_quote = quote_table();
+
+} // namespace
+
+void append_cell(std::string& out, const Cell& cell)
 {
     if (std::holds_alternative<Null>(cell)) {
-        return {};
+        return;
     }
+    std::array<char, 32> buffer{};
     if (const auto* i = std::get_if<std::int64_t>(&cell)) {
-        return std::to_string(*i);
+        const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), *i);
+        out.append(buffer.data(), result.ptr);
+        return;
     }
     if (const auto* d = std::get_if<double>(&cell)) {
         // to_chars without a precision gives the shortest text that parses
         // back to exactly this double.
-        std::array<char, 32> buffer{};
         const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), *d);
-        return std::string(buffer.data(), result.ptr);
+        out.append(buffer.data(), result.ptr);
+        return;
     }
     const std::string& text = std::get<std::string>(cell);
     if (text.empty()) {
-        return "\"\"";
+        out += "\"\"";
+        return;
     }
-    return csv_field(neutralise_text(text));
+    const bool apostrophe = std::string_view("=+-@\t\r\n'").find(text.front()) != std::string_view::npos;
+    bool quote = false;
+    for (const char c : text) {
+        if (needs_quote[static_cast<unsigned char>(c)]) {
+            quote = true;
+            break;
+        }
+    }
+    if (!quote) {
+        if (apostrophe) {
+            out.push_back('\'');
+        }
+        out += text;
+        return;
+    }
+    out.push_back('"');
+    if (apostrophe) {
+        out.push_back('\'');
+    }
+    for (const char c : text) {
+        if (c == '"') {
+            out.push_back('"');
+        }
+        out.push_back(c);
+    }
+    out.push_back('"');
+}
+
+std::string csv_cell(const Cell& cell)
+{
+    std::string out;
+    append_cell(out, cell);
+    return out;
 }
 
 void CsvWriter::write_header(const std::vector<std::string>& names)
 {
+    record_.clear();
     for (std::size_t i = 0; i < names.size(); ++i) {
-        out_ << (i ? "," : "") << csv_field(names[i]);
+        if (i) {
+            record_.push_back(',');
+        }
+        record_ += csv_field(names[i]);
     }
-    out_ << "\r\n";
+    record_ += "\r\n";
+    out_.write(record_.data(), static_cast<std::streamsize>(record_.size()));
 }
 
 void CsvWriter::write_row(const std::vector<Cell>& cells)
 {
+    record_.clear();
     for (std::size_t i = 0; i < cells.size(); ++i) {
-        out_ << (i ? "," : "") << csv_cell(cells[i]);
+        if (i) {
+            record_.push_back(',');
+        }
+        append_cell(record_, cells[i]);
     }
-    out_ << "\r\n";
+    record_ += "\r\n";
+    out_.write(record_.data(), static_cast<std::streamsize>(record_.size()));
 }
 
 bool parse_csv_fields(std::string_view text, std::vector<std::vector<ParsedField>>& rows)
