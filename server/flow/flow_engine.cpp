@@ -268,6 +268,19 @@ json FlowEngine::phase_view(const Participant& p, const study::ResolvedPhase& ph
         params["plates"] = public_plates(plates_for(phase));
     }
     json v{{"index", phase.index}, {"type", phase.type}, {"id", phase.id}, {"params", params}, {"attempt", p.attempt}};
+    if (phase.type == "training") {
+        // "Block k of n" on the trainer's page: this block's place among the flow's training blocks.
+        int number = 0;
+        int count = 0;
+        for (const auto& other : p.phases) {
+            if (other.type == "training") {
+                ++count;
+                number = other.index <= phase.index ? count : number;
+            }
+        }
+        v["block_number"] = number;
+        v["block_count"] = count;
+    }
     if (phase.type == "completion") {
         v["outcome"] = outcome_view(p, "completed");
     }

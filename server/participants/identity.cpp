@@ -4,6 +4,21 @@ namespace clicker::participants {
 
 namespace {
 
+// turkSubmitTo is where the final form posts: only MTurk's own hosts
+// (www.mturk.com, workersandbox.mturk.com), compared as the whole host, so
+// "https://evil.example/?.mturk.com" is refused.
+bool is_mturk_submit_url(const std::string& url)
+{
+    const std::string scheme = "https://";
+    if (url.rfind(scheme, 0) != 0) {
+        return false;
+    }
+    const auto host_end = url.find_first_of("/?#", scheme.size());
+    const std::string host = url.substr(scheme.size(), host_end == std::string::npos ? std::string::npos
+                                                                                     : host_end - scheme.size());
+    return host == "www.mturk.com" || host == "workersandbox.mturk.com";
+}
+
 bool valid_id(const std::string& s)
 {
     if (s.empty() || s.size() > 128) {
@@ -45,9 +60,7 @@ IdentityResult identify(const study::Recruitment& r, const std::map<std::string,
         if (!valid_id(id.external_id) || !valid_id(id.session_ref)) {
             return {std::nullopt, "the MTurk link lacks a valid workerId and assignmentId"};
         }
-        const bool https = id.return_to.rfind("https://", 0) == 0;
-        const bool mturk_host = id.return_to.find(".mturk.com") != std::string::npos;
-        if (!https || !mturk_host) {
+        if (!is_mturk_submit_url(id.return_to)) {
             return {std::nullopt, "turkSubmitTo must be an https://*.mturk.com address"};
         }
         return {id, ""};

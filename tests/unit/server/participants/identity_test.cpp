@@ -69,6 +69,13 @@ TEST(Identity, MturkPreviewCreatesNobodyAndRealAssignmentsNeedAnMturkHost)
     EXPECT_TRUE(preview.identity->preview);
     EXPECT_FALSE(identify(r, parse_query("assignmentId=A1&workerId=W1&hitId=H&turkSubmitTo=https%3A%2F%2Fevil.example"))
                      .identity);
+    // The host is compared whole: MTurk's name elsewhere in the address does not pass.
+    for (const char* bad : {"https%3A%2F%2Fevil.example%2F%3F.mturk.com", "https%3A%2F%2Fwww.mturk.com.evil.example",
+                            "http%3A%2F%2Fwww.mturk.com", "https%3A%2F%2Fevilmturk.com"}) {
+        EXPECT_FALSE(identify(r, parse_query(std::string("assignmentId=A1&workerId=W1&hitId=H&turkSubmitTo=") + bad))
+                         .identity)
+            << bad;
+    }
     const auto ok = identify(r, parse_query("assignmentId=A1&workerId=W1&hitId=H&turkSubmitTo=https%3A%2F%2Fworkersandbox.mturk.com"));
     ASSERT_TRUE(ok.identity);
     EXPECT_EQ(ok.identity->external_id, "W1");
