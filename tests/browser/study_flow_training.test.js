@@ -1,7 +1,7 @@
 // The thin slice end to end through the study flow, in a real browser: a
 // direct-link participant consents and answers the background survey through
-// the participant API (the page shell for those phases is not built yet),
-// then the page runs the training block: the agent steps, a click on
+// the participant API (flow.test.js drives those pages), then the page
+// resumes by cookie at the training phase and runs the block: the agent steps, a click on
 // "Reward" and a press of the Punish key reach SQLite with the step index
 // that was on screen, and `clicker export` has both.
 import { test } from 'node:test';

@@ -1,15 +1,20 @@
-// The trainer's page module in a real browser, without a participant: the
-// module loads under the strict CSP, builds the trainer, connects, and shows
-// the server's refusal (close 4001) in its status line instead of retrying.
-// (A full block through the study flow needs the study engine's shell; see
-// the training-session report.)
+// The study shell around the trainer's page, in a real browser under the
+// strict CSP: a direct-link participant consents, the shell hands the
+// training phase to runTrainingPhase, the agent steps until the block's
+// step limit, and once the server says the block ended (after its outcome
+// committed) the shell asks for the next phase and shows the completion,
+// with the code and no redirect (a direct link goes nowhere).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { freshDir, startServer, launchBrowser } from './harness.js';
+import { join } from 'node:path';
+import { freshDir, startServer, launchBrowser, exportTable } from './harness.js';
 
-test('without a participant the trainer page shows the refusal and does not retry', async () => {
+const source = process.env.CLICKER_SOURCE_DIR ?? '.';
+
+test('the shell runs the training block and moves on to the completion when it ends', async () => {
   const dir = freshDir('training');
-  const server = await startServer(dir);
+  const server = await startServer(dir, ['--study', join(source, 'tests/browser/studies/flow-training'),
+                                         '--web', join(source, 'web')]);
   const browser = await launchBrowser();
   try {
     const page = await browser.newPage({ viewport: { width: 1280, height: 720 } });
@@ -18,15 +23,23 @@ test('without a participant the trainer page shows the refusal and does not retr
     let sockets = 0;
     page.on('websocket', () => { sockets += 1; });
     await page.goto(`${server.url}/`);
-    await page.waitForFunction(() => document.body.dataset.blockError !== undefined, null, { timeout: 10000 });
-    const status = await page.locator('#connection').textContent();
-    assert.match(status ?? '', /no participant/);
-    assert.equal(await page.locator('#reward').isDisabled(), true);
-    await page.waitForTimeout(1500);
-    assert.equal(sockets, 1, 'a refused connection is not retried');
+    await page.getByRole('button', { name: 'I agree' }).click();
+    await page.waitForFunction(() => document.body.dataset.phase === 'training');
+    await page.waitForFunction(() => Number(document.querySelector('canvas.world')?.dataset.step) >= 1, null,
+                               { timeout: 20000 });
+    await page.waitForFunction(() => document.body.dataset.phase === 'completion', null, { timeout: 20000 });
+    assert.equal(await page.evaluate(() => document.body.dataset.blockEnded), 'true');
+    assert.equal(await page.locator('#completion-code').textContent(), 'CTRAINDONE');
+    assert.equal(await page.locator('#continue-link').count(), 0, 'a direct link has nowhere to go');
+    assert.equal(sockets, 1);
     assert.deepEqual(errors, []);
+    const sessions = exportTable(server.db, dir, 'tables/training_sessions');
+    assert.equal(sessions.length, 1);
+    assert.equal(sessions[0].stop_reason, 'step_limit');
+    const results = exportTable(server.db, dir, 'tables/phase_results').map((r) => r.phase_type);
+    assert.deepEqual(results, ['consent', 'training']);
   } finally {
     await browser.close();
-    server.stop();
+    await server.stop();
   }
 });

@@ -1,10 +1,6 @@
-// The thin-slice page: runs the participant's current training block. The
-// study engine's shell replaces this with the full participant flow and
-// calls runTrainingPhase for training-type phases.
-import { runTrainingPhase } from './training/training_phase.js';
+// The participant page: the study shell runs the whole flow, from the
+// landing link's query to the completion (web/js/flow/shell.js).
+import { Shell } from './flow/shell.js';
 
-const root = document.getElementById('training-root');
-runTrainingPhase(root, {}).then(
-  () => { document.body.dataset.blockEnded = 'true'; },
-  (error) => { document.body.dataset.blockError = error.message; },
-);
+const shell = new Shell({ root: document.getElementById('flow-root'), title: document.getElementById('title') });
+shell.start(window.location.search.replace(/^\?/, ''));
