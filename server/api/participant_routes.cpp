@@ -3,6 +3,7 @@
 #include "server/flow/flow_engine.hpp"
 #include "server/http/cookies.hpp"
 #include "server/http/responses.hpp"
+#include "server/net/server_context.hpp"
 #include "server/participants/query_string.hpp"
 
 #include <charconv>
@@ -31,8 +32,21 @@ std::string token_of(const web::Request& req)
     return web::cookie_value(cookie->value(), web::participant_cookie).value_or("");
 }
 
-http::message_generator answer(const web::Request& req, const flow::Reply& reply, bool secure)
+// A refused link, a lost participant or a failed write answer with the
+// study's title and wording too, so the page can say what happened in the
+// study's words (there is no View to take them from).
+void add_wording(flow::Reply& reply, const study::Study& study)
 {
+    const bool page_error = reply.status == 400 || reply.status == 401 || reply.status == 503;
+    if (page_error && reply.body.is_object() && !reply.body.contains("strings")) {
+        reply.body["study"] = {{"title", study.title}};
+        reply.body["strings"] = study.strings;
+    }
+}
+
+http::message_generator answer(const web::Request& req, flow::Reply reply, bool secure, const study::Study& study)
+{
+    add_wording(reply, study);
     auto res = web::text_response(static_cast<http::status>(reply.status), req.version(), req.keep_alive(),
                                   reply.body.dump() + "\n", "application/json");
     res.set(http::field::cache_control, "no-store");
@@ -42,14 +56,18 @@ http::message_generator answer(const web::Request& req, const flow::Reply& reply
     return res;
 }
 
-flow::ReplyFn replier(const web::Request& req, web::Respond respond)
+flow::ReplyFn replier(const net::ServerContext& ctx, const web::Request& req, web::Respond respond)
 {
     // Keep what the answer needs; the request itself is moved away.
     auto shell = std::make_shared<web::Request>();
     shell->version(req.version());
     shell->keep_alive(req.keep_alive());
     const bool secure = secure_request(req);
-    return [shell, secure, respond = std::move(respond)](flow::Reply reply) { respond(answer(*shell, reply, secure)); };
+    // The context (and its study) outlives every request.
+    const study::Study* study = &ctx.study;
+    return [shell, secure, study, respond = std::move(respond)](flow::Reply reply) {
+        respond(answer(*shell, std::move(reply), secure, *study));
+    };
 }
 
 flow::Reply bad(std::string message) { return {400, {{"error", std::move(message)}}, ""}; }
@@ -59,8 +77,8 @@ flow::Reply bad(std::string message) { return {400, {{"error", std::move(message
 void add_participant_routes(web::RouteTable& routes, flow::FlowEngine& engine)
 {
     routes.add(web::Route{http::verb::post, "/api/participants", false,
-                          [&engine](net::ServerContext&, web::Request&& req, web::Respond respond) {
-                              auto reply = replier(req, std::move(respond));
+                          [&engine](net::ServerContext& ctx, web::Request&& req, web::Respond respond) {
+                              auto reply = replier(ctx, req, std::move(respond));
                               if (req.body().size() > max_body) {
                                   reply(bad("request too large"));
                                   return;
@@ -78,13 +96,13 @@ void add_participant_routes(web::RouteTable& routes, flow::FlowEngine& engine)
                               engine.start(participants::parse_query(query), token_of(req), std::move(reply));
                           }});
     routes.add(web::Route{http::verb::get, "/api/flow", false,
-                          [&engine](net::ServerContext&, web::Request&& req, web::Respond respond) {
-                              auto reply = replier(req, std::move(respond));
+                          [&engine](net::ServerContext& ctx, web::Request&& req, web::Respond respond) {
+                              auto reply = replier(ctx, req, std::move(respond));
                               reply(engine.view(token_of(req)));
                           }});
     routes.add(web::Route{http::verb::post, "/api/phases/", true,
-                          [&engine](net::ServerContext&, web::Request&& req, web::Respond respond) {
-                              auto reply = replier(req, std::move(respond));
+                          [&engine](net::ServerContext& ctx, web::Request&& req, web::Respond respond) {
+                              auto reply = replier(ctx, req, std::move(respond));
                               const std::string_view path = web::path_of(req.target());
                               const std::string_view tail = path.substr(std::string_view("/api/phases/").size());
                               int index = -1;

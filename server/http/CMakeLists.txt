@@ -1,8 +1,10 @@
 # server/http: HTTP routes, static files and responses.
 target_sources(clicker_server_core PRIVATE
   cookies.cpp
+  file_response.cpp
   responses.cpp
   route_table.cpp
   router.cpp
   static_files.cpp
+  study_files.cpp
 )

@@ -15,6 +15,16 @@ inline constexpr std::string_view content_security_policy =
     "connect-src 'self'; font-src 'self'; object-src 'none'; base-uri 'none'; "
     "form-action 'self'; frame-ancestors 'none'";
 
+// The policy of the participant pages of a study that recruits on MTurk
+// (legacy): the completion is a real form POST to
+// <turkSubmitTo>/mturk/externalSubmit, and identity.cpp accepts only
+// https *.mturk.com there, so form-action is widened to MTurk's two hosts
+// (production and sandbox) and nothing else.
+inline constexpr std::string_view mturk_content_security_policy =
+    "default-src 'self'; script-src 'self'; style-src 'self'; img-src 'self' data:; "
+    "connect-src 'self'; font-src 'self'; object-src 'none'; base-uri 'none'; "
+    "form-action 'self' https://www.mturk.com https://workersandbox.mturk.com; frame-ancestors 'none'";
+
 template <class Body, class Fields>
 void add_security_headers(boost::beast::http::response<Body, Fields>& res)
 {

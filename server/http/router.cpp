@@ -1,7 +1,9 @@
 #include "server/http/router.hpp"
 
+#include "server/http/file_response.hpp"
 #include "server/http/responses.hpp"
 #include "server/http/static_files.hpp"
+#include "server/http/study_files.hpp"
 #include "server/net/server_context.hpp"
 #include "server/storage/writer.hpp"
 
@@ -55,39 +57,20 @@ http::message_generator static_file(net::ServerContext& ctx, Request&& req)
         file.path.lexically_relative(ctx.web_root).begin()->string() == "researcher") {
         return text_response(http::status::not_found, req.version(), req.keep_alive(), "not found\n");
     }
-    http::file_body::value_type body;
-    boost::beast::error_code ec;
-    body.open(file.path.c_str(), boost::beast::file_mode::scan, ec);
-    if (ec) {
-        return text_response(http::status::not_found, req.version(), req.keep_alive(), "not found\n");
-    }
-    const auto size = body.size();
-    const auto type = mime_type(file.path);
-    if (req.method() == http::verb::head) {
-        http::response<http::empty_body> res{http::status::ok, req.version()};
-        add_security_headers(res);
-        res.set(http::field::content_type, type);
-        res.content_length(size);
-        res.keep_alive(req.keep_alive());
-        return res;
-    }
-    http::response<http::file_body> res{std::piecewise_construct, std::make_tuple(std::move(body)),
-                                        std::make_tuple(http::status::ok, req.version())};
-    add_security_headers(res);
-    res.set(http::field::content_type, type);
-    // Pages change with each release; "no-cache" revalidates instead of
-    // serving a stale module next to a new one.
-    res.set(http::field::cache_control, "no-cache");
-    res.content_length(size);
-    res.keep_alive(req.keep_alive());
-    return res;
+    // Only a study that recruits on MTurk needs its pages to post a form off-site.
+    const bool mturk_page = ctx.study.recruitment.mturk && mime_type(file.path).substr(0, 9) == "text/html";
+    return file_response(req, file.path, mturk_page ? mturk_content_security_policy : content_security_policy);
 }
 
 } // namespace
 
 bool is_websocket_endpoint(std::string_view target) { return path_of(target) == "/ws"; }
 
-void add_core_routes(RouteTable& table) { table.add_sync(http::verb::get, "/healthz", healthz); }
+void add_core_routes(RouteTable& table)
+{
+    table.add_sync(http::verb::get, "/healthz", healthz);
+    add_study_file_routes(table);
+}
 
 void handle_request(net::ServerContext& context, Request&& request, Respond respond)
 {

@@ -14,7 +14,7 @@ namespace clicker::web {
 
 [[nodiscard]] bool is_websocket_endpoint(std::string_view target);
 
-// The routes every server has (/healthz).
+// The routes every server has (/healthz, the study folder's images under /study/).
 void add_core_routes(RouteTable& table);
 
 // Answers through `respond`, exactly once. Never throws: an unexpected error

@@ -1,6 +1,7 @@
 #include "server/researcher/request_auth.hpp"
 
 #include "server/auth/random_token.hpp"
+#include "server/http/cookies.hpp"
 
 #include <chrono>
 
@@ -16,31 +17,14 @@ std::int64_t now_us()
 
 std::string session_token(const web::Request& request)
 {
-    // Our own token is 64 hex digits, so anything else is simply no session
-    // (no RFC 6265 generality needed here).
+    // The shared RFC 6265 reader; our own token is 64 hex digits, so
+    // anything else is simply no session.
     const auto header = request[http::field::cookie];
-    std::string_view rest(header.data(), header.size());
-    while (!rest.empty()) {
-        const auto semi = rest.find(';');
-        std::string_view pair = rest.substr(0, semi);
-        rest = semi == std::string_view::npos ? std::string_view{} : rest.substr(semi + 1);
-        while (!pair.empty() && pair.front() == ' ') {
-            pair.remove_prefix(1);
-        }
-        const auto eq = pair.find('=');
-        if (eq == std::string_view::npos || pair.substr(0, eq) != researcher_cookie) {
-            continue;
-        }
-        std::string_view value = pair.substr(eq + 1);
-        while (!value.empty() && value.back() == ' ') {
-            value.remove_suffix(1);
-        }
-        if (value.size() != 64 || value.find_first_not_of("0123456789abcdef") != std::string_view::npos) {
-            return {};
-        }
-        return std::string(value);
+    const auto value = web::cookie_value(std::string_view(header.data(), header.size()), researcher_cookie);
+    if (!value || value->size() != 64 || value->find_first_not_of("0123456789abcdef") != std::string::npos) {
+        return {};
     }
-    return {};
+    return *value;
 }
 
 std::optional<auth::SignInSession> signed_in(const auth::SignInSessions& sessions, const web::Request& request)

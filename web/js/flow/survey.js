@@ -19,12 +19,13 @@ function errorSummary(ctx) {
     show(problems) {
       list.replaceChildren();
       for (const { built, label, message } of problems) {
-        const link = el('a', { href: `#${built.node.id}`, text: label ? `${label}: ${message}` : message });
+        // The question links to its item; the message follows on its own line.
+        const link = el('a', { href: `#${built.node.id}`, text: label || message });
         link.addEventListener('click', (event) => {
           event.preventDefault();
           built.focus();
         });
-        list.append(el('li', {}, link));
+        list.append(el('li', {}, link, label ? el('span', { class: 'summary-message', text: message }) : null));
       }
       box.hidden = problems.length === 0;
       if (problems.length) box.focus();
