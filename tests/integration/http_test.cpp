@@ -36,7 +36,7 @@ TEST_F(Http, ServesThePageWithSecurityHeaders)
     EXPECT_EQ(res[http::field::content_type], "text/html; charset=utf-8");
     EXPECT_EQ(res["X-Content-Type-Options"], "nosniff");
     EXPECT_NE(std::string(res["Content-Security-Policy"]).find("default-src 'self'"), std::string::npos);
-    EXPECT_NE(res.body().find("Reward"), std::string::npos);
+    EXPECT_NE(res.body().find("js/main.js"), std::string::npos); // the shell loads the flow
     const auto js = http_get(server_->port(), "/js/main.js");
     EXPECT_EQ(js.result(), http::status::ok);
     EXPECT_EQ(js[http::field::content_type], "text/javascript; charset=utf-8");
