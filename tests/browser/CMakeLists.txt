@@ -6,7 +6,7 @@ if(NOT NODE_EXECUTABLE)
   return()
 endif()
 # One node --test file per area; add a name here with the test file.
-foreach(name training_page study_flow_training flow)
+foreach(name training_page study_flow_training flow flow_mturk)
   add_test(NAME browser_${name}
     COMMAND ${NODE_EXECUTABLE} --test ${CMAKE_CURRENT_SOURCE_DIR}/${name}.test.js)
   set_tests_properties(browser_${name} PROPERTIES

@@ -37,9 +37,10 @@ function formPost(ctx, target) {
   for (const [name, value] of Object.entries(target.fields ?? {})) {
     form.append(el('input', { type: 'hidden', name, value }));
   }
-  form.append(el('button', { type: 'submit', class: 'primary', text: ctx.t('mturk_submit') }));
+  form.append(el('button', { type: 'submit', class: 'primary', id: 'mturk-submit', text: ctx.t('mturk_submit') }));
+  const notice = el('p', { class: 'redirect-notice', role: 'status', text: ctx.t('redirect_notice') });
   setTimeout(() => form.submit(), redirectDelayMs);
-  return [form];
+  return [notice, form];
 }
 
 export function render(ctx) {
