@@ -158,8 +158,8 @@ test('a Prolific participant walks the whole flow with the keyboard and the rows
     const errors = [];
     page.on('pageerror', (e) => errors.push(e.message));
     await page.goto(prolificLink(server.url, 'pid-complete'));
-    assert.equal(await page.title(), 'A short test study');
-
+    await phaseShown(page, 'consent');
+    assert.equal(await page.title(), 'A short test study'); // the study's title, from the View
     await consent(page, true);
     await colourCheck(page);
 
@@ -168,10 +168,12 @@ test('a Prolific participant walks the whole flow with the keyboard and the rows
     const image = page.locator('img.study-image');
     assert.equal(await image.getAttribute('alt'), 'A house with a blue and a green room');
     await page.waitForFunction(() => document.querySelector('img.study-image')?.naturalWidth === 48);
+    assert.equal(await page.isVisible('#instructions-back'), false, 'no Back on the first page');
     await tabTo(page, '#instructions-next');
     await assertFocusRing(page);
     await page.keyboard.press('Space');
     await page.waitForFunction(() => document.querySelector('#page-counter')?.textContent === '2 / 2');
+    assert.equal(await page.isVisible('#instructions-back'), true, 'Back appears from the second page on');
     await tabTo(page, '#instructions-next');
     await page.keyboard.press('Space');
 
