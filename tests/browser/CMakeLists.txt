@@ -13,6 +13,8 @@ foreach(name
     training_pause
     researcher_dashboard
     researcher_stats
+    flow
+    flow_mturk
     )
   add_test(NAME browser_${name}
     COMMAND ${NODE_EXECUTABLE} --test ${CMAKE_CURRENT_SOURCE_DIR}/${name}.test.js)

@@ -16,7 +16,7 @@
 // labels and texts); the defaults below are generic fall-backs only.
 import { SokobanRenderer } from '../training/sokoban_renderer.js';
 import { PracticeClient, PracticeError } from './practice_client.js';
-import { renderRichText } from './rich_text.js';
+import { renderRichText } from '../flow/rich_text.js';
 
 const DEFAULT_LABELS = {
   start: 'Start',
@@ -100,7 +100,7 @@ export function runPracticePhase(root, phase) {
     const ui = {};
     ui.heading = el('h2', { class: 'practice-title', tabindex: '-1' }, params.title ?? '');
     ui.intro = el('div', { class: 'practice-intro' });
-    ui.intro.append(renderRichText(params.intro, 3));
+    ui.intro.append(renderRichText(params.intro));
     ui.start = el('button', { type: 'button', class: 'practice-start' }, labels.start);
     ui.network = el('p', { class: 'practice-network', role: 'status', 'aria-live': 'polite' });
     root.replaceChildren(ui.heading, ui.intro, ui.start, ui.network);
@@ -139,7 +139,7 @@ export function runPracticePhase(root, phase) {
       ui.game?.remove();
       const done = el('section', { class: 'practice-done' });
       const text = view.texts?.passed ?? [];
-      if (text.length) done.append(renderRichText(text, 3));
+      if (text.length) done.append(renderRichText(text));
       else done.append(el('p', {}, labels.passed));
       const next = el('button', { type: 'button', class: 'practice-start' }, labels.continue);
       next.addEventListener('click', () => resolve({ stop_reason: 'passed', passed: true }), { once: true });
@@ -315,7 +315,7 @@ export function runPracticePhase(root, phase) {
             document.createTextNode(last.correct ? labels.correct : labels.wrong));
           ui.status.append(verdict);
           ui.retry.replaceChildren();
-          if (!last.correct) ui.retry.append(renderRichText(next.texts?.retry ?? [], 3));
+          if (!last.correct) ui.retry.append(renderRichText(next.texts?.retry ?? []));
           showProgress(next);
           if (method === 'sfaa') {
             ui.prompt.textContent = `${movedText(item.action)}.`;
