@@ -8,6 +8,7 @@
 #include "server/net/listener.hpp"
 #include "server/net/server_context.hpp"
 #include "server/practice/practice_routes.hpp"
+#include "server/researcher/researcher_area.hpp"
 #include "server/researcher/researcher_routes.hpp"
 #include "server/storage/database.hpp"
 #include "server/storage/writer.hpp"
@@ -129,7 +130,7 @@ int serve(const cli::ParsedArgs& args)
     api::add_participant_routes(context.routes, *flow_engine);
     practice::add_practice_routes(context.routes, *flow_engine, *writer, context.study);
     web::add_core_routes(context.routes);
-    researcher::add_researcher_routes(context);
+    const auto researcher_area = researcher::add_researcher_routes(context);
 
     net::asio::io_context ioc(*threads);
     context.session_executor = ioc.get_executor(); // training sessions make their strands on it
@@ -168,6 +169,7 @@ int serve(const cli::ParsedArgs& args)
     for (auto& t : pool) {
         t.join();
     }
+    researcher::stop_researcher_area(*researcher_area);
     writer->stop();
     const auto stats = writer->stats();
     std::cout << "stopped; " << stats.committed_jobs << " writes committed, " << stats.failed_jobs << " failed\n";

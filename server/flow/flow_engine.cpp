@@ -535,14 +535,14 @@ void FlowEngine::start(const std::map<std::string, std::string>& query, const st
     event(writes, p->id, p->last_active_us, "started", 0, {{"source", p->source}});
     lock.unlock();
     commit(std::move(writes), [this, p, reply](bool ok) {
-        std::unique_lock lock(mutex_);
+        std::unique_lock after_commit(mutex_);
         auto waiting = std::move(p->waiting);
         p->waiting.clear();
         if (!ok) {
             by_token_.erase(p->token);
             by_id_.erase(p->id);
             by_external_.erase(external_key(p->source, p->external_id));
-            lock.unlock();
+            after_commit.unlock();
             reply({503, {{"error", "could not save; try again"}}, ""});
             return; // the waiting starts retry from the page
         }
@@ -551,7 +551,7 @@ void FlowEngine::start(const std::map<std::string, std::string>& query, const st
         for (auto& w : waiting) {
             w();
         }
-        lock.unlock();
+        after_commit.unlock();
         reply(first);
     });
 }
@@ -635,10 +635,10 @@ void FlowEngine::submit(const std::string& token, int index, const json& body, R
     p->busy = true;
     lock.unlock(); // commit may call back at once (queue full), and the callback locks
     commit(std::move(writes), [this, p, next = std::move(next), reply, outcome = check.outcome](bool ok) mutable {
-        std::unique_lock lock(mutex_);
+        std::unique_lock after_commit(mutex_);
         p->busy = false;
         if (!ok) {
-            lock.unlock();
+            after_commit.unlock();
             reply({503, {{"error", "could not save; try again"}}, ""});
             return;
         }
@@ -647,7 +647,7 @@ void FlowEngine::submit(const std::string& token, int index, const json& body, R
         next.busy = false;
         *p = std::move(next);
         Reply r{200, {{"accepted", true}, {"duplicate", false}, {"outcome", outcome}, {"view", view_of(*p)}}, ""};
-        lock.unlock();
+        after_commit.unlock();
         reply(std::move(r));
     });
 }

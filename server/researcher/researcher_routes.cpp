@@ -245,7 +245,7 @@ void load_sessions(ResearcherArea& area)
 
 } // namespace
 
-void add_researcher_routes(net::ServerContext& context)
+std::shared_ptr<ResearcherArea> add_researcher_routes(net::ServerContext& context)
 {
     auto area = std::make_shared<ResearcherArea>();
     area->db_file = context.db_file;
@@ -290,6 +290,9 @@ void add_researcher_routes(net::ServerContext& context)
     routes.add(web::Route{http::verb::get, "/vendor/", true, [area](net::ServerContext& c, Request&& r, Respond respond) {
                               vendor(area, c, std::move(r), std::move(respond));
                           }});
+    return area;
 }
+
+void stop_researcher_area(ResearcherArea& area) { area.pool.join(); }
 
 } // namespace clicker::researcher

@@ -10,14 +10,24 @@
 // Every route but sign-in, the sign-in page and /vendor/ answers 401 without
 // a valid session; state-changing routes answer 403 without the CSRF token.
 
+#include <memory>
+
 namespace clicker::net {
 struct ServerContext;
 }
 
 namespace clicker::researcher {
 
+struct ResearcherArea;
+
 // Loads the sign-in sessions still active from the database (when its schema
 // has the researcher tables) and adds the routes. Call before listening.
-void add_researcher_routes(net::ServerContext& context);
+// Returns the area the routes share, so the server can stop its pool at
+// shutdown: work on the pool holds the area too, and the pool must not be
+// destroyed by its own last task.
+std::shared_ptr<ResearcherArea> add_researcher_routes(net::ServerContext& context);
+
+// Waits for the area's pool to finish its work (call after the I/O threads stopped).
+void stop_researcher_area(ResearcherArea& area);
 
 } // namespace clicker::researcher
