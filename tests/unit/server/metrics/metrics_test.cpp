@@ -80,3 +80,15 @@ TEST(StrategyEstimate, SwitchCompareHalves)
     EXPECT_EQ(s.end.strategy, "R+/P+");
     EXPECT_EQ(s.begin.correct_actions + s.end.correct_actions, 4u);
 }
+
+TEST(BlockMetrics, FastMeansStrictlyBelowTheThresholdInFractionalMs)
+{
+    // Intervals from a speed model are real: 1249.5 ms is fast, 1250 ms and 1250.5 ms are slow.
+    const BlockMetrics m = block_metrics({{0, 1249.5, 1, false}, {1, 1250.0, -1, false}, {2, 1250.5, 0, true}}, 1250.0);
+    EXPECT_EQ(m.fast_steps, 1u);
+    EXPECT_EQ(m.slow_steps, 2u);
+    EXPECT_EQ(m.explicit_feedback_fast, 1u);
+    EXPECT_EQ(m.explicit_feedback_slow, 1u);
+    EXPECT_EQ(m.actions_to_optimal, 3u);
+    EXPECT_EQ(m.wall_time_to_optimal_us, 2);
+}
