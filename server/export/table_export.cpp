@@ -99,11 +99,15 @@ std::vector<ExportedTable> export_tables(const std::filesystem::path& db_file, c
     auto db = storage::open_database(db_file, storage::Access::read_only);
     std::filesystem::create_directories(out_dir);
     // One read transaction: every table comes from the same snapshot.
+    db->exec("PRAGMA mmap_size = 1073741824"); // large scans read through a memory map
     SQLite::Transaction snapshot(*db, SQLite::TransactionBehavior::DEFERRED);
     std::vector<ExportedTable> exported;
+    std::vector<char> buffer(1 << 20); // a large stream buffer: millions of short records
     for (const std::string& table : table_names(*db)) {
         ExportedTable result{table, out_dir / (table + ".csv"), 0};
-        std::ofstream out(result.file, std::ios::binary | std::ios::trunc);
+        std::ofstream out;
+        out.rdbuf()->pubsetbuf(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+        out.open(result.file, std::ios::binary | std::ios::trunc);
         if (!out) {
             throw std::runtime_error("cannot write " + result.file.string());
         }
