@@ -24,7 +24,7 @@ std::vector<ColumnSpec> payment_columns()
     return {
         {"participant_id", T::text, "", "an external ID",
          "The panel's ID (Prolific PID, MTurk workerId, panel id): the first column of Prolific's bulk bonus."},
-        {"amount", T::text, "bonus_currency", "a decimal amount with two decimals, or empty",
+        {"amount", T::text, "the currency column's currency", "a decimal amount with two decimals, or empty",
          "The bonus to pay (sum of the eligible rules); empty when there is none. Prolific bulk bonus: paste "
          "participant_id,amount of the prolific rows with an amount."},
         {"currency", T::text, "", "a currency code or empty", "The bonus's currency."},

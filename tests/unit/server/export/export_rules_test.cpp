@@ -63,9 +63,26 @@ TEST(StudyExport, FilesWithoutTheirTablesGetOnlyTheHeader)
     std::filesystem::remove_all(dir);
 }
 
+namespace {
+
+// A codebook text as a Markdown table cell: pipes escaped.
+std::string markdown_cell(const std::string& text)
+{
+    std::string out;
+    for (const char c : text) {
+        if (c == '|') {
+            out += '\\';
+        }
+        out += c;
+    }
+    return out;
+}
+
+} // namespace
+
 TEST(StudyExport, DataMdDocumentsEveryColumnOfTheCodebook)
 {
-    // docs/DATA.md has a row "| `column` | type |" for every fixed column, under
+    // docs/DATA.md has the codebook's row for every fixed column, under
     // the file's heading (participants.csv's item columns are described there
     // in general, as they depend on the study).
     const auto dir = clicker::testing::fresh_temp_dir("export");
@@ -79,8 +96,11 @@ TEST(StudyExport, DataMdDocumentsEveryColumnOfTheCodebook)
         const auto next = doc.find("\n## ", heading + 3);
         const std::string section = doc.substr(heading, next == std::string::npos ? std::string::npos : next - heading);
         for (const auto& c : f.columns(*db, ExportOptions{})) {
-            EXPECT_NE(section.find("| `" + c.name + "` | " + std::string(type_name(c.type)) + " |"), std::string::npos)
-                << f.name << " " << c.name;
+            // The whole row: name, type, unit, allowed values and meaning as the codebook has them.
+            const std::string row = "| `" + c.name + "` | " + std::string(type_name(c.type)) + " | " +
+                                    markdown_cell(c.unit) + " | " + markdown_cell(c.allowed) + " | " +
+                                    markdown_cell(c.meaning) + " |";
+            EXPECT_NE(section.find(row), std::string::npos) << f.name << ": DATA.md lacks the row\n" << row;
         }
     }
     std::filesystem::remove_all(dir);
