@@ -151,11 +151,26 @@ BlockSummary summarise_block(SQLite::Database& db, const TrainingBlock& block, c
         s.metrics.wall_time_to_optimal_us.reset();
     }
     s.strategy = metrics::estimate_strategy(judged);
-    SQLite::Statement presses(db, "SELECT value, COUNT(*) FROM training_feedback WHERE session_id = ? GROUP BY value");
+    s.halves = metrics::strategy_switch(judged);
+    SQLite::Statement presses(db, "SELECT value, correct, COUNT(*) FROM training_feedback WHERE session_id = ? "
+                                  "GROUP BY value, correct");
     presses.bind(1, block.session_id);
     while (presses.executeStep()) {
-        (presses.getColumn(0).getInt() > 0 ? s.reward_presses : s.punish_presses) +=
-            static_cast<std::size_t>(presses.getColumn(1).getInt64());
+        const auto n = static_cast<std::size_t>(presses.getColumn(2).getInt64());
+        (presses.getColumn(0).getInt() > 0 ? s.reward_presses : s.punish_presses) += n;
+        if (!presses.getColumn(1).isNull()) {
+            (presses.getColumn(1).getInt() == 1 ? s.correct_presses : s.wrong_presses) += n;
+        }
+    }
+    SQLite::Statement suggestions(db, "SELECT correct, COUNT(*) FROM training_suggestions WHERE session_id = ? "
+                                      "GROUP BY correct");
+    suggestions.bind(1, block.session_id);
+    while (suggestions.executeStep()) {
+        const auto n = static_cast<std::size_t>(suggestions.getColumn(1).getInt64());
+        s.suggestions += n;
+        if (!suggestions.getColumn(0).isNull()) {
+            (suggestions.getColumn(0).getInt() == 1 ? s.correct_suggestions : s.wrong_suggestions) += n;
+        }
     }
     return s;
 }

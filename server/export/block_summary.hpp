@@ -38,8 +38,15 @@ struct BlockSummary {
     std::size_t optimal_actions = 0; // of those, optimal ones
     std::size_t reward_presses = 0;
     std::size_t punish_presses = 0;
+    std::size_t correct_presses = 0; // training_feedback.correct = 1 (Raza et al. Table 2)
+    std::size_t wrong_presses = 0;   // training_feedback.correct = 0
+    std::size_t suggestions = 0;     // action suggestions (SfAA)
+    std::size_t correct_suggestions = 0;
+    std::size_t wrong_suggestions = 0;
     // Loftin et al. 2014 over the scored steps (action_correct = optimal).
     metrics::StrategyEstimate strategy;
+    // Loftin et al. Table II: the estimate over the first and the second half.
+    metrics::StrategySwitch halves;
 };
 
 // Whether the target is the unique most likely task of a beliefs JSON object

@@ -44,6 +44,13 @@ std::vector<ColumnSpec> block_columns()
         {"fast_below_ms", T::real, "ms", "> 0", "The threshold that splits fast from slow steps."},
         {"reward_presses", T::integer, "", ">= 0", "Every reward press of the block."},
         {"punish_presses", T::integer, "", ">= 0", "Every punish press of the block."},
+        {"correct_presses", T::integer, "", ">= 0",
+         "Presses scored correct: a reward of an optimal action or a punishment of a non-optimal one "
+         "(Raza et al. Table 2)."},
+        {"wrong_presses", T::integer, "", ">= 0", "Presses scored wrong (unscored presses count in neither)."},
+        {"suggestions", T::integer, "", ">= 0", "Action suggestions given in the block (action-input blocks)."},
+        {"correct_suggestions", T::integer, "", ">= 0", "Suggestions of an action optimal for the target task."},
+        {"wrong_suggestions", T::integer, "", ">= 0", "Suggestions of a non-optimal action."},
         {"scored_actions", T::integer, "", ">= 0", "Steps scored against the target task (optimal not empty)."},
         {"optimal_actions", T::integer, "", ">= 0", "Of those, optimal actions."},
         {"mu_plus", T::real, "", "0 to 1 or empty",
@@ -57,6 +64,10 @@ std::vector<ColumnSpec> block_columns()
         {"trainer_error", T::real, "", "0 to 1 or empty",
          "The fraction of explicit feedback on scored steps that contradicts the action (a punishment of an "
          "optimal action or a reward of a non-optimal one); empty without such feedback."},
+        {"strategy_first_half", T::text, "", "R+/P+, R+/P-, R-/P+, R-/P-, or empty",
+         "Loftin et al. Table II: the strategy over the first half of the scored steps."},
+        {"strategy_second_half", T::text, "", "R+/P+, R+/P-, R-/P+, R-/P-, or empty",
+         "The strategy over the second half (the middle step of an odd count belongs here)."},
     };
     c.insert(c.end(), own.begin(), own.end());
     return c;
@@ -95,12 +106,20 @@ std::size_t write_blocks(SQLite::Database& db, const ExportOptions& options, con
         cells[i++] = Cell{options.fast_below_ms};
         cells[i++] = cell(s.reward_presses);
         cells[i++] = cell(s.punish_presses);
+        cells[i++] = cell(s.correct_presses);
+        cells[i++] = cell(s.wrong_presses);
+        cells[i++] = cell(s.suggestions);
+        cells[i++] = cell(s.correct_suggestions);
+        cells[i++] = cell(s.wrong_suggestions);
         cells[i++] = cell(s.scored_actions);
         cells[i++] = cell(s.optimal_actions);
         cells[i++] = cell(s.strategy.mu_plus);
         cells[i++] = cell(s.strategy.mu_minus);
         cells[i++] = s.strategy.strategy.empty() ? Cell{Null{}} : Cell{s.strategy.strategy};
         cells[i++] = cell(s.strategy.error);
+        const auto strategy_cell = [](const std::string& name) { return name.empty() ? Cell{Null{}} : Cell{name}; };
+        cells[i++] = strategy_cell(s.halves.begin.strategy);
+        cells[i++] = strategy_cell(s.halves.end.strategy);
         csv.write_row(cells);
         counter.row();
     }

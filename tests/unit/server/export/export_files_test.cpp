@@ -175,6 +175,18 @@ TEST_F(ExportFiles, BlocksCarryThePapersMetrics)
     EXPECT_EQ(t.at(0, "mu_minus"), "0.5");
     EXPECT_EQ(t.at(0, "strategy"), "R+/P-");
     EXPECT_EQ(t.at(0, "trainer_error"), "0.25");
+    // Scored presses: seq 0, 2, 4 correct; 1, 3 wrong; 5 unscored. Two correct suggestions.
+    EXPECT_EQ(t.at(0, "correct_presses"), "3");
+    EXPECT_EQ(t.at(0, "wrong_presses"), "2");
+    EXPECT_EQ(t.at(0, "suggestions"), "2");
+    EXPECT_EQ(t.at(0, "correct_suggestions"), "2");
+    EXPECT_EQ(t.at(0, "wrong_suggestions"), "0");
+    // Halves of the 6 scored steps. First 0-2: optimal 0 (+1), 2 (-1) -> mu+ 0 (R+); non-optimal
+    // 1 (-1) -> mu- 0 (P+). Second 3-5: optimal 4 (+1), 5 (0) -> mu+ 0.5 (R-); 3 (0) -> mu- 1 (P-).
+    EXPECT_EQ(t.at(0, "strategy_first_half"), "R+/P+");
+    EXPECT_EQ(t.at(0, "strategy_second_half"), "R-/P-");
+    EXPECT_EQ(t.at(1, "correct_presses"), "0");
+    EXPECT_EQ(t.at(1, "strategy_first_half"), "<NULL>");
     EXPECT_EQ(t.at(0, "stop_reason"), "finish_button");
     EXPECT_EQ(t.at(0, "ended_us"), "8900000");
     // s-2: target from the options; blue 0.3 then 0.8: optimal from step 1, 4600000 - 4100005.
