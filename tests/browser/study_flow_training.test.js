@@ -15,7 +15,7 @@ const background = {
 
 test('reward click and punish key land in the exported CSV with their step indexes', async () => {
   const dir = freshDir('flow-training');
-  const server = await startServer(dir);
+  const server = await startServer(dir, ['--study', `${process.env.CLICKER_SOURCE_DIR}/tests/fixtures/one-block-study`]);
   const browser = await launchBrowser();
   try {
     const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });

@@ -48,7 +48,8 @@ std::string cookie_of(const http::response<http::string_body>& res)
 TEST(Participants, FiftyConcurrentStartsWithOnePidGiveOneParticipant)
 {
     const auto dir = temp_dir("participants");
-    ServerProcess server(dir / "db.sqlite");
+    // The one-block study this test walks (consent, then the survey).
+    ServerProcess server(dir / "db.sqlite", {"--study", std::string(CLICKER_SOURCE_DIR) + "/tests/fixtures/one-block-study"});
     std::vector<std::thread> threads;
     std::vector<std::string> cookies(50);
     std::vector<int> statuses(50, 0);

@@ -10,7 +10,9 @@
 
 namespace clicker::testing {
 
-inline std::filesystem::path shipped_study() { return std::filesystem::path(CLICKER_SOURCE_DIR) / "studies" / "need-for-speed"; }
+// The one-block study the flow tests were written against (the shipped
+// need-for-speed study is the full two-dog flow since issue 5).
+inline std::filesystem::path shipped_study() { return std::filesystem::path(CLICKER_SOURCE_DIR) / "tests" / "fixtures" / "one-block-study"; }
 
 // A copy of the shipped study folder (texts, environments) with study.json replaced.
 inline std::filesystem::path study_folder_with(const std::string& study_json)
