@@ -25,7 +25,7 @@ add_library(clicker::server_core ALIAS clicker_server_core)
 target_sources(clicker_server_core PRIVATE ${embedded_migrations})
 
 # Each folder adds its own sources; one folder, one concept.
-foreach(part cli api app auth export flow http metrics net participants protocol researcher session storage study training)
+foreach(part cli api app auth export flow http metrics net participants protocol researcher session simulate storage study training)
   add_subdirectory(${part})
 endforeach()
 

@@ -7,4 +7,5 @@ target_sources(clicker_server_core PRIVATE
   serve_command.cpp
   export_command.cpp
   replay_burlap_command.cpp
+  simulate_command.cpp
 )

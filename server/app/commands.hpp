@@ -29,5 +29,6 @@ Command export_command();
 Command replay_burlap_command();
 Command check_command();
 Command admin_command();
+Command simulate_command();
 
 } // namespace clicker::app

@@ -1,0 +1,88 @@
+#include "server/simulate/in_process_api.hpp"
+
+#include <boost/asio/buffer.hpp>
+#include <boost/beast/http.hpp>
+
+namespace clicker::simulate {
+
+namespace http = boost::beast::http;
+
+namespace {
+
+std::string serialise(http::message_generator& gen)
+{
+    std::string out;
+    boost::beast::error_code ec;
+    while (!gen.is_done()) {
+        const auto buffers = gen.prepare(ec);
+        if (ec) {
+            break;
+        }
+        std::size_t n = 0;
+        for (const auto& b : buffers) {
+            out.append(static_cast<const char*>(b.data()), b.size());
+            n += b.size();
+        }
+        gen.consume(n);
+    }
+    return out;
+}
+
+ApiResponse parse_response(const std::string& wire)
+{
+    ApiResponse r;
+    http::response_parser<http::string_body> parser;
+    parser.eager(true);
+    boost::beast::error_code ec;
+    std::size_t used = 0;
+    while (used < wire.size() && !parser.is_done()) {
+        const std::size_t n = parser.put(boost::asio::buffer(wire.data() + used, wire.size() - used), ec);
+        if (ec || n == 0) {
+            break;
+        }
+        used += n;
+    }
+    if (!parser.is_done()) {
+        r.status = 0;
+        r.body = nlohmann::json(nlohmann::json::value_t::discarded);
+        return r;
+    }
+    const auto& res = parser.get();
+    r.status = static_cast<int>(res.result_int());
+    r.body = nlohmann::json::parse(res.body(), nullptr, false);
+    if (const auto it = res.find(http::field::set_cookie); it != res.end()) {
+        const std::string set(it->value());
+        r.cookie = set.substr(0, set.find(';'));
+    }
+    return r;
+}
+
+} // namespace
+
+void InProcessApi::call(http::verb method, const std::string& target, const std::string& body, const std::string& cookie,
+                        std::function<void(ApiResponse)> done) const
+{
+    web::Request req{method, target, 11};
+    req.set(http::field::host, "simulate.invalid");
+    req.set(http::field::user_agent, "clicker-simulate");
+    if (!cookie.empty()) {
+        req.set(http::field::cookie, cookie);
+    }
+    if (!body.empty()) {
+        req.set(http::field::content_type, "application/json");
+        req.body() = body;
+    }
+    req.keep_alive(true);
+    req.prepare_payload();
+    bool path_known = false;
+    const auto* route = routes_.find(method, web::path_of(target), path_known);
+    if (!route) {
+        done(ApiResponse{path_known ? 405 : 404, nlohmann::json::object(), ""});
+        return;
+    }
+    route->handler(context_, std::move(req), [done = std::move(done)](http::message_generator gen) {
+        done(parse_response(serialise(gen)));
+    });
+}
+
+} // namespace clicker::simulate

@@ -1,0 +1,37 @@
+#pragma once
+// The participant API as a browser calls it, without a socket: a request is
+// built as Beast would parse it, handed to the route the server registered
+// (server/api), and the handler's answer is serialised and parsed back, so
+// status, JSON body and Set-Cookie go through exactly the code a page meets.
+
+#include "server/http/route_table.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <functional>
+#include <string>
+
+namespace clicker::simulate {
+
+struct ApiResponse {
+    int status = 0;
+    nlohmann::json body;  // discarded (is_discarded) if the answer was not JSON
+    std::string cookie;   // "name=value" from Set-Cookie, empty if none was set
+};
+
+class InProcessApi {
+public:
+    // Both must outlive this object.
+    InProcessApi(const web::RouteTable& routes, net::ServerContext& context) : routes_(routes), context_(context) {}
+
+    // Calls the route for (method, target). `done` runs on whichever thread
+    // the handler answers on (often the writer thread, after the commit).
+    void call(boost::beast::http::verb method, const std::string& target, const std::string& body,
+              const std::string& cookie, std::function<void(ApiResponse)> done) const;
+
+private:
+    const web::RouteTable& routes_;
+    net::ServerContext& context_;
+};
+
+} // namespace clicker::simulate

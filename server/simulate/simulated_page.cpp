@@ -1,0 +1,153 @@
+#include "server/simulate/simulated_page.hpp"
+
+#include "learner/cleanup/cleanup_world.hpp"
+#include "server/protocol/server_message.hpp"
+#include "server/session/training_session.hpp"
+
+namespace clicker::simulate {
+
+using nlohmann::json;
+
+SimulatedPage::SimulatedPage(std::shared_ptr<session::Scheduler> scheduler, PageBehaviour behaviour, std::uint64_t seed,
+                             std::function<void(PageResult)> done)
+    : scheduler_(std::move(scheduler)), behaviour_(std::move(behaviour)), rng_(seed), done_(std::move(done)),
+      opened_(scheduler_->now())
+{
+    const auto judge = behaviour_.judge;
+    const bool inverted = behaviour_.inverted;
+    trainer_.emplace(
+        [judge, inverted](learner::StateId s, learner::ActionId a) { return judge->is_right(s, a) != inverted; },
+        behaviour_.strategy, behaviour_.delay, learner::Rng(rng_()));
+}
+
+void SimulatedPage::connect(std::shared_ptr<session::TrainingSession> session)
+{
+    session_ = std::move(session);
+    session_->attach(shared_from_this());
+}
+
+double SimulatedPage::page_ms() const
+{
+    // performance.now(): milliseconds since the page loaded.
+    return 50.0 + std::chrono::duration<double, std::milli>(scheduler_->now() - opened_).count();
+}
+
+void SimulatedPage::reply(const std::string& type, json body)
+{
+    if (closed_ || !session_) {
+        return;
+    }
+    session_->receive(this, protocol::encode(type, std::move(body)));
+}
+
+void SimulatedPage::after(double seconds, std::function<void()> fn)
+{
+    const std::uint64_t id = next_timer_++;
+    auto timer = scheduler_->make_timer();
+    timer->wait_until(scheduler_->now() + std::chrono::microseconds(static_cast<std::int64_t>(seconds * 1e6)),
+                      [self = shared_from_this(), id, fn = std::move(fn)] {
+                          // The scheduler has taken this callback out of the timer already,
+                          // so the timer object may go now.
+                          self->timers_.erase(id);
+                          if (!self->closed_) {
+                              fn();
+                          }
+                      });
+    timers_[id] = std::move(timer);
+}
+
+void SimulatedPage::send(std::string text)
+{
+    const json m = json::parse(text, nullptr, false);
+    if (m.is_discarded() || !m.is_object()) {
+        ++result_.errors;
+        return;
+    }
+    const std::string type = m.value("type", "");
+    if (type == "welcome") {
+        on_welcome(m);
+    } else if (type == "step") {
+        on_step(m);
+    } else if (type == "ping") {
+        reply("pong", {{"id", m.value("id", std::int64_t{0})}, {"t", page_ms()}});
+    } else if (type == "ack") {
+        ++result_.acks;
+    } else if (type == "ended") {
+        result_.stop_reason = m.value("stop_reason", "");
+        result_.passed = m.value("passed", false);
+    } else if (type == "error") {
+        if (result_.errors++ == 0) {
+            result_.first_error = m.value("reason", "");
+        }
+    }
+}
+
+void SimulatedPage::on_welcome(const json& m)
+{
+    next_seq_ = m.value("next_seq", std::int64_t{0});
+    finish_allowed_ = m.contains("block") && m["block"].value("finish_allowed", false);
+    const auto p = parse_positions(m.value("state", json()));
+    state_ = p ? behaviour_.judge->state_of(*p) : std::nullopt;
+}
+
+void SimulatedPage::on_step(const json& m)
+{
+    const std::int64_t index = m.value("index", std::int64_t{-1});
+    const auto action = learner::cleanup::parse_action(m.value("action", ""));
+    const auto after_pos = parse_positions(m.value("state", json()));
+    const auto next = after_pos ? behaviour_.judge->state_of(*after_pos) : std::nullopt;
+    const double t = page_ms();
+    reply("rendered", {{"step", index}, {"t", t}, {"drawn", t + 1.0}});
+    ++result_.steps;
+    if (state_ && action) {
+        const auto response = trainer_->respond(*state_, *action);
+        if (response.feedback != learner::Feedback::none && response.delay) {
+            const int value = static_cast<int>(response.feedback);
+            after(*response.delay, [this, index, value] { press(index, value); });
+        }
+    }
+    state_ = next;
+    if (!finish_allowed_ || finishing_) {
+        return;
+    }
+    if (state_ && behaviour_.judge->at_goal(*state_)) {
+        ++steps_at_goal_;
+    }
+    if (steps_at_goal_ > behaviour_.finish_after_goal_steps || result_.steps >= behaviour_.patience_steps) {
+        finishing_ = true;
+        after(behaviour_.delay.sample(rng_), [this, index] { finish(index); });
+    }
+}
+
+void SimulatedPage::press(std::int64_t step, int value)
+{
+    std::bernoulli_distribution key(behaviour_.key_share);
+    ++result_.presses;
+    reply("feedback", {{"seq", next_seq_++}, {"step", step}, {"value", value}, {"input", key(rng_) ? "key" : "button"},
+                       {"t", page_ms()}});
+}
+
+void SimulatedPage::finish(std::int64_t step) { reply("finish", {{"seq", next_seq_++}, {"step", step}, {"t", page_ms()}}); }
+
+void SimulatedPage::close(int code, std::string)
+{
+    if (closed_) {
+        return;
+    }
+    closed_ = true;
+    result_.close_code = code;
+    session_.reset();
+    // Cancelling inside a timer callback is safe: each timer is erased before its own callback runs.
+    for (auto& [id, timer] : timers_) {
+        timer->cancel();
+    }
+    timers_.clear();
+    scheduler_->post([self = shared_from_this()] {
+        if (self->done_) {
+            auto done = std::move(self->done_);
+            done(self->result_);
+        }
+    });
+}
+
+} // namespace clicker::simulate

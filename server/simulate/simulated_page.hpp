@@ -1,0 +1,96 @@
+#pragma once
+// The trainer's page of one training block, simulated: it speaks the
+// WebSocket protocol's JSON text (docs/PROTOCOL.md) to a TrainingSession as
+// a session::Peer, on the session's scheduler (virtual time). It draws each
+// step (answers `rendered`), answers pings, and a simulated human judges
+// each action with Loftin et al.'s generative model and presses Reward or
+// Punish after a response delay. A press later than its step's window is
+// received in a later window, exactly as a late human press would be.
+// It presses "Finish training" when its stopping rule says so.
+
+#include "learner/trainers/loftin_trainer.hpp"
+#include "learner/trainers/response_delay.hpp"
+#include "server/session/clock.hpp"
+#include "server/session/peer.hpp"
+#include "server/session/scheduler.hpp"
+#include "server/simulate/cleanup_judge.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace clicker::session {
+class TrainingSession;
+}
+
+namespace clicker::simulate {
+
+// How the simulated human treats one block.
+struct PageBehaviour {
+    std::shared_ptr<const CleanupJudge> judge;
+    learner::FeedbackStrategy strategy;
+    bool inverted = false;            // did not understand: judges every action the wrong way round
+    learner::trainers::ResponseDelay delay = learner::trainers::ResponseDelay::gamma();
+    double key_share = 0.5;           // presses with the keyboard, the rest with the buttons
+    int finish_after_goal_steps = 1;  // steps watched at the goal before "Finish training"
+    int patience_steps = 150;         // "Finish training" after this many steps in any case
+};
+
+// What the page saw of the block.
+struct PageResult {
+    std::string stop_reason; // from `ended`; empty if the block never said so
+    bool passed = false;
+    int close_code = 0;
+    std::int64_t steps = 0;
+    std::int64_t presses = 0;
+    std::int64_t acks = 0;
+    std::int64_t errors = 0;
+    std::string first_error;
+};
+
+class SimulatedPage final : public session::Peer, public std::enable_shared_from_this<SimulatedPage> {
+public:
+    // `done` runs once, posted on the scheduler, after the session closed the connection.
+    SimulatedPage(std::shared_ptr<session::Scheduler> scheduler, PageBehaviour behaviour, std::uint64_t seed,
+                  std::function<void(PageResult)> done);
+
+    // Attaches to the session (as a WebSocket connection would).
+    void connect(std::shared_ptr<session::TrainingSession> session);
+
+    // session::Peer: called on the scheduler's thread.
+    void send(std::string text) override;
+    void close(int code, std::string reason) override;
+
+private:
+    void on_welcome(const nlohmann::json& m);
+    void on_step(const nlohmann::json& m);
+    void press(std::int64_t step, int value);
+    void finish(std::int64_t step);
+    void reply(const std::string& type, nlohmann::json body);
+    void after(double seconds, std::function<void()> fn);
+    [[nodiscard]] double page_ms() const;
+
+    std::shared_ptr<session::Scheduler> scheduler_;
+    PageBehaviour behaviour_;
+    learner::Rng rng_;
+    std::optional<learner::trainers::LoftinTrainer> trainer_;
+    std::function<void(PageResult)> done_;
+    std::shared_ptr<session::TrainingSession> session_;
+    session::SteadyTime opened_;
+    PageResult result_;
+    std::optional<learner::StateId> state_;
+    std::int64_t next_seq_ = 0;
+    bool finish_allowed_ = false;
+    bool finishing_ = false;
+    bool closed_ = false;
+    int steps_at_goal_ = 0;
+    std::uint64_t next_timer_ = 0;
+    std::map<std::uint64_t, std::unique_ptr<session::Timer>> timers_;
+};
+
+} // namespace clicker::simulate

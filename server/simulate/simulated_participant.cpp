@@ -1,0 +1,214 @@
+#include "server/simulate/simulated_participant.hpp"
+
+#include "server/simulate/page_answers.hpp"
+
+#include "server/flow/training_gateway.hpp"
+#include "server/net/server_context.hpp"
+#include "server/session/training_session.hpp"
+#include "server/study/study.hpp"
+
+#include <random>
+
+namespace clicker::simulate {
+
+using nlohmann::json;
+namespace http = boost::beast::http;
+
+namespace {
+
+learner::FeedbackStrategy draw_strategy(const TrainerConfig& t, learner::Rng& rng)
+{
+    std::vector<double> weights;
+    for (const auto& s : t.strategies) {
+        weights.push_back(s.weight);
+    }
+    std::discrete_distribution<std::size_t> d(weights.begin(), weights.end());
+    return t.strategies.at(d(rng)).strategy;
+}
+
+learner::trainers::ResponseDelay delay_of(const DelayConfig& d)
+{
+    if (d.distribution == "uniform") {
+        return learner::trainers::ResponseDelay::uniform(d.low, d.high);
+    }
+    return learner::trainers::ResponseDelay::gamma(d.shape, d.scale, d.low, d.high);
+}
+
+} // namespace
+
+SimulatedParticipant::SimulatedParticipant(Services services, int number, std::uint64_t seed,
+                                           std::function<void(ParticipantRecord)> done, std::string id_prefix)
+    : services_(std::move(services)), rng_(seed), id_prefix_(std::move(id_prefix)), done_(std::move(done)),
+      think_timer_(services_.scheduler->make_timer())
+{
+    const TrainerConfig& t = *services_.trainers;
+    record_.number = number;
+    strategy_ = draw_strategy(t, rng_);
+    record_.strategy = strategy_.name;
+    record_.understood = std::bernoulli_distribution(t.verification_pass)(rng_);
+    sees_colours_ = std::bernoulli_distribution(t.screening_pass)(rng_);
+}
+
+std::string SimulatedParticipant::token() const
+{
+    const auto eq = cookie_.find('=');
+    return eq == std::string::npos ? std::string() : cookie_.substr(eq + 1);
+}
+
+void SimulatedParticipant::call(http::verb method, const std::string& target, const json& body,
+                                std::function<void(ApiResponse)> then)
+{
+    auto scheduler = services_.scheduler;
+    // The answer may come from the writer thread after a commit: virtual
+    // time waits for it, and the rest runs back on the scheduler.
+    scheduler->hold();
+    services_.api->call(method, target, body.is_null() ? std::string() : body.dump(), cookie_,
+                        [self = shared_from_this(), scheduler, then = std::move(then)](ApiResponse r) {
+                            scheduler->post([self, scheduler, then, r = std::move(r)] {
+                                scheduler->release();
+                                if (!r.cookie.empty()) {
+                                    self->cookie_ = r.cookie;
+                                }
+                                then(r);
+                            });
+                        });
+}
+
+void SimulatedParticipant::start()
+{
+    const std::string pid = "SIM" + id_prefix_ + "P" + std::to_string(100000 + record_.number);
+    const std::string query = "PROLIFIC_PID=" + pid + "&STUDY_ID=simulated&SESSION_ID=session-" + pid;
+    call(http::verb::post, "/api/participants", {{"query", query}}, [self = shared_from_this()](const ApiResponse& r) {
+        if (r.status != 200 || !r.body.is_object() || !r.body.contains("view")) {
+            return self->stop("POST /api/participants answered " + std::to_string(r.status) + ": " +
+                              (r.body.is_discarded() ? std::string("(not JSON)") : r.body.dump()));
+        }
+        self->show(r.body["view"]);
+    });
+}
+
+void SimulatedParticipant::refresh()
+{
+    call(http::verb::get, "/api/flow", json(), [self = shared_from_this()](const ApiResponse& r) {
+        if (r.status != 200 || !r.body.is_object()) {
+            return self->stop("GET /api/flow answered " + std::to_string(r.status));
+        }
+        self->show(r.body);
+    });
+}
+
+void SimulatedParticipant::show(const json& view)
+{
+    record_.status = view.value("status", "");
+    const json phase = view.value("phase", json::object());
+    const std::string type = phase.value("type", "");
+    if (type == "outcome" || type == "completion" || type.empty()) {
+        return stop();
+    }
+    // A page that comes back unchanged more than a few times means the
+    // simulation and the server disagree: stop instead of looping.
+    const int index = phase.value("index", -1);
+    const int attempt = phase.value("attempt", 0);
+    repeats_ = (index == last_index_ && attempt == last_attempt_) ? repeats_ + 1 : 0;
+    last_index_ = index;
+    last_attempt_ = attempt;
+    if (repeats_ > 3) {
+        return stop("phase " + std::to_string(index) + " (" + type + ") did not advance");
+    }
+    if (study::is_training_phase_type(type)) {
+        return run_block(phase);
+    }
+    const TrainerConfig& t = *services_.trainers;
+    const double seconds = std::uniform_real_distribution<double>(t.page_seconds_min, t.page_seconds_max)(rng_);
+    think_timer_->wait_until(services_.scheduler->now() + std::chrono::milliseconds(static_cast<std::int64_t>(seconds * 1000)),
+                             [self = shared_from_this(), phase, seconds] {
+                                 (void)seconds;
+                                 self->submit(phase);
+                             });
+}
+
+void SimulatedParticipant::submit(const json& phase)
+{
+    const TrainerConfig& t = *services_.trainers;
+    PageChoices choices;
+    choices.agree = !std::bernoulli_distribution(t.decline_consent)(rng_);
+    choices.sees_colours = sees_colours_;
+    choices.time_on_page_ms = std::uniform_real_distribution<double>(t.page_seconds_min, t.page_seconds_max)(rng_) * 1000.0;
+    const json body = answer_phase(phase, choices, rng_);
+    const int index = phase.value("index", 0);
+    ++record_.pages;
+    call(http::verb::post, "/api/phases/" + std::to_string(index), body,
+         [self = shared_from_this(), index](const ApiResponse& r) {
+             if (r.status != 200 || !r.body.is_object() || !r.body.contains("view")) {
+                 return self->stop("POST /api/phases/" + std::to_string(index) + " answered " + std::to_string(r.status) +
+                                   ": " + (r.body.is_discarded() ? std::string("(not JSON)") : r.body.dump()));
+             }
+             self->show(r.body["view"]);
+         });
+}
+
+void SimulatedParticipant::run_block(const json& phase)
+{
+    auto& ctx = *services_.context;
+    // What the WebSocket endpoint does on upgrade (server/net/websocket_session.cpp).
+    const auto assignment = ctx.training_gateway->current_training(token());
+    if (!assignment) {
+        return stop("no training block is open for phase " + std::to_string(phase.value("index", -1)));
+    }
+    auto judge = services_.judges->for_block(assignment->block);
+    if (!judge) {
+        return stop("the simulated trainer cannot judge a " + assignment->block.value("domain", std::string("?")) +
+                    " block yet");
+    }
+    session::SessionServices services{ctx.writer,           ctx.training_gateway,       &ctx.plans,
+                                      &ctx.study.resources, &ctx.training_sessions, &ctx.step_lateness};
+    bool created = false;
+    auto session = ctx.training_sessions.find_or_create(session::TrainingSession::key_of(*assignment), [&] {
+        created = true;
+        ++ctx.counters.sessions_started;
+        return std::make_shared<session::TrainingSession>(services, *assignment, services_.scheduler);
+    });
+    if (created) {
+        session->start();
+    }
+    const TrainerConfig& t = *services_.trainers;
+    PageBehaviour behaviour;
+    behaviour.judge = std::move(judge);
+    behaviour.strategy = strategy_;
+    behaviour.inverted = !record_.understood;
+    behaviour.delay = delay_of(t.delay);
+    behaviour.key_share = t.key_presses;
+    behaviour.finish_after_goal_steps = t.finish_after_goal_steps;
+    behaviour.patience_steps = t.patience_steps;
+    ++record_.blocks;
+    auto page = std::make_shared<SimulatedPage>(services_.scheduler, behaviour, rng_(),
+                                                [self = shared_from_this()](PageResult r) {
+                                                    auto& sum = self->record_.totals;
+                                                    sum.steps += r.steps;
+                                                    sum.presses += r.presses;
+                                                    sum.acks += r.acks;
+                                                    if (sum.errors == 0 && r.errors > 0) {
+                                                        sum.first_error = r.first_error;
+                                                    }
+                                                    sum.errors += r.errors;
+                                                    sum.stop_reason = r.stop_reason;
+                                                    if (r.close_code != session::close_code::ended) {
+                                                        return self->stop("the training socket closed with code " +
+                                                                          std::to_string(r.close_code));
+                                                    }
+                                                    self->refresh();
+                                                });
+    page->connect(std::move(session));
+}
+
+void SimulatedParticipant::stop(std::string problem)
+{
+    think_timer_->cancel();
+    record_.problem = std::move(problem);
+    if (done_) {
+        auto done = std::move(done_);
+        done(record_);
+    }
+}
+
+} // namespace clicker::simulate

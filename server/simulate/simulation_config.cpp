@@ -1,0 +1,135 @@
+#include "server/simulate/simulation_config.hpp"
+
+#include <algorithm>
+
+namespace clicker::simulate {
+
+using nlohmann::json;
+
+TrainerConfig default_trainers()
+{
+    TrainerConfig t;
+    t.strategies = {{{"balanced", 0.75, 0.75, 0.1}, 0.32},
+                    {{"R+/P-", 0.75, 0.85, 0.1}, 0.36},
+                    {{"R-/P+", 0.85, 0.75, 0.1}, 0.32}};
+    return t;
+}
+
+namespace {
+
+bool probability(const json& j, const char* key, double& out, std::string& error)
+{
+    if (!j.contains(key)) {
+        return true;
+    }
+    if (!j[key].is_number() || j[key].get<double>() < 0.0 || j[key].get<double>() > 1.0) {
+        error = std::string(key) + ": expected a probability from 0 to 1";
+        return false;
+    }
+    out = j[key].get<double>();
+    return true;
+}
+
+bool positive(const json& j, const char* key, double& out, std::string& error, bool zero_ok = false)
+{
+    if (!j.contains(key)) {
+        return true;
+    }
+    if (!j[key].is_number() || j[key].get<double>() < 0.0 || (!zero_ok && j[key].get<double>() == 0.0)) {
+        error = std::string(key) + (zero_ok ? ": expected a number >= 0" : ": expected a number > 0");
+        return false;
+    }
+    out = j[key].get<double>();
+    return true;
+}
+
+bool whole(const json& j, const char* key, int& out, int min, int max, std::string& error)
+{
+    if (!j.contains(key)) {
+        return true;
+    }
+    if (!j[key].is_number_integer() || j[key].get<int>() < min || j[key].get<int>() > max) {
+        error = std::string(key) + ": expected a whole number from " + std::to_string(min) + " to " + std::to_string(max);
+        return false;
+    }
+    out = j[key].get<int>();
+    return true;
+}
+
+} // namespace
+
+std::string apply_trainer_json(const json& j, TrainerConfig& t)
+{
+    if (!j.is_object()) {
+        return "expected a JSON object";
+    }
+    static const std::vector<std::string> known{"strategies", "delay", "screening_pass", "verification_pass",
+                                                "decline_consent", "key_presses", "action_error_rate", "action_silence",
+                                                "finish_after_goal_steps", "patience_steps", "page_seconds",
+                                                "arrival_seconds"};
+    for (const auto& [k, v] : j.items()) {
+        if (std::find(known.begin(), known.end(), k) == known.end()) {
+            return k + ": unknown field";
+        }
+    }
+    std::string e;
+    if (j.contains("strategies")) {
+        const json& s = j["strategies"];
+        if (!s.is_array() || s.empty()) {
+            return "strategies: expected a non-empty list of {name, mu_plus, mu_minus, epsilon, weight}";
+        }
+        t.strategies.clear();
+        for (std::size_t i = 0; i < s.size(); ++i) {
+            const std::string at = "strategies/" + std::to_string(i) + "/";
+            if (!s[i].is_object() || !s[i].contains("name") || !s[i]["name"].is_string()) {
+                return at + "name: expected a name";
+            }
+            StrategyShare share;
+            share.strategy.name = s[i]["name"].get<std::string>();
+            if (!probability(s[i], "mu_plus", share.strategy.mu_plus, e) ||
+                !probability(s[i], "mu_minus", share.strategy.mu_minus, e) ||
+                !probability(s[i], "epsilon", share.strategy.epsilon, e) || !positive(s[i], "weight", share.weight, e)) {
+                return at + e;
+            }
+            t.strategies.push_back(share);
+        }
+    }
+    if (j.contains("delay")) {
+        const json& d = j["delay"];
+        if (!d.is_object()) {
+            return "delay: expected {distribution, shape, scale, low, high}";
+        }
+        if (d.contains("distribution")) {
+            if (d["distribution"] != "gamma" && d["distribution"] != "uniform") {
+                return "delay/distribution: expected \"gamma\" or \"uniform\"";
+            }
+            t.delay.distribution = d["distribution"].get<std::string>();
+        }
+        if (!positive(d, "shape", t.delay.shape, e) || !positive(d, "scale", t.delay.scale, e) ||
+            !positive(d, "low", t.delay.low, e, true) || !positive(d, "high", t.delay.high, e, true)) {
+            return "delay/" + e;
+        }
+        if (t.delay.low > t.delay.high) {
+            return "delay: low must not exceed high";
+        }
+    }
+    if (!probability(j, "screening_pass", t.screening_pass, e) || !probability(j, "verification_pass", t.verification_pass, e) ||
+        !probability(j, "decline_consent", t.decline_consent, e) || !probability(j, "key_presses", t.key_presses, e) ||
+        !probability(j, "action_error_rate", t.action_error_rate, e) || !probability(j, "action_silence", t.action_silence, e) ||
+        !whole(j, "finish_after_goal_steps", t.finish_after_goal_steps, 0, 1000, e) ||
+        !whole(j, "patience_steps", t.patience_steps, 1, 100000, e) || !positive(j, "arrival_seconds", t.arrival_seconds, e, true)) {
+        return e;
+    }
+    if (j.contains("page_seconds")) {
+        const json& p = j["page_seconds"];
+        if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number() || p[0].get<double>() < 0 ||
+            p[0].get<double>() > p[1].get<double>()) {
+            return "page_seconds: expected [min, max] seconds";
+        }
+        t.page_seconds_min = p[0].get<double>();
+        t.page_seconds_max = p[1].get<double>();
+    }
+    return {};
+}
+
+} // namespace clicker::simulate

@@ -1,0 +1,142 @@
+// 200 simulated participants through studies/need-for-speed: balanced
+// assignment, every row a participant leaves (consent, screening, survey
+// answers, phase results, training sessions with steps and feedback), and
+// `clicker export` writes every row it stores.
+#include "server/simulate/simulation.hpp"
+#include "server_process.hpp"
+
+#include <SQLiteCpp/Database.h>
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <map>
+#include <numeric>
+#include <regex>
+#include <sstream>
+
+using namespace clicker;
+
+namespace {
+
+std::filesystem::path fresh_dir(const std::string& name)
+{
+    const auto dir = std::filesystem::temp_directory_path() /
+                     ("clicker-studies-" + name + "-" + std::to_string(::getpid()));
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    return dir;
+}
+
+simulate::SimulationConfig config(const std::filesystem::path& db, int participants, std::uint64_t seed)
+{
+    simulate::SimulationConfig c;
+    c.study_dir = std::filesystem::path(CLICKER_SOURCE_DIR) / "studies" / "need-for-speed";
+    c.db_file = db;
+    c.participants = participants;
+    c.seed = seed;
+    c.trainers = simulate::default_trainers();
+    return c;
+}
+
+int count(SQLite::Database& db, const std::string& sql) { return db.execAndGet(sql).getInt(); }
+
+// "out/tables/participants.csv: 200 rows" lines of `clicker export`.
+std::map<std::string, int> exported_rows(const std::string& output)
+{
+    std::map<std::string, int> rows;
+    const std::regex line(R"(([^\s:]+\.csv): (\d+) rows)");
+    for (std::sregex_iterator it(output.begin(), output.end(), line), end; it != end; ++it) {
+        rows[std::filesystem::path((*it)[1].str()).filename().string() +
+             ((*it)[1].str().find("/tables/") != std::string::npos ? "@tables" : "")] = std::stoi((*it)[2].str());
+    }
+    return rows;
+}
+
+} // namespace
+
+TEST(NeedForSpeedSimulation, TwoHundredParticipantsLeaveEveryRowAndExportCompletely)
+{
+    const auto dir = fresh_dir("nfs200");
+    auto c = config(dir / "study.sqlite", 200, 11);
+    // Everyone passes screening and verification here, so no cell is
+    // released after assignment and balance must hold within one.
+    c.trainers.screening_pass = 1.0;
+    c.trainers.verification_pass = 1.0;
+    const auto result = simulate::run_simulation(c);
+    ASSERT_TRUE(result.problems.empty()) << result.problems.front();
+    EXPECT_EQ(result.protocol_errors, 0) << result.first_protocol_error;
+    EXPECT_EQ(result.statuses.at("completed"), 200);
+    ASSERT_EQ(result.cell_fill.size(), 8u); // {fast, slow} x {plain, instructed} x dog order
+    const auto [lo, hi] = std::minmax_element(result.cell_fill.begin(), result.cell_fill.end());
+    EXPECT_LE(*hi - *lo, 1);
+    EXPECT_EQ(std::accumulate(result.cell_fill.begin(), result.cell_fill.end(), 0), 200);
+
+    SQLite::Database db(c.db_file.string(), SQLite::OPEN_READONLY);
+    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM participants WHERE status = 'completed' AND study = 'need-for-speed'"), 200);
+    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM consents WHERE agreed = 1"), 200);
+    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM screenings WHERE passed = 1"), 200);
+    // A trainer who understood may still see the dog miss the blue room within
+    // 60 steps: that attempt fails and the second follows (one more result and block).
+    const int retries = count(db, "SELECT COUNT(*) FROM training_sessions WHERE phase_type = 'verification' AND passed = 0");
+    EXPECT_LE(retries, 20);
+    // 23 phases; the completion is shown, not submitted: 22 results each.
+    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM phase_results"), 200 * 22 + retries);
+    // Background: 7 required items; post-training: 6 items, `comments` optional.
+    EXPECT_EQ(count(db, "SELECT COUNT(DISTINCT participant_id) FROM survey_responses"), 200);
+    EXPECT_GE(count(db, "SELECT COUNT(*) FROM survey_responses"), 200 * (7 + 5));
+    EXPECT_LE(count(db, "SELECT COUNT(*) FROM survey_responses"), 200 * (7 + 6));
+    // Tutorial, verification and six training blocks each.
+    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_sessions WHERE ended_us IS NOT NULL"), 200 * 8 + retries);
+    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_sessions WHERE phase_type = 'training'"), 200 * 6);
+    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_sessions WHERE phase_type = 'verification' AND passed = 1"), 200);
+    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_sessions s WHERE NOT EXISTS "
+                        "(SELECT 1 FROM training_steps t WHERE t.session_id = s.session_id)"),
+              0);
+    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_steps"), result.steps);
+    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_feedback"), result.presses);
+    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_renders"), result.steps);
+    // Every training block ended with the participant's "Finish training".
+    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_sessions WHERE phase_type = 'training' AND "
+                        "stop_reason = 'finish_button'"),
+              200 * 6);
+    // Each participant's two dogs: one constant (fixed) and one adaptive (sigmoid) speed, three blocks each.
+    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM (SELECT participant_id FROM training_sessions WHERE phase_type = 'training' "
+                        "GROUP BY participant_id HAVING SUM(json_extract(block, '$.speed.model') = 'fixed') = 3 AND "
+                        "SUM(json_extract(block, '$.speed.model') = 'sigmoid') = 3)"),
+              200);
+
+    const auto exported = clicker::testing::run_clicker({"export", "--db", c.db_file.string(), "--out", (dir / "out").string()});
+    ASSERT_EQ(exported.exit_code, 0) << exported.output;
+    const auto rows = exported_rows(exported.output);
+    for (const char* table : {"participants", "consents", "phase_results", "survey_responses", "screenings",
+                              "training_sessions", "training_steps", "training_feedback", "training_renders"}) {
+        const auto it = rows.find(std::string(table) + ".csv@tables");
+        ASSERT_NE(it, rows.end()) << table << " was not exported:\n" << exported.output;
+        EXPECT_EQ(it->second, count(db, std::string("SELECT COUNT(*) FROM ") + table)) << table;
+    }
+}
+
+TEST(NeedForSpeedSimulation, ScreenedOutAndExcludedParticipantsEndWithTheirOutcomes)
+{
+    const auto dir = fresh_dir("nfs-outcomes");
+    auto c = config(dir / "study.sqlite", 40, 5);
+    c.trainers.screening_pass = 0.5;
+    c.trainers.verification_pass = 0.5;
+    const auto result = simulate::run_simulation(c);
+    ASSERT_TRUE(result.problems.empty()) << result.problems.front();
+    ASSERT_TRUE(result.statuses.count("screened_out"));
+    ASSERT_TRUE(result.statuses.count("excluded"));
+    SQLite::Database db(c.db_file.string(), SQLite::OPEN_READONLY);
+    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM participants WHERE status = 'screened_out'"), result.statuses.at("screened_out"));
+    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM screenings WHERE passed = 0"), result.statuses.at("screened_out"));
+    // Excluded: both verification attempts failed, and no training block followed.
+    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM (SELECT s.participant_id FROM training_sessions s JOIN participants p "
+                        "ON p.participant_id = s.participant_id WHERE p.status = 'excluded' AND "
+                        "s.phase_type = 'verification' AND s.passed = 0 GROUP BY s.participant_id HAVING COUNT(*) = 2)"),
+              result.statuses.at("excluded"));
+    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_sessions s JOIN participants p ON p.participant_id = "
+                        "s.participant_id WHERE p.status <> 'completed' AND s.phase_type = 'training'"),
+              0);
+}
