@@ -64,8 +64,7 @@ std::string apply_trainer_json(const json& j, TrainerConfig& t)
         return "expected a JSON object";
     }
     static const std::vector<std::string> known{"strategies", "delay", "screening_pass", "verification_pass",
-                                                "decline_consent", "key_presses", "action_error_rate", "action_silence",
-                                                "finish_after_goal_steps", "patience_steps", "page_seconds",
+                                                "decline_consent", "key_presses", "finish_after_goal_steps", "patience_steps", "page_seconds",
                                                 "arrival_seconds"};
     for (const auto& [k, v] : j.items()) {
         if (std::find(known.begin(), known.end(), k) == known.end()) {
@@ -115,7 +114,6 @@ std::string apply_trainer_json(const json& j, TrainerConfig& t)
     }
     if (!probability(j, "screening_pass", t.screening_pass, e) || !probability(j, "verification_pass", t.verification_pass, e) ||
         !probability(j, "decline_consent", t.decline_consent, e) || !probability(j, "key_presses", t.key_presses, e) ||
-        !probability(j, "action_error_rate", t.action_error_rate, e) || !probability(j, "action_silence", t.action_silence, e) ||
         !whole(j, "finish_after_goal_steps", t.finish_after_goal_steps, 0, 1000, e) ||
         !whole(j, "patience_steps", t.patience_steps, 1, 100000, e) || !positive(j, "arrival_seconds", t.arrival_seconds, e, true)) {
         return e;

@@ -36,8 +36,6 @@ struct TrainerConfig {
     double verification_pass = 0.9;    // understood the tutorial (else judges every action the wrong way round)
     double decline_consent = 0.0;      // declines the consent
     double key_presses = 0.5;          // share of presses made with the keys (the rest: buttons)
-    double action_error_rate = 0.1;    // action-assignment trainer: a wrong suggestion
-    double action_silence = 0.2;       // action-assignment trainer: no suggestion
     // "Finish training": once the agent has reached the target task's goal
     // and stayed this many further steps, or after `patience_steps` steps.
     int finish_after_goal_steps = 1;
