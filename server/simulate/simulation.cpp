@@ -2,6 +2,7 @@
 
 #include "server/api/participant_routes.hpp"
 #include "server/flow/flow_engine.hpp"
+#include "server/language/language_gateway.hpp"
 #include "server/net/server_context.hpp"
 #include "server/session/virtual_scheduler.hpp"
 #include "server/storage/database.hpp"
@@ -45,11 +46,15 @@ SimulationResult run_simulation(const SimulationConfig& config, const std::funct
     const session::SteadyTime start = session::SteadyTime{} + std::chrono::hours(1);
     auto scheduler = std::make_shared<session::VirtualScheduler>(start, virtual_epoch_us);
     flow::FlowEngine engine(ctx.study, writer, [scheduler] { return scheduler->wall_now_us(); });
+    // As in clicker serve: language-prior blocks are resolved on their way to the session.
+    language::LanguageGateway language(engine, ctx.study.resources, writer,
+                                       [scheduler] { return scheduler->wall_now_us(); });
     {
         const auto db = storage::open_database(config.db_file, storage::Access::read_only);
         engine.restore(*db);
+        language.restore(*db);
     }
-    ctx.training_gateway = &engine;
+    ctx.training_gateway = &language;
     api::add_participant_routes(ctx.routes, engine);
     JudgeCache judges(ctx.plans, ctx.study.resources);
     const InProcessApi api(ctx.routes, ctx);

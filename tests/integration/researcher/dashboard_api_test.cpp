@@ -193,7 +193,8 @@ TEST(DashboardApi, EveryDashboardRouteRefusesWithoutASession)
 TEST(DashboardApi, SnapshotCountsStatesCellsFunnelAndTheLiveParticipant)
 {
     const auto dir = clicker::testing::temp_dir("dashboard");
-    ServerProcess server(study_db(dir));
+    // The hand-written rows are participants of the one-block study (two cells, speed fast or slow).
+    ServerProcess server(study_db(dir), {"--study", std::string(CLICKER_SOURCE_DIR) + "/tests/fixtures/one-block-study"});
     std::string csrf;
     const std::string cookie = sign_in(server.port(), "alice", "a long enough password", csrf);
     const auto res = request(server.port(), http::verb::get, "/api/researcher/dashboard", {{"Cookie", cookie}});

@@ -106,6 +106,16 @@ TEST(NeedForSpeedSimulation, TwoHundredParticipantsLeaveEveryRowAndExportComplet
                         "GROUP BY participant_id HAVING SUM(json_extract(block, '$.speed.model') = 'fixed') = 3 AND "
                         "SUM(json_extract(block, '$.speed.model') = 'sigmoid') = 3)"),
               200);
+    // Every block's prior came from a dog's language model, and each dog learned after each of its blocks:
+    // the tutorial dog from the tutorial and the passed verification, the two sequence dogs from three blocks each.
+    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_sessions WHERE "
+                        "json_extract(block, '$.learner.task_prior.source') = 'given' AND "
+                        "json_extract(block, '$.learner.task_prior.language.dog') IS NOT NULL"),
+              200 * 8 + retries);
+    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM language_models WHERE dog IN ('first', 'second')"), 200 * 6);
+    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM (SELECT participant_id FROM language_models GROUP BY participant_id "
+                        "HAVING COUNT(DISTINCT dog) = 3)"),
+              200);
 
     const auto exported = clicker::testing::run_clicker({"export", "--db", c.db_file.string(), "--out", (dir / "out").string()});
     ASSERT_EQ(exported.exit_code, 0) << exported.output;
