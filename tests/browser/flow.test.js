@@ -11,6 +11,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { join } from 'node:path';
+import { readFileSync } from 'node:fs';
 import { freshDir, startServer, launchBrowser, exportTable } from './harness.js';
 
 const studyDir = join(process.env.CLICKER_SOURCE_DIR ?? '.', 'tests/browser/studies/flow-basic');
@@ -259,10 +260,13 @@ test('a Prolific participant walks the whole flow with the keyboard and the rows
     assert.equal(participants.length, 1);
     const pid = participants[0].participant_id;
     assert.equal(participants[0].status, 'completed');
-    const external = exportTable(server.db, dir, 'tables/external_ids');
-    assert.equal(external[0].external_id, 'pid-complete');
-    assert.equal(external[0].session_ref, 'session-pid-complete');
-    assert.equal(external[0].starts, '2'); // the link and the second start (the reload resumes by cookie)
+    // External ids appear only in payments.csv (never in the raw tables), the completion list.
+    const payments = exportTable(server.db, dir, 'payments');
+    assert.equal(payments.length, 1);
+    assert.equal(payments[0].participant_id, 'pid-complete');
+    assert.equal(payments[0].session_ref, 'session-pid-complete');
+    assert.equal(payments[0].completed, '1');
+    assert.ok(!readFileSync(join(dir, 'csv', 'tables', 'participants.csv'), 'utf8').includes('pid-complete'));
     const consents = exportTable(server.db, dir, 'tables/consents');
     assert.deepEqual([consents[0].participant_id, consents[0].version, consents[0].agreed], [pid, 'flow-basic-consent-1', '1']);
     const screenings = exportTable(server.db, dir, 'tables/screenings');

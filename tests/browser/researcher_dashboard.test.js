@@ -17,7 +17,7 @@ const password = 'a long enough password';
 
 function smallStudy(dir) {
   const folder = join(dir, 'study');
-  cpSync(join(process.env.CLICKER_SOURCE_DIR, 'studies', 'need-for-speed'), folder, { recursive: true });
+  cpSync(join(process.env.CLICKER_SOURCE_DIR, 'tests', 'fixtures', 'one-block-study'), folder, { recursive: true });
   const study = JSON.parse(readFileSync(join(folder, 'study.json'), 'utf8'));
   study.name = 'dashboard-test';
   const training = study.phases.find((p) => p.type === 'training');

@@ -36,6 +36,8 @@ test('Cleanup block: clicks and keys are stored with their steps, held keys coun
     page.on('pageerror', (e) => errors.push(e.message));
     await enrol(page, server.url);
     await page.goto(`${server.url}/`);
+    // The study shell builds the trainer once it has the participant's phase.
+    await page.waitForSelector('#confirm', { state: 'attached' });
     // Every confirmation the page shows, in order (each lasts ~300 ms).
     await page.evaluate(() => {
       window.confirmations = [];
