@@ -674,7 +674,8 @@ void TrainingSession::end(const std::string& reason, bool passed)
                     {"learned", agent_ && agent_->learned()},
                     {"beliefs", agent_ ? agent_->beliefs() : json(nullptr)}};
     if (agent_) {
-        for (const auto& [key, value] : agent_->facts().items()) {
+        const json facts = agent_->facts(); // items() must not outlive its json
+        for (const auto& [key, value] : facts.items()) {
             summary[key] = value;
         }
     }

@@ -1,6 +1,7 @@
 clicker_add_test(NAME session_unit_test
   SOURCES
     block_check_test.cpp
+    domains_test.cpp
     step_arithmetic_test.cpp
     training_session_test.cpp
   LIBS clicker::server_core SQLiteCpp)

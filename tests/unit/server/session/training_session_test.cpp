@@ -1,19 +1,9 @@
 // The step loop in virtual time, through the real protocol text, with a real
 // SQLite file: LAMBDAS attribution, speed-model intervals, pauses, reconnects
 // and rebuilding a session from its stored rows.
-#include "../temp_dir.hpp"
+#include "scripted_page.hpp"
 
 #include "learner/planning/environment_plans.hpp"
-#include "server/session/peer.hpp"
-#include "server/session/training_session.hpp"
-#include "server/session/virtual_scheduler.hpp"
-#include "server/storage/writer.hpp"
-#include "server/study/study_resources.hpp"
-#include "server/training/plan_cache.hpp"
-
-#include <SQLiteCpp/Database.h>
-#include <SQLiteCpp/Statement.h>
-#include <gtest/gtest.h>
 
 #include <cmath>
 
@@ -22,99 +12,9 @@ namespace {
 using namespace clicker;
 using nlohmann::json;
 using std::chrono::milliseconds;
-
-const study::StudyResources& resources()
-{
-    static const study::StudyResources r = [] {
-        study::StudyResources out;
-        out.environments = learner::cleanup::load_environments(std::filesystem::path(CLICKER_SOURCE_DIR) /
-                                                               "studies/need-for-speed/environments.json");
-        return out;
-    }();
-    return r;
-}
-
-// A page: records what the server sent, answers pings, and can press keys
-// at chosen virtual times.
-class ScriptedPage : public session::Peer, public std::enable_shared_from_this<ScriptedPage> {
-public:
-    explicit ScriptedPage(session::VirtualScheduler& s) : scheduler_(s) {}
-    void send(std::string text) override
-    {
-        json m = json::parse(text);
-        if (m["type"] == "ping") {
-            reply({{"v", 1}, {"type", "pong"}, {"id", m["id"]}, {"t", 1000.0}});
-        }
-        if (m["type"] == "step" && on_step) {
-            on_step(m);
-        }
-        messages.push_back(std::move(m));
-    }
-    void close(int code, std::string) override { closed_with = code; }
-    void reply(const json& m)
-    {
-        if (const auto s = session.lock()) {
-            s->receive(this, m.dump());
-        }
-    }
-    // Sends feedback `delay` after now.
-    void press_after(milliseconds delay, std::int64_t step, int value)
-    {
-        auto timer = std::shared_ptr<session::Timer>(scheduler_.make_timer());
-        timers_.push_back(timer);
-        const std::int64_t seq = next_seq++;
-        timer->wait_until(scheduler_.now() + delay, [this, seq, step, value] {
-            reply({{"v", 1}, {"type", "feedback"}, {"seq", seq}, {"step", step}, {"value", value}, {"input", "key"},
-                   {"t", 5.0}});
-        });
-    }
-    [[nodiscard]] std::vector<json> of_type(const std::string& type) const
-    {
-        std::vector<json> out;
-        for (const auto& m : messages) {
-            if (m["type"] == type) {
-                out.push_back(m);
-            }
-        }
-        return out;
-    }
-
-    // Weak, as a WebSocket connection's peer is: the session holds its
-    // peer, so a peer that owned its session would keep both alive forever.
-    std::weak_ptr<session::TrainingSession> session;
-    std::function<void(const json&)> on_step;
-    std::vector<json> messages;
-    int closed_with = 0;
-    std::int64_t next_seq = 0;
-
-private:
-    session::VirtualScheduler& scheduler_;
-    std::vector<std::shared_ptr<session::Timer>> timers_;
-};
-
-class TrainingSessionTest : public ::testing::Test {
-protected:
-    void SetUp() override
-    {
-        dir_ = clicker::testing::fresh_temp_dir("session");
-        writer_ = std::make_unique<storage::Writer>(dir_ / "db.sqlite", 10000);
-    }
-    void TearDown() override { writer_->stop(); }
-
-    std::shared_ptr<session::TrainingSession> make_session(const json& block, session::VirtualScheduler& s)
-    {
-        flow::TrainingAssignment a{"participant-1", 3, "training", block, 42, 0};
-        session::SessionServices services{writer_.get(), nullptr, &plans_, &resources(), nullptr, nullptr};
-        auto shared = std::shared_ptr<session::VirtualScheduler>(&s, [](auto*) {});
-        return std::make_shared<session::TrainingSession>(services, a, shared);
-    }
-
-    SQLite::Database db() { return SQLite::Database((dir_ / "db.sqlite").string(), SQLite::OPEN_READONLY); }
-
-    std::filesystem::path dir_;
-    std::unique_ptr<storage::Writer> writer_;
-    training::PlanCache plans_{1};
-};
+using clicker::testing::ScriptedPage;
+using clicker::testing::resources;
+using TrainingSessionTest = clicker::testing::SessionTest;
 
 json scripted_block(int interval_ms, int max_steps)
 {
@@ -348,6 +248,116 @@ TEST_F(TrainingSessionTest, PastTheGracePeriodTheBlockIsAbandoned)
     session->detach(page.get());
     s.run();
     EXPECT_EQ(session->snapshot().stop_reason, "abandoned");
+}
+
+
+std::string stored_stop_reason(SQLite::Database d)
+{
+    SQLite::Statement q(d, "SELECT coalesce(stop_reason, ''), ended_us IS NOT NULL FROM training_sessions");
+    if (!q.executeStep() || q.getColumn(1).getInt() == 0) {
+        return "";
+    }
+    return q.getColumn(0).getString();
+}
+
+TEST_F(TrainingSessionTest, TheFinishButtonEndsTheBlockAndClosesTheOpenWindow)
+{
+    session::VirtualScheduler s;
+    auto page = std::make_shared<ScriptedPage>(s);
+    auto session = make_session(scripted_block(1000, 50), s);
+    page->session = session;
+    session->start();
+    session->attach(page);
+    s.run(s.now() + milliseconds(1500)); // step 1's window is open
+    page->press_after(milliseconds(0), 1, -1);
+    page->send_after(milliseconds(100), {{"v", 1}, {"type", "finish"}, {"seq", 1}, {"step", 1}, {"t", 9.0}});
+    s.run();
+    const auto snap = session->snapshot();
+    EXPECT_EQ(snap.stop_reason, "finish_button");
+    EXPECT_EQ(snap.completed_steps, 2);
+    EXPECT_EQ(snap.credited, (std::vector<int>{0, -1})); // the open window's press still counts
+    EXPECT_EQ(stored_stop_reason(db()), "finish_button");
+}
+
+TEST_F(TrainingSessionTest, TheStepLimitIsStored)
+{
+    session::VirtualScheduler s;
+    auto page = std::make_shared<ScriptedPage>(s);
+    auto session = make_session(scripted_block(700, 5), s);
+    page->session = session;
+    session->start();
+    session->attach(page);
+    s.run();
+    EXPECT_EQ(session->snapshot().completed_steps, 5);
+    EXPECT_EQ(stored_stop_reason(db()), "step_limit");
+}
+
+json timed_block(int interval_ms, double limit_s)
+{
+    json b = scripted_block(interval_ms, 1);
+    b["stop"] = {{"time_limit_s", limit_s}};
+    return b;
+}
+
+TEST_F(TrainingSessionTest, TheTimeLimitEndsTheBlockAtTheLimitAndCreditsTheCutWindow)
+{
+    // 1 s steps and a 2.5 s limit: windows of 1 s, 1 s, then the 0.5 s left.
+    session::VirtualScheduler s;
+    auto page = std::make_shared<ScriptedPage>(s);
+    auto session = make_session(timed_block(1000, 2.5), s);
+    page->session = session;
+    page->on_step = [&](const json& m) {
+        if (m["index"] == 2) {
+            page->press_after(milliseconds(400), 2, 1);
+        }
+    };
+    session->start();
+    session->attach(page);
+    const auto started = s.now();
+    s.run();
+    const auto snap = session->snapshot();
+    EXPECT_EQ(snap.stop_reason, "time_limit");
+    EXPECT_EQ(snap.completed_steps, 3);
+    EXPECT_EQ(snap.credited, (std::vector<int>{0, 0, 1}));
+    EXPECT_EQ(std::chrono::duration_cast<std::chrono::microseconds>(s.now() - started).count(), 2'500'000);
+    auto d = db();
+    EXPECT_EQ(stored_stop_reason(SQLite::Database((dir_ / "db.sqlite").string(), SQLite::OPEN_READONLY)), "time_limit");
+    SQLite::Statement q(d, "SELECT interval_ms, closed_us - scheduled_us FROM training_steps ORDER BY step_index");
+    std::vector<std::pair<double, std::int64_t>> rows;
+    while (q.executeStep()) {
+        rows.emplace_back(q.getColumn(0).getDouble(), q.getColumn(1).getInt64());
+    }
+    // T stays the speed model's; the window is what the limit left.
+    EXPECT_EQ(rows, (std::vector<std::pair<double, std::int64_t>>{{1000.0, 1'000'000}, {1000.0, 1'000'000}, {1000.0, 500'000}}));
+}
+
+TEST_F(TrainingSessionTest, ATimeLimitedSessionRebuildsWithTheSameTimeLeft)
+{
+    // 0.8 s steps, 3 s limit: 0.8, 0.8, 0.8, 0.6. Drop after two steps,
+    // rebuild: the rebuilt session still ends at 3 s of stepping.
+    {
+        session::VirtualScheduler s;
+        auto page = std::make_shared<ScriptedPage>(s);
+        auto session = make_session(timed_block(800, 3.0), s);
+        page->session = session;
+        session->start();
+        session->attach(page);
+        s.run(s.now() + milliseconds(1700));
+        ASSERT_EQ(session->snapshot().completed_steps, 2);
+        session->detach(page.get());
+        s.run(s.now());
+    }
+    session::VirtualScheduler s2;
+    auto page = std::make_shared<ScriptedPage>(s2);
+    auto rebuilt = make_session(timed_block(800, 3.0), s2);
+    page->session = rebuilt;
+    rebuilt->start();
+    rebuilt->attach(page);
+    const auto started = s2.now();
+    s2.run();
+    EXPECT_EQ(rebuilt->snapshot().stop_reason, "time_limit");
+    EXPECT_EQ(rebuilt->snapshot().completed_steps, 4);
+    EXPECT_EQ(std::chrono::duration_cast<std::chrono::microseconds>(s2.now() - started).count(), 1'400'000);
 }
 
 } // namespace
