@@ -9,6 +9,8 @@ endif()
 foreach(name training_page study_flow_training
     training_cleanup
     training_pause
+    training_chase
+    training_sokoban
     )
   add_test(NAME browser_${name}
     COMMAND ${NODE_EXECUTABLE} --test ${CMAKE_CURRENT_SOURCE_DIR}/${name}.test.js)

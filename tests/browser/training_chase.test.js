@@ -1,0 +1,80 @@
+// The trainer's page in a chase-task block (tests/browser/studies/
+// training-chase: the robot/battery sprites, an M-0 learner, 20 steps at a
+// fixed 0.5 s): the chase renderer draws the field, a Reward click and a
+// Punish key are stored with the steps on screen, and the block ends at its
+// step limit with one step and one render row per step.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { join } from 'node:path';
+import { freshDir, startServer, launchBrowser, exportTable } from './harness.js';
+
+const study = join(process.env.CLICKER_SOURCE_DIR, 'tests/browser/studies/training-chase');
+const EDGES = new Set(['north', 'south', 'east', 'west']);
+
+const stepOnScreen = (page) => page.evaluate(() => Number(document.querySelector('#world').dataset.step ?? -1));
+const waitForStepAfter = (page, step) => page.waitForFunction(
+  (s) => Number(document.querySelector('#world').dataset.step ?? -1) > s, step, { timeout: 20000 });
+
+test('chase block: the field is drawn, a click and a key are stored, the block ends at 20 steps', async () => {
+  const dir = freshDir('training-chase');
+  const server = await startServer(dir, ['--study', study]);
+  const browser = await launchBrowser();
+  try {
+    const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
+    const page = await context.newPage();
+    const errors = [];
+    page.on('pageerror', (e) => errors.push(e.message));
+    const start = await page.request.post(`${server.url}/api/participants`, { data: { query: '' } });
+    assert.equal(start.status(), 200, await start.text());
+    const consent = await page.request.post(`${server.url}/api/phases/0`, { data: { agree: true } });
+    assert.equal(consent.status(), 200, await consent.text());
+    await page.goto(`${server.url}/`);
+    await waitForStepAfter(page, 0);
+    assert.equal(await page.locator('#world').getAttribute('data-domain'), 'chase');
+    assert.equal(await page.locator('#command').textContent(), 'Teach the robot to chase the batteries away');
+    assert.match(await page.locator('#training-steps').textContent(), /^Step \d+ of 20$/);
+
+    // The field's colour (#e3ebdc) near a corner: the chase renderer drew,
+    // at the canvas's device-pixel size.
+    const probe = await page.evaluate(() => {
+      const canvas = document.querySelector('#world');
+      const [r, g, b] = canvas.getContext('2d').getImageData(Math.round(canvas.width * 0.06),
+                                                             Math.round(canvas.height * 0.94), 1, 1).data;
+      return { rgb: [r, g, b], width: canvas.width, shown: Math.round(canvas.clientWidth * devicePixelRatio) };
+    });
+    assert.deepEqual(probe.rgb, [0xe3, 0xeb, 0xdc]);
+    assert.equal(probe.width, probe.shown);
+
+    const clickStep = await stepOnScreen(page);
+    await page.getByRole('button', { name: 'Reward' }).click();
+    await waitForStepAfter(page, clickStep);
+    const keyStep = await stepOnScreen(page);
+    await page.keyboard.press('n');
+    await page.waitForFunction(() => document.body.dataset.blockEnded === 'true', null, { timeout: 30000 });
+    assert.equal(await page.evaluate(() => document.body.dataset.acknowledged), '2');
+    assert.deepEqual(errors, []);
+
+    const sessions = exportTable(server.db, dir, 'tables/training_sessions');
+    assert.equal(sessions.length, 1);
+    assert.equal(sessions[0].stop_reason, 'step_limit');
+    const steps = exportTable(server.db, dir, 'tables/training_steps');
+    assert.deepEqual(steps.map((s) => Number(s.step_index)).sort((a, b) => a - b), [...Array(20).keys()]);
+    for (const s of steps) assert.ok(EDGES.has(s.action), `action ${s.action}`);
+    const renders = exportTable(server.db, dir, 'tables/training_renders');
+    assert.equal(renders.length, 20);
+
+    const feedback = exportTable(server.db, dir, 'tables/training_feedback')
+      .sort((a, b) => Number(a.client_seq) - Number(b.client_seq));
+    assert.equal(feedback.length, 2);
+    const near = (shown, read) => shown >= read && shown <= read + 1;
+    assert.equal(feedback[0].value, '1');
+    assert.equal(feedback[0].input, 'button');
+    assert.ok(near(Number(feedback[0].shown_step), clickStep), JSON.stringify(feedback[0]));
+    assert.equal(feedback[1].value, '-1');
+    assert.equal(feedback[1].input, 'key');
+    assert.ok(near(Number(feedback[1].shown_step), keyStep), JSON.stringify(feedback[1]));
+  } finally {
+    await browser.close();
+    await server.stop();
+  }
+});

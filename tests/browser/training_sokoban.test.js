@@ -1,0 +1,94 @@
+// The trainer's page in a Sokoban block with action suggestion
+// (tests/browser/studies/training-sokoban: Q SfAA, input "action", 20 steps
+// at a fixed 0.5 s): the arrow pad replaces Reward/Punish, an arrow key and
+// an on-screen arrow are sent as `suggest` and stored in
+// training_suggestions with the step on screen, a held arrow counts once,
+// the reward key does nothing, and each suggestion is confirmed in words.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { join } from 'node:path';
+import { freshDir, startServer, launchBrowser, exportTable } from './harness.js';
+
+const study = join(process.env.CLICKER_SOURCE_DIR, 'tests/browser/studies/training-sokoban');
+
+const stepOnScreen = (page) => page.evaluate(() => Number(document.querySelector('#world').dataset.step ?? -1));
+const waitForStepAfter = (page, step) => page.waitForFunction(
+  (s) => Number(document.querySelector('#world').dataset.step ?? -1) > s, step, { timeout: 20000 });
+const waitForAcks = (page, n) => page.waitForFunction(
+  (k) => document.body.dataset.acknowledged === String(k), n, { timeout: 10000 });
+
+test('Sokoban block: arrow keys and arrow buttons suggest actions, stored with their steps', async () => {
+  const dir = freshDir('training-sokoban');
+  const server = await startServer(dir, ['--study', study]);
+  const browser = await launchBrowser();
+  try {
+    const context = await browser.newContext({ viewport: { width: 1024, height: 640 } });
+    const page = await context.newPage();
+    const errors = [];
+    page.on('pageerror', (e) => errors.push(e.message));
+    const start = await page.request.post(`${server.url}/api/participants`, { data: { query: '' } });
+    assert.equal(start.status(), 200, await start.text());
+    const consent = await page.request.post(`${server.url}/api/phases/0`, { data: { agree: true } });
+    assert.equal(consent.status(), 200, await consent.text());
+    await page.goto(`${server.url}/`);
+    await page.evaluate(() => {
+      window.confirmations = [];
+      const line = document.querySelector('#confirm');
+      new MutationObserver(() => {
+        if (line.textContent) window.confirmations.push(line.textContent);
+      }).observe(line, { childList: true, characterData: true, subtree: true });
+    });
+    await waitForStepAfter(page, 0);
+    assert.equal(await page.locator('#world').getAttribute('data-domain'), 'sokoban');
+    assert.equal(await page.locator('#reward').count(), 0, 'no Reward button in an action block');
+    for (const word of ['Up', 'Left', 'Down', 'Right']) {
+      assert.equal(await page.getByRole('button', { name: word }).count(), 1, word);
+    }
+    assert.match(await page.locator('#legend').textContent(), /Suggest the robot's next move/);
+
+    const keyStep = await stepOnScreen(page);
+    await page.keyboard.press('ArrowUp');
+    await waitForAcks(page, 1);
+    await waitForStepAfter(page, keyStep);
+    const buttonStep = await stepOnScreen(page);
+    await page.getByRole('button', { name: 'Right' }).click();
+    await waitForAcks(page, 2);
+    await waitForStepAfter(page, buttonStep);
+    const heldStep = await stepOnScreen(page);
+    await page.locator('#trainer').focus();
+    await page.keyboard.down('ArrowLeft');
+    await page.keyboard.down('ArrowLeft');
+    await page.keyboard.down('ArrowLeft');
+    await page.keyboard.up('ArrowLeft');
+    await waitForAcks(page, 3);
+    await page.keyboard.press('p'); // not an input of this block
+    await page.waitForFunction(() => document.body.dataset.blockEnded === 'true', null, { timeout: 30000 });
+    assert.equal(await page.evaluate(() => document.body.dataset.acknowledged), '3');
+    assert.deepEqual(await page.evaluate(() => window.confirmations),
+                     ['\u2191 Up suggested', '\u2192 Right suggested', '\u2190 Left suggested']);
+    assert.deepEqual(errors, []);
+
+    const sessions = exportTable(server.db, dir, 'tables/training_sessions');
+    assert.equal(sessions[0].stop_reason, 'step_limit');
+    assert.equal(exportTable(server.db, dir, 'tables/training_feedback').length, 0);
+    const rows = exportTable(server.db, dir, 'tables/training_suggestions')
+      .sort((a, b) => Number(a.client_seq) - Number(b.client_seq));
+    assert.deepEqual(rows.map((r) => [r.action, r.input]), [['north', 'key'], ['east', 'button'], ['west', 'key']]);
+    const near = (shown, read) => shown >= read && shown <= read + 1;
+    [keyStep, buttonStep, heldStep].forEach((read, i) => {
+      assert.ok(near(Number(rows[i].shown_step), read), JSON.stringify(rows[i]));
+      // Raza's Algorithm 2: compared with the agent's next action.
+      assert.equal(Number(rows[i].credited_step), Number(rows[i].shown_step) + 1);
+    });
+    const steps = exportTable(server.db, dir, 'tables/training_steps');
+    const byIndex = new Map(steps.map((s) => [Number(s.step_index), s]));
+    for (const r of rows) {
+      const next = byIndex.get(Number(r.credited_step));
+      assert.ok(next, `step ${r.credited_step} has a row`);
+      assert.equal(r.matched, next.action === r.action ? '1' : '0', JSON.stringify({ r, next }));
+    }
+  } finally {
+    await browser.close();
+    await server.stop();
+  }
+});
