@@ -11,6 +11,7 @@ foreach(name training_page study_flow_training
     training_pause
     training_chase
     training_sokoban
+    training_layout
     )
   add_test(NAME browser_${name}
     COMMAND ${NODE_EXECUTABLE} --test ${CMAKE_CURRENT_SOURCE_DIR}/${name}.test.js)
