@@ -159,7 +159,7 @@ export function runPracticePhase(root, phase) {
       ui.retry = el('div', { class: 'practice-retry', id: 'practice-retry' });
       ui.controls = el('div', { class: 'practice-controls' });
       ui.legend = el('p', { class: 'practice-legend' });
-      ui.game.append(ui.progress, ui.stage, ui.prompt, ui.controls, ui.status, ui.retry, ui.legend);
+      ui.game.append(ui.progress, ui.stage, ui.status, ui.prompt, ui.controls, ui.retry, ui.legend);
       root.replaceChildren(ui.heading, ui.game, ui.network);
       ui.renderer = new SokobanRenderer(ui.canvas, view.environment);
       ui.renderer.draw(view.state);
@@ -180,6 +180,7 @@ export function runPracticePhase(root, phase) {
         ui.progress.textContent = `${labels.wins}: ${c.wins} ${labels.of} ${c.wins_needed} · ${labels.losses}: ${c.losses} ${labels.of} ${c.losses_needed}`;
       };
       showProgress(first);
+      ui.game.dataset.seq = String(seq);
 
       const send = async () => {
         if (sending) return;
@@ -212,6 +213,7 @@ export function runPracticePhase(root, phase) {
             }
             showProgress(view);
             if (view.ended) { finish(view); return; }
+            ui.game.dataset.seq = String(seq); // the last input the page has shown the outcome of
           }
         } catch (error) {
           await handleError(error);
@@ -283,6 +285,7 @@ export function runPracticePhase(root, phase) {
         }
         answering = false;
         setEnabled(buttons, true);
+        ui.game.dataset.item = String(item.number); // ready for this item's answer
       };
 
       const answer = async (value, input) => {
