@@ -45,6 +45,25 @@ test('chase block: the field is drawn, a click and a key are stored, the block e
     assert.deepEqual(probe.rgb, [0xe3, 0xeb, 0xdc]);
     assert.equal(probe.width, probe.shown);
 
+    // Each step is animated (the run, the outcome, the next arrival): the
+    // frames between two steps are not all the same picture.
+    const pictures = await page.evaluate(() => new Promise((resolve) => {
+      const canvas = document.querySelector('#world');
+      const ctx = canvas.getContext('2d');
+      const first = canvas.dataset.step;
+      const seen = new Set();
+      const frame = () => {
+        const data = ctx.getImageData(0, 0, canvas.width, canvas.height).data;
+        let hash = 0;
+        for (let i = 0; i < data.length; i += 61) hash = (hash * 31 + data[i]) | 0;
+        seen.add(hash);
+        if (canvas.dataset.step !== first && canvas.dataset.step !== String(Number(first) + 1)) resolve(seen.size);
+        else requestAnimationFrame(frame);
+      };
+      requestAnimationFrame(frame);
+    }));
+    assert.ok(pictures >= 4, `${pictures} distinct pictures over a step`);
+
     const clickStep = await stepOnScreen(page);
     await page.getByRole('button', { name: 'Reward' }).click();
     await waitForStepAfter(page, clickStep);
