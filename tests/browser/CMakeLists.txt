@@ -12,6 +12,7 @@ foreach(name training_page study_flow_training
     training_chase
     training_sokoban
     training_layout
+    training_resume
     practice
     )
   add_test(NAME browser_${name}
