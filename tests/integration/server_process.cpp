@@ -105,6 +105,17 @@ int ServerProcess::stop()
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+void ServerProcess::kill_hard()
+{
+    if (pid_ <= 0) {
+        return;
+    }
+    ::kill(pid_, SIGKILL);
+    int status = 0;
+    ::waitpid(pid_, &status, 0);
+    pid_ = -1;
+}
+
 CommandResult run_clicker(const std::vector<std::string>& args)
 {
     std::vector<std::string> argv{CLICKER_BINARY};
@@ -139,9 +150,42 @@ http::response<http::string_body> http_get(unsigned short port, const std::strin
     return res;
 }
 
-WsClient::WsClient(asio::io_context& ioc, unsigned short port) : ioc_(ioc), ws_(ioc)
+http::response<http::string_body> http_request(unsigned short port, http::verb verb, const std::string& target,
+                                               const std::string& body, const std::string& cookie)
+{
+    asio::io_context ioc;
+    tcp::socket socket(ioc);
+    socket.connect(tcp::endpoint(asio::ip::make_address("127.0.0.1"), port));
+    http::request<http::string_body> req{verb, target, 11};
+    req.set(http::field::host, "127.0.0.1");
+    req.set(http::field::content_type, "application/json");
+    if (!cookie.empty()) {
+        req.set(http::field::cookie, cookie);
+    }
+    req.body() = body;
+    req.prepare_payload();
+    http::write(socket, req);
+    beast::flat_buffer buffer;
+    http::response<http::string_body> res;
+    http::read(socket, buffer, res);
+    beast::error_code ec;
+    socket.shutdown(tcp::socket::shutdown_both, ec);
+    return res;
+}
+
+std::string cookie_of(const http::response<http::string_body>& res)
+{
+    const std::string set(res[http::field::set_cookie]);
+    return set.substr(0, set.find(';'));
+}
+
+WsClient::WsClient(asio::io_context& ioc, unsigned short port, const std::string& cookie) : ioc_(ioc), ws_(ioc)
 {
     ws_.next_layer().connect(tcp::endpoint(asio::ip::make_address("127.0.0.1"), port));
+    if (!cookie.empty()) {
+        ws_.set_option(beast::websocket::stream_base::decorator(
+            [cookie](beast::websocket::request_type& req) { req.set(http::field::cookie, cookie); }));
+    }
     ws_.handshake("127.0.0.1", "/ws");
 }
 

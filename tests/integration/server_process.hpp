@@ -27,6 +27,8 @@ public:
     [[nodiscard]] const std::filesystem::path& db_file() const { return db_file_; }
     // Sends SIGTERM and waits; returns the exit status.
     int stop();
+    // SIGKILL, as a crash or `kill -9` would: nothing is flushed or closed.
+    void kill_hard();
 
 private:
     std::filesystem::path db_file_;
@@ -46,10 +48,12 @@ boost::beast::http::response<boost::beast::http::string_body> http_get(unsigned 
 
 using WebSocket = boost::beast::websocket::stream<boost::asio::ip::tcp::socket>;
 
-// A connected, handshaken WebSocket to /ws with a read timeout.
+// A connected, handshaken WebSocket to /ws with a read timeout. `cookie`
+// ("name=value", as cookie_of returns it) is sent with the upgrade, as the
+// browser sends the participant cookie.
 class WsClient {
 public:
-    WsClient(boost::asio::io_context& ioc, unsigned short port);
+    WsClient(boost::asio::io_context& ioc, unsigned short port, const std::string& cookie = "");
     void send(const std::string& text);
     // The next text message, or an empty string with `error` set on a close or timeout.
     std::string read(std::chrono::milliseconds timeout, boost::beast::error_code& error);
@@ -64,5 +68,12 @@ private:
 };
 
 std::filesystem::path temp_dir(const std::string& tag);
+
+// One HTTP request with a JSON body (and a cookie, if given) on a fresh connection.
+boost::beast::http::response<boost::beast::http::string_body>
+http_request(unsigned short port, boost::beast::http::verb verb, const std::string& target, const std::string& body,
+             const std::string& cookie = "");
+// The "name=value" part of a response's Set-Cookie.
+std::string cookie_of(const boost::beast::http::response<boost::beast::http::string_body>& res);
 
 } // namespace clicker::testing
