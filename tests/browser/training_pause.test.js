@@ -3,6 +3,7 @@
 // event, no step advances, the overlay shows "Click to continue" with the
 // focus on it, presses do not count; after the tab is visible again only the
 // click resumes the agent, and the pause row is stored with its duration.
+// The window losing focus (blur) pauses the same way.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { join } from 'node:path';
@@ -62,14 +63,24 @@ test('a hidden tab pauses the block until "Click to continue", and the pause is 
                                { timeout: 10000 });
     assert.equal(await page.evaluate(() => document.activeElement?.id), 'trainer');
 
+    // The window losing focus pauses too (reason "blur").
+    const stepBeforeBlur = await stepOnScreen(page);
+    await page.evaluate(() => window.dispatchEvent(new Event('blur')));
+    assert.equal(await page.locator('#pause-overlay').isVisible(), true);
+    await page.waitForTimeout(1000);
+    await page.getByRole('button', { name: 'Click to continue' }).click();
+    await page.waitForFunction((s) => Number(document.querySelector('#world').dataset.step) > s, stepBeforeBlur + 1,
+                               { timeout: 10000 });
+
     await page.keyboard.press('f');
     await page.waitForFunction(() => document.body.dataset.blockEnded === 'true', null, { timeout: 10000 });
     assert.deepEqual(errors, []);
 
     const pauses = exportTable(server.db, dir, 'tables/training_pauses');
-    assert.equal(pauses.length, 1, JSON.stringify(pauses));
-    const pause = pauses[0];
-    assert.equal(pause.reason, 'hidden');
+    assert.deepEqual(pauses.map((p) => p.reason).sort(), ['blur', 'hidden'], JSON.stringify(pauses));
+    const blur = pauses.find((p) => p.reason === 'blur');
+    assert.ok(Number(blur.duration_us) >= 1000000, `blur pause of ${blur.duration_us} us`);
+    const pause = pauses.find((p) => p.reason === 'hidden');
     const duration = Number(pause.duration_us) / 1000;
     // The server's duration spans the page's pause and resume messages: at
     // least the time the test kept the tab hidden and waited, at most the
