@@ -74,6 +74,11 @@ int SokobanAgent::suggest(std::optional<learner::ActionId> suggested)
     if (learner_.config().mode != learner::shaping::Mode::sfaa) {
         return Agent::suggest(suggested);
     }
+    if (last_.terminal) {
+        // The state on screen was terminal: its only action is exit, which
+        // nobody can suggest, so a suggestion there says nothing about it.
+        suggested.reset();
+    }
     const learner::HumanInput input{learner::Feedback::none, suggested};
     const double omega = learner_.shaping_reward(last_, input);
     learner_.observe(last_, input);

@@ -26,6 +26,8 @@ public:
     [[nodiscard]] Choice choose() override;
     void apply(learner::ActionId action) override;
     void credit(learner::Feedback feedback) override;
+    // Omega for the last step; a suggestion for an exit step (made while a
+    // terminal state was on screen) counts as none.
     int suggest(std::optional<learner::ActionId> suggested) override;
 
     // {"domain","width","height","walls":[{x,y}],"goal":{x,y}}

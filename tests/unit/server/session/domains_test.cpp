@@ -49,16 +49,13 @@ learner::StateId sokoban_state(const learner::sokoban::World& w, const json& pos
 }
 
 // A Sokoban trainer who suggests, 300 ms after each step, the first optimal
-// move from the state on screen (nothing in a terminal state).
+// move from the state on screen ("north", out of habit, in a terminal state).
 void attach_sokoban_suggester(ScriptedPage& page)
 {
     auto world = std::make_shared<learner::sokoban::World>(learner::sokoban::raza_layout());
     page.on_step = [&page, world](const json& m) {
         const auto s = sokoban_state(*world, m["state"]);
-        if (world->is_terminal(s)) {
-            return;
-        }
-        const auto best = world->optimal_actions(s).front();
+        const auto best = world->is_terminal(s) ? learner::sokoban::action::north : world->optimal_actions(s).front();
         page.suggest_after(milliseconds(300), m["index"].get<std::int64_t>(),
                            std::string(learner::sokoban::action_name(best)));
     };
@@ -169,8 +166,18 @@ TEST_F(DomainsTest, SokobanSuggestionsAreComparedWithTheNextActionAndCreditedAsO
                            "s.session_id = g.session_id AND s.step_index = g.credited_step ORDER BY g.client_seq");
     int rows = 0;
     int matched = 0;
+    int on_terminal = 0;
     while (q.executeStep()) {
         EXPECT_EQ(q.getColumn(1).getInt64(), q.getColumn(0).getInt64() + 1);
+        ++rows;
+        if (q.getColumn(5).getString() == "exit") {
+            // Suggested while a terminal state was on screen: stored, not credited.
+            EXPECT_EQ(q.getColumn(3).getInt(), 0);
+            EXPECT_TRUE(q.getColumn(4).isNull());
+            EXPECT_EQ(q.getColumn(6).getInt(), 0);
+            ++on_terminal;
+            continue;
+        }
         const bool same = q.getColumn(2).getString() == q.getColumn(5).getString();
         EXPECT_EQ(q.getColumn(3).getInt(), same ? 1 : 0);
         EXPECT_EQ(q.getColumn(6).getInt(), same ? 1 : -1);
@@ -185,9 +192,9 @@ TEST_F(DomainsTest, SokobanSuggestionsAreComparedWithTheNextActionAndCreditedAsO
             return std::optional<learner::ActionId>();
         }()));
         matched += same ? 1 : 0;
-        ++rows;
     }
     EXPECT_GT(rows, 60);
+    EXPECT_EQ(on_terminal, episodes); // one per terminal state shown (each followed by its exit step)
     EXPECT_GT(matched, 0);
     EXPECT_EQ(page->of_type("ack").size(), static_cast<std::size_t>(rows + 1)); // the last one is for step 120
     // Steps without a suggestion are credited 0; exit steps are not scored.
