@@ -2,8 +2,8 @@
 // participant by cookie, and a connection without one is refused with a
 // close code and a reason the page can show. (The session itself, its
 // attribution, timing, resume and rebuild are tested in virtual time in
-// tests/unit/server/session; an end-to-end run through the study flow needs
-// a participant walked through consent, which the study engine's tests do.)
+// tests/unit/server/session; whole blocks over the wire, with a participant
+// cookie, a dropped connection and a killed server, in tests/integration/training.)
 #include "server_process.hpp"
 
 #include <gtest/gtest.h>
