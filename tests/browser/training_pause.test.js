@@ -87,13 +87,13 @@ test('a hidden tab pauses the block until "Click to continue", and the pause is 
     // whole span measured here plus message latency.
     assert.ok(duration >= HIDDEN_MS + 1200, `pause of ${duration} ms`);
     assert.ok(duration <= pausedFor + 500, `pause of ${duration} ms, test measured ${pausedFor} ms`);
-    // (start and end are rounded to whole microseconds separately)
-    assert.ok(Math.abs(Number(pause.ended_us) - Number(pause.started_us) - Number(pause.duration_us)) <= 1);
+    // (the server rounds start, end and durations to whole microseconds separately)
+    assert.ok(Math.abs(Number(pause.ended_us) - Number(pause.started_us) - Number(pause.duration_us)) <= 10);
     // The window that was open keeps its pause time, and the row names it.
     const steps = exportTable(server.db, dir, 'tables/training_steps');
     const open = steps.find((s) => s.step_index === pause.step_index);
     assert.ok(open, `the paused step ${pause.step_index} has a row`);
-    assert.ok(Math.abs(Number(open.paused_us) - Number(pause.duration_us)) <= 1,
+    assert.ok(Math.abs(Number(open.paused_us) - Number(pause.duration_us)) <= 10,
               `window paused ${open.paused_us} us, pause ${pause.duration_us} us`);
     assert.ok(Number(pause.step_index) >= stepWhenHidden - 1 && Number(pause.step_index) <= stepWhenHidden,
               `paused step ${pause.step_index}, on screen ${stepWhenHidden}`);

@@ -77,8 +77,11 @@ test('Sokoban block: arrow keys and arrow buttons suggest actions, stored with t
     const near = (shown, read) => shown >= read && shown <= read + 1;
     [keyStep, buttonStep, heldStep].forEach((read, i) => {
       assert.ok(near(Number(rows[i].shown_step), read), JSON.stringify(rows[i]));
-      // Raza's Algorithm 2: compared with the agent's next action.
-      assert.equal(Number(rows[i].credited_step), Number(rows[i].shown_step) + 1);
+      // Raza's Algorithm 2: compared with the agent's next action, or with
+      // the one after it when the server had already taken the next action
+      // before the suggestion arrived (the page had not drawn it yet).
+      const ahead = Number(rows[i].credited_step) - Number(rows[i].shown_step);
+      assert.ok(ahead === 1 || ahead === 2, JSON.stringify(rows[i]));
     });
     const steps = exportTable(server.db, dir, 'tables/training_steps');
     const byIndex = new Map(steps.map((s) => [Number(s.step_index), s]));
