@@ -147,7 +147,8 @@ export function runTrainingPhase(root, phase = {}) {
       if (maxSteps) {
         ui.stepCount.textContent = `${labels.step} ${Math.min(index + 1, maxSteps)} ${labels.of} ${maxSteps}`;
       }
-      const prompt = prompts.filter((p) => p.at_step <= index).pop();
+      // Before the first step (index -1) the count reads 0 and a prompt for step 0 shows.
+      const prompt = prompts.filter((p) => p.at_step <= Math.max(index, 0)).pop();
       ui.note.textContent = note ? (labels[note] ?? '') : prompt ? prompt.text : '';
     };
 
@@ -167,14 +168,16 @@ export function runTrainingPhase(root, phase = {}) {
         pause.setLabels(labels);
         buildControls(block);
       }
-      renderer = createRenderer(ui.canvas, block, detail.environment, {
-        onNote: (key) => { note = key; },
-      });
-      ui.canvas.dataset.domain = block.domain;
+      // One renderer per page: a resumed session has the same environment,
+      // and a second renderer would race the first one's animation frames.
+      if (!renderer) {
+        renderer = createRenderer(ui.canvas, block, detail.environment, { onNote: (key) => { note = key; } });
+        ui.canvas.dataset.domain = block.domain;
+      }
       const state = detail.state;
       requestAnimationFrame(() => renderer.drawState(state));
       shownStep = detail.step;
-      showStepText(Math.max(shownStep, 0));
+      showStepText(shownStep);
       if (shownStep >= 0) ui.canvas.dataset.step = String(shownStep);
       connection.resendAll(detail.next_seq);
       ui.status.textContent = '';
