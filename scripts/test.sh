@@ -17,10 +17,5 @@ ctest --preset release -j "$jobs" --label-exclude bench
 echo "== ASan + UBSan build: unit and integration tests"
 cmake --preset asan-ubsan >/dev/null
 cmake --build --preset asan-ubsan -j "$jobs"
-# Known leak, open in issue 7: the in-process "rebuilt session" test drops a
-# session without stopping it, and the virtual scheduler's pending timer keeps
-# its plans alive (LeakSanitizer reports 149 KB). It passes in the Release run
-# above; it is left out here until the scheduler releases pending handlers.
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --preset asan-ubsan -j "$jobs" -E '^TrainingSessionTest\.ARebuiltSessionHasTheSamePosteriorAndContinues$'
-
+  ctest --preset asan-ubsan -j "$jobs"
