@@ -26,6 +26,8 @@ using nlohmann::json;
 constexpr auto ping_every = std::chrono::seconds(2);
 constexpr std::size_t top_actions = 3;
 constexpr std::size_t pings_kept = 16;
+// How many steps a page may be ahead of a rebuilt session (see on_feedback).
+constexpr std::int64_t rebuilt_lead = 2;
 
 ClockSource clock_of(const std::shared_ptr<Scheduler>& s)
 {
@@ -752,22 +754,33 @@ void TrainingSession::on_feedback(const protocol::FeedbackMessage& m, std::int64
         send(protocol::error_message("no step is on screen yet; feedback " + std::to_string(m.seq) + " was not counted"));
         return;
     }
-    if (m.step > open_.index) {
+    // A server killed mid-block loses the rows of the steps still in flight,
+    // so after a rebuild the page may have seen up to that many steps more
+    // than the rebuilt session has taken again. Such a press waits for the
+    // step it names (taken again the same way); anything further ahead is
+    // not a step this block has shown.
+    const std::int64_t lead = resumed_ ? rebuilt_lead : 0;
+    if (m.step > open_.index + lead) {
         send(protocol::error_message("feedback names step " + std::to_string(m.step) + " but the last step shown is " +
                                      std::to_string(open_.index)));
         return;
     }
     Press p{m.seq, m.step, m.value, m.input, m.client_time_ms, received_us};
-    window_.add(p);
+    const std::int64_t credited = std::max(open_.index, m.step);
+    std::optional<bool> correct;
+    if (credited == open_.index) {
+        window_.add(p);
+        // Scored against the action of the window it is credited to.
+        if (open_.optimal) {
+            correct = (m.value == 1) == *open_.optimal;
+        }
+    } else {
+        carried_[credited].push_back(p); // not scored: its step is not taken yet
+    }
     seen_seqs_.insert(m.seq);
     ++presses_;
-    // Scored against the action of the window it is credited to.
-    std::optional<bool> correct;
-    if (open_.optimal) {
-        correct = (m.value == 1) == *open_.optimal;
-    }
     store(
-        [id = id_, p, credited = open_.index, correct](SQLite::Database& db) {
+        [id = id_, p, credited, correct](SQLite::Database& db) {
             SQLite::Statement s(db, "INSERT OR IGNORE INTO training_feedback (session_id, client_seq, shown_step, "
                                     "credited_step, value, input, client_time_ms, received_us, correct) "
                                     "VALUES (?,?,?,?,?,?,?,?,?)");
