@@ -150,7 +150,7 @@ http::response<http::string_body> http_get(unsigned short port, const std::strin
     return res;
 }
 
-http::response<http::string_body> http_request(unsigned short port, http::verb verb, const std::string& target,
+http::response<http::string_body> http_send(unsigned short port, http::verb verb, const std::string& target,
                                                const std::string& body, const std::string& cookie)
 {
     asio::io_context ioc;
@@ -173,7 +173,7 @@ http::response<http::string_body> http_request(unsigned short port, http::verb v
     return res;
 }
 
-std::string cookie_of(const http::response<http::string_body>& res)
+std::string set_cookie_pair(const http::response<http::string_body>& res)
 {
     const std::string set(res[http::field::set_cookie]);
     return set.substr(0, set.find(';'));

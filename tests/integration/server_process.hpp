@@ -49,7 +49,7 @@ boost::beast::http::response<boost::beast::http::string_body> http_get(unsigned 
 using WebSocket = boost::beast::websocket::stream<boost::asio::ip::tcp::socket>;
 
 // A connected, handshaken WebSocket to /ws with a read timeout. `cookie`
-// ("name=value", as cookie_of returns it) is sent with the upgrade, as the
+// ("name=value", as set_cookie_pair returns it) is sent with the upgrade, as the
 // browser sends the participant cookie.
 class WsClient {
 public:
@@ -71,9 +71,9 @@ std::filesystem::path temp_dir(const std::string& tag);
 
 // One HTTP request with a JSON body (and a cookie, if given) on a fresh connection.
 boost::beast::http::response<boost::beast::http::string_body>
-http_request(unsigned short port, boost::beast::http::verb verb, const std::string& target, const std::string& body,
+http_send(unsigned short port, boost::beast::http::verb verb, const std::string& target, const std::string& body,
              const std::string& cookie = "");
 // The "name=value" part of a response's Set-Cookie.
-std::string cookie_of(const boost::beast::http::response<boost::beast::http::string_body>& res);
+std::string set_cookie_pair(const boost::beast::http::response<boost::beast::http::string_body>& res);
 
 } // namespace clicker::testing

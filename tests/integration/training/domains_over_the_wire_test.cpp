@@ -69,10 +69,10 @@ TEST(LiveTrainingDomains, AChaseBlockThenASokobanBlockOverTheWire)
 {
     const auto dir = temp_dir("domains");
     ServerProcess server(dir / "db.sqlite", {"--study", study_dir.string()});
-    const auto start = http_request(server.port(), http::verb::post, "/api/participants", R"({"query":""})");
+    const auto start = http_send(server.port(), http::verb::post, "/api/participants", R"({"query":""})");
     ASSERT_EQ(start.result_int(), 200U) << start.body();
-    const std::string cookie = cookie_of(start);
-    ASSERT_EQ(http_request(server.port(), http::verb::post, "/api/phases/0", R"({"agree":true})", cookie).result_int(),
+    const std::string cookie = set_cookie_pair(start);
+    ASSERT_EQ(http_send(server.port(), http::verb::post, "/api/phases/0", R"({"agree":true})", cookie).result_int(),
               200U);
 
     // The chase block: reward chasing the object away, punish letting it in.

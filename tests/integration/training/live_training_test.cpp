@@ -48,10 +48,10 @@ std::vector<std::string> serve_args() { return {"--study", study_dir.string()}; 
 // A new participant through the participant API, past consent: its cookie.
 std::string start_participant(unsigned short port)
 {
-    const auto start = http_request(port, http::verb::post, "/api/participants", R"({"query":""})");
+    const auto start = http_send(port, http::verb::post, "/api/participants", R"({"query":""})");
     EXPECT_EQ(start.result_int(), 200U) << start.body();
-    const std::string cookie = cookie_of(start);
-    const auto consent = http_request(port, http::verb::post, "/api/phases/0", R"({"agree":true})", cookie);
+    const std::string cookie = set_cookie_pair(start);
+    const auto consent = http_send(port, http::verb::post, "/api/phases/0", R"({"agree":true})", cookie);
     EXPECT_EQ(consent.result_int(), 200U) << consent.body();
     return cookie;
 }

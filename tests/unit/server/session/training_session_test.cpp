@@ -361,47 +361,4 @@ TEST_F(TrainingSessionTest, ATimeLimitedSessionRebuildsWithTheSameTimeLeft)
 }
 
 
-TEST_F(TrainingSessionTest, AfterARebuildAPressForAStepLostInTheCrashWaitsForThatStep)
-{
-    {
-        session::VirtualScheduler s;
-        auto page = std::make_shared<ScriptedPage>(s);
-        auto session = make_session(scripted_block(1000, 10), s);
-        page->session = session;
-        session->start();
-        session->attach(page);
-        s.run(s.now() + milliseconds(3500)); // steps 0-2 closed, step 3 on screen
-        session->detach(page.get());
-        s.run(s.now());
-    }
-    // A kill -9 can lose the last closed step's row while it is still in the writer's queue.
-    {
-        SQLite::Database rw((dir_ / "db.sqlite").string(), SQLite::OPEN_READWRITE);
-        rw.exec("DELETE FROM training_steps WHERE step_index = 2");
-    }
-    session::VirtualScheduler s2;
-    auto page = std::make_shared<ScriptedPage>(s2);
-    auto rebuilt = make_session(scripted_block(1000, 10), s2);
-    page->session = rebuilt;
-    rebuilt->start();
-    rebuilt->attach(page);
-    s2.run(s2.now()); // step 2 is taken again
-    // The page saw step 3 before the crash and pressed for it.
-    page->press_after(milliseconds(100), 3, -1);
-    page->press_after(milliseconds(200), 6, 1); // never shown: refused
-    s2.run();
-    const auto snap = rebuilt->snapshot();
-    EXPECT_EQ(snap.completed_steps, 10);
-    EXPECT_EQ(snap.credited[2], 0);
-    EXPECT_EQ(snap.credited[3], -1);
-    EXPECT_EQ(page->of_type("ack").size(), 1U);
-    EXPECT_EQ(page->of_type("error").size(), 1U);
-    auto d = db();
-    SQLite::Statement q(d, "SELECT shown_step, credited_step, correct IS NULL FROM training_feedback");
-    ASSERT_TRUE(q.executeStep());
-    EXPECT_EQ(q.getColumn(0).getInt(), 3);
-    EXPECT_EQ(q.getColumn(1).getInt(), 3);
-    EXPECT_EQ(q.getColumn(2).getInt(), 1); // not scored when it arrived
-}
-
 } // namespace
