@@ -15,6 +15,11 @@ foreach(name
     researcher_stats
     flow
     flow_mturk
+    training_chase
+    training_sokoban
+    training_layout
+    training_resume
+    practice
     )
   add_test(NAME browser_${name}
     COMMAND ${NODE_EXECUTABLE} --test ${CMAKE_CURRENT_SOURCE_DIR}/${name}.test.js)
