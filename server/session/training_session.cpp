@@ -262,8 +262,11 @@ void TrainingSession::on_loaded(std::shared_ptr<Stored> stored)
         // Planning runs on the pool; virtual time waits for it.
         scheduler_->hold();
         services_.plans->get(*environment_, environment_->task_hypotheses,
-                             [self = shared_from_this(), replay](auto plans, std::string error) {
-                                 self->scheduler_->post([self, replay, plans, error] {
+                             [self = shared_from_this(), replay](auto plans, std::string error) mutable {
+                                 // Hand the session over to the scheduler: the pool thread keeps no
+                                 // reference, so it never runs the session's destructor.
+                                 auto scheduler = self->scheduler_;
+                                 scheduler->post([self = std::move(self), replay, plans, error] {
                                      self->scheduler_->release();
                                      replay(plans, error);
                                  });
@@ -718,8 +721,9 @@ void TrainingSession::end(const std::string& reason, bool passed)
             // The study engine records the outcome and advances the flow;
             // the page hears "ended" only after that committed too.
             self->scheduler_->hold();
-            self->services_.gateway->training_finished(self->assignment_, outcome, [self, finish](bool done_ok) {
-                self->scheduler_->post([self, finish, done_ok] {
+            self->services_.gateway->training_finished(self->assignment_, outcome, [self, finish](bool done_ok) mutable {
+                auto scheduler = self->scheduler_;
+                scheduler->post([self = std::move(self), finish, done_ok] {
                     self->scheduler_->release();
                     finish(done_ok);
                 });
@@ -941,12 +945,15 @@ void TrainingSession::store(std::function<void(SQLite::Database&)> apply, std::f
     job.apply = std::move(apply);
     scheduler_->hold();
     auto shared_then = std::make_shared<std::function<void(bool)>>(std::move(then));
-    // The writer thread calls done after the commit; hop back to the scheduler.
-    job.done = [self = shared_from_this(), then = shared_then](bool ok, const std::string& error) {
+    // The writer thread calls done after the commit; hop back to the scheduler,
+    // handing it the session so the writer thread never holds the last
+    // reference (a session must be destroyed where its timers live).
+    job.done = [self = shared_from_this(), then = shared_then](bool ok, const std::string& error) mutable {
         if (!ok) {
             spdlog::error("training session {}: write failed: {}", self->id_, error);
         }
-        self->scheduler_->post([self, then, ok] {
+        auto scheduler = self->scheduler_;
+        scheduler->post([self = std::move(self), then, ok] {
             self->scheduler_->release();
             (*then)(ok);
         });

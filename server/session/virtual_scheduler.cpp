@@ -61,13 +61,13 @@ std::int64_t VirtualScheduler::wall_now_us() const
 
 void VirtualScheduler::post(std::function<void()> fn)
 {
-    {
-        const std::lock_guard lock(mutex_);
-        if (destroying_) {
-            return;
-        }
-        posted_.push_back(std::move(fn));
+    // Notified under the lock: once run() sees the work it may return and the
+    // scheduler may be destroyed, so nothing here may touch it after unlocking.
+    const std::lock_guard lock(mutex_);
+    if (destroying_) {
+        return;
     }
+    posted_.push_back(std::move(fn));
     changed_.notify_all();
 }
 
@@ -81,10 +81,8 @@ void VirtualScheduler::hold()
 
 void VirtualScheduler::release()
 {
-    {
-        const std::lock_guard lock(mutex_);
-        --holds_;
-    }
+    const std::lock_guard lock(mutex_);
+    --holds_;
     changed_.notify_all();
 }
 

@@ -151,16 +151,17 @@ std::optional<learner::ActionId> ChaseAgent::greedy(learner::StateId o) const
     return out;
 }
 
-bool ChaseAgent::learned() const
+std::size_t ChaseAgent::correct_observations() const
 {
     const auto target = lch::target_policy();
+    std::size_t correct = 0;
     for (learner::StateId o = 0; o < lch::num_observations; ++o) {
-        if (greedy(o) != target[o]) {
-            return false;
-        }
+        correct += greedy(o) == target[o] ? 1 : 0; // a tie is not a decision, so not correct
     }
-    return true;
+    return correct;
 }
+
+bool ChaseAgent::learned() const { return correct_observations() == lch::num_observations; }
 
 nlohmann::json ChaseAgent::beliefs() const
 {
@@ -177,6 +178,13 @@ nlohmann::json ChaseAgent::beliefs() const
 
 std::optional<bool> ChaseAgent::optimal(learner::ActionId a) const { return lch::chases_away(task_.current(), a); }
 
-nlohmann::json ChaseAgent::facts() const { return {{"chased_away", chased_}, {"entered", entered_}}; }
+nlohmann::json ChaseAgent::facts() const
+{
+    // accuracy: the share of the 12 arrivals the learned (greedy) policy
+    // chases away, Loftin et al.'s "acts correctly in N% of cases" (their bonus rule).
+    return {{"chased_away", chased_},
+            {"entered", entered_},
+            {"accuracy", static_cast<double>(correct_observations()) / static_cast<double>(lch::num_observations)}};
+}
 
 } // namespace clicker::training

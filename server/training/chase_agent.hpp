@@ -46,11 +46,13 @@ public:
     //  "distribution": P(a | o, F) per observation}.
     [[nodiscard]] nlohmann::json beliefs() const override;
     [[nodiscard]] std::optional<bool> optimal(learner::ActionId a) const override;
-    // {"chased_away": n, "entered": n}
+    // {"chased_away": n, "entered": n, "accuracy": share of arrivals the greedy policy chases away}
     [[nodiscard]] nlohmann::json facts() const override;
 
     // The greedy action in observation o, or nullopt when several tie.
     [[nodiscard]] std::optional<learner::ActionId> greedy(learner::StateId o) const;
+    // How many of the 12 arrivals the greedy policy chases away.
+    [[nodiscard]] std::size_t correct_observations() const;
 
 private:
     std::unique_ptr<learner::Learner> learner_;

@@ -152,8 +152,17 @@ function roomDistances(env, colour) {
 // closer to the blue room, Punish for the others. Returns once the server
 // ended the attempt, with the attempt's last state and step.
 async function verification(page, phase, frames) {
-  const from = frames.findLastIndex((f) => f.type === 'welcome');
-  assert.ok(from >= 0, 'the verification session said welcome');
+  // This attempt's session: a welcome from a session without tutorial
+  // prompts that no earlier attempt used.
+  const opened = (frames.verificationSessions ??= new Set());
+  const isNew = (f) => f.type === 'welcome' && !f.block?.tutorial_prompts?.length && !opened.has(f.session_id);
+  await page.waitForFunction(() => document.querySelector('#world'), null, { timeout: 10000 });
+  for (let t = 0; !frames.some(isNew); t += 1) {
+    assert.ok(t < 500, 'the verification session said welcome');
+    await page.waitForTimeout(20);
+  }
+  const from = frames.findIndex(isNew);
+  opened.add(frames[from].session_id);
   const welcome = frames[from];
   assert.equal(welcome.block.command, 'Move to the blue room');
   const distance = roomDistances(welcome.environment, 'blue');
@@ -164,19 +173,18 @@ async function verification(page, phase, frames) {
     while (seen >= frames.length) await page.waitForTimeout(20);
     const f = frames[seen];
     seen += 1;
-    if (f.type === 'ended') return { ...f, presses, reached: distance(before) === 0 };
+    if (f.type === 'ended') return { ...f, presses, reached: distance(before) === 0, DEBUG: frames.slice(from, from + 6).map((x) => JSON.stringify(x).slice(0, 200)) };
     if (f.type !== 'step' || !f.state) continue;
     const after = f.state.agent;
     // Press while this step is on screen (the press names the step shown).
     await waitForStep(page, f.index, 5000).catch(() => {});
     if (await page.evaluate(() => document.body.dataset.blockEnded === 'true')) continue;
     const closer = distance(after) < distance(before);
-    const name = closer ? 'Reward' : 'Punish';
-    const button = page.getByRole('button', { name, exact: true });
-    if (await button.isEnabled().catch(() => false)) {
-      await button.click({ timeout: 2000 }).catch(() => {});
-      presses[closer ? 'reward' : 'punish'] += 1;
-    }
+    const button = page.getByRole('button', { name: closer ? /^Reward/ : /^Punish/ });
+    // The block may end (goal reached) between the step and the click.
+    const clicked = await button.click({ timeout: 2000 }).then(() => true, () => false);
+    if (clicked) presses[closer ? 'reward' : 'punish'] += 1;
+    presses.steps = f.index;
     before = after;
   }
 }

@@ -111,10 +111,11 @@ TEST_F(DomainsTest, ChaseSablLearnsTheTargetPolicyAndScoresEveryPress)
     }
     EXPECT_EQ(rows, snap.completed_steps);
     SQLite::Statement r(d, "SELECT stop_reason, json_extract(summary, '$.chased_away') + "
-                           "json_extract(summary, '$.entered') FROM training_sessions");
+                           "json_extract(summary, '$.entered'), json_extract(summary, '$.accuracy') FROM training_sessions");
     ASSERT_TRUE(r.executeStep());
     EXPECT_EQ(r.getColumn(0).getString(), "learned");
     EXPECT_EQ(r.getColumn(1).getInt64(), snap.completed_steps);
+    EXPECT_EQ(r.getColumn(2).getDouble(), 1.0); // learned: all 12 arrivals chased away (the bonus rule's metric)
 }
 
 TEST_F(DomainsTest, SokobanSuggestionsAreComparedWithTheNextActionAndCreditedAsOmega)
