@@ -31,6 +31,8 @@ test('Sokoban block: arrow keys and arrow buttons suggest actions, stored with t
     const consent = await page.request.post(`${server.url}/api/phases/0`, { data: { agree: true } });
     assert.equal(consent.status(), 200, await consent.text());
     await page.goto(`${server.url}/`);
+    // The study shell builds the trainer once it has the participant's phase.
+    await page.waitForSelector('#confirm', { state: 'attached' });
     await page.evaluate(() => {
       window.confirmations = [];
       const line = document.querySelector('#confirm');
