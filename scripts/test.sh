@@ -18,4 +18,4 @@ echo "== ASan + UBSan build: unit and integration tests"
 cmake --preset asan-ubsan >/dev/null
 cmake --build --preset asan-ubsan -j "$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --preset asan-ubsan -j "$jobs"
+  ctest --preset asan-ubsan -j "$jobs" --label-exclude 'bench|browser'  # the browser tests ran on the Release build
