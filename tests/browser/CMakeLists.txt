@@ -20,11 +20,12 @@ foreach(name
     training_layout
     training_resume
     practice
+    shipped_studies
     )
   add_test(NAME browser_${name}
     COMMAND ${NODE_EXECUTABLE} --test ${CMAKE_CURRENT_SOURCE_DIR}/${name}.test.js)
   set_tests_properties(browser_${name} PROPERTIES
     LABELS browser
-    TIMEOUT 180
+    TIMEOUT 300
     ENVIRONMENT "CLICKER_BINARY=$<TARGET_FILE:clicker>;CLICKER_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endforeach()

@@ -22,7 +22,7 @@ const studyPath = (name) => resolve(join(source, 'studies', name));
 const flowView = async (page) => (await page.request.get(new URL('/api/flow', page.url()).href)).json();
 const css = (id) => `#${id.replace(/[^A-Za-z0-9_-]/g, '_')}`;
 
-// Waits until the page shows a phase other than `key` (index:type:attempt).
+// Waits until the page shows a phase other than `key` (index:type).
 async function nextPhase(page, before, timeout = 20000) {
   await page.waitForFunction((k) => {
     const b = document.body.dataset;
@@ -91,9 +91,18 @@ async function instructions(page) {
 const stepOnScreen = (page) => page.evaluate(() => Number(document.querySelector('#world')?.dataset.step ?? -1));
 const waitForStep = (page, n, timeout = 30000) => page.waitForFunction(
   (k) => Number(document.querySelector('#world')?.dataset.step ?? -1) >= k, n, { timeout });
-const acks = (page) => page.evaluate(() => Number(document.body.dataset.acknowledged ?? 0));
-const waitForAcks = (page, n) => page.waitForFunction(
-  (k) => Number(document.body.dataset.acknowledged ?? 0) >= k, n, { timeout: 10000 });
+
+// Runs `press` and waits for the server's ack of a new event. (The page's
+// body[data-acknowledged] counts per connection and keeps the last block's
+// count until the new block's first ack, so the frames are read instead.)
+async function pressAcked(page, frames, press) {
+  const from = frames.length;
+  await press();
+  for (let t = 0; !frames.slice(from).some((f) => f.type === 'ack'); t += 1) {
+    assert.ok(t < 250, 'the server acknowledged the press');
+    await page.waitForTimeout(20);
+  }
+}
 
 // Records the WebSocket frames the training page receives (the states the
 // page draws), for the verification oracle.
@@ -115,11 +124,9 @@ function watchPractice(page) {
   return views;
 }
 
-async function tutorial(page) {
+async function tutorial(page, frames) {
   await waitForStep(page, 2);
-  const before = await acks(page);
-  await page.getByRole('button', { name: 'Reward' }).click();
-  await waitForAcks(page, before + 1);
+  await pressAcked(page, frames, () => page.getByRole('button', { name: /^Reward/ }).click());
   await page.getByRole('button', { name: 'Finish training' }).click();
 }
 
@@ -173,12 +180,12 @@ async function verification(page, phase, frames) {
     while (seen >= frames.length) await page.waitForTimeout(20);
     const f = frames[seen];
     seen += 1;
-    if (f.type === 'ended') return { ...f, presses, reached: distance(before) === 0, DEBUG: frames.slice(from, from + 6).map((x) => JSON.stringify(x).slice(0, 200)) };
+    if (f.type === 'ended') return { ...f, presses, reached: distance(before) === 0 };
     if (f.type !== 'step' || !f.state) continue;
     const after = f.state.agent;
     // Press while this step is on screen (the press names the step shown).
     await waitForStep(page, f.index, 5000).catch(() => {});
-    if (await page.evaluate(() => document.body.dataset.blockEnded === 'true')) continue;
+    if (frames.slice(seen).some((x) => x.type === 'ended')) continue;
     const closer = distance(after) < distance(before);
     const button = page.getByRole('button', { name: closer ? /^Reward/ : /^Punish/ });
     // The block may end (goal reached) between the step and the click.
@@ -195,81 +202,241 @@ async function walk(page, { frames, practiceViews, log }) {
     const view = await flowView(page);
     const phase = view.phase;
     log.push(`${phase.index}:${phase.type}:${phase.id ?? ''}`);
+    await page.waitForFunction((k) => `${document.body.dataset.phaseIndex}:${document.body.dataset.phase}` === k,
+      `${phase.index}:${phase.type}`, { timeout: 10000 }); // the page shows the View's phase
     const key = await phaseKey(page);
-    assert.equal(key, `${phase.index}:${phase.type}`, 'the page shows the View\'s phase');
     switch (phase.type) {
       case 'consent': await consent(page); break;
       case 'colour_vision': await colourCheck(page, phase); break;
       case 'survey': await survey(page, phase); break;
       case 'instructions': await instructions(page); continue;
-      case 'tutorial': await tutorial(page); break;
+      case 'tutorial': await tutorial(page, frames); break;
       case 'verification': {
         const end = await verification(page, phase, frames);
         log.push(`verification ended: ${JSON.stringify(end)}`);
         // Passed: the next phase. Not passed: the same phase, next attempt.
-        await page.waitForFunction((k) => document.body.dataset.blockEnded !== 'true'
-          || `${document.body.dataset.phaseIndex}:${document.body.dataset.phase}` !== k, key, { timeout: 15000 })
-          .catch(() => {});
-        await page.waitForTimeout(1500);
+        for (let t = 0; ; t += 1) {
+          assert.ok(t < 100, 'the flow moves on after the verification attempt');
+          const now = (await flowView(page)).phase;
+          if (now.index !== phase.index || (now.attempt ?? 0) !== (phase.attempt ?? 0)) break;
+          await page.waitForTimeout(100);
+        }
         continue;
       }
-      case 'practice_control': case 'practice_feedback': await practice(page, phase, practiceViews); break;
+      case 'practice_control': case 'practice_feedback': log.push(`keys ${(await practice(page, phase, practiceViews)).length}`); break;
       case 'training': return phase;
       default: assert.fail(`unexpected phase ${phase.type} (${log.join(' ')})`);
     }
-    await nextPhase(page, key, phase.type === 'verification' ? 150000 : 30000);
+    await nextPhase(page, key);
   }
   assert.fail(`no training phase reached: ${log.join(' ')}`);
 }
 
-async function practice() { throw new Error('practice: not written yet'); }
+// Sokoban over the board the practice API sends ({width, height, walls,
+// goal}): the moves as learner/sokoban/world.cpp makes them, and each
+// state's number of moves to a win (Infinity: the game is lost).
+const MOVES = { north: [0, -1, 'ArrowUp'], south: [0, 1, 'ArrowDown'], east: [1, 0, 'ArrowRight'], west: [-1, 0, 'ArrowLeft'] };
+function sokoban(env) {
+  const wall = new Set(env.walls.map((c) => `${c.x},${c.y}`));
+  const isWall = (x, y) => x < 0 || y < 0 || x >= env.width || y >= env.height || wall.has(`${x},${y}`);
+  const key = (st) => `${st.agent.x},${st.agent.y},${st.box.x},${st.box.y}`;
+  const won = (st) => st.box.x === env.goal.x && st.box.y === env.goal.y;
+  const move = (st, m) => {
+    const [dx, dy] = MOVES[m];
+    const to = { x: st.agent.x + dx, y: st.agent.y + dy };
+    if (to.x === st.box.x && to.y === st.box.y) {
+      const beyond = { x: to.x + dx, y: to.y + dy };
+      return isWall(beyond.x, beyond.y) ? st : { agent: to, box: beyond };
+    }
+    return isWall(to.x, to.y) ? st : { agent: to, box: st.box };
+  };
+  // Shortest path (a list of moves) from `st` to a state where `goal` holds.
+  const path = (st, goal) => {
+    const back = new Map([[key(st), null]]);
+    const queue = [st];
+    while (queue.length) {
+      const cur = queue.shift();
+      if (goal(cur)) {
+        const moves = [];
+        for (let k = key(cur); back.get(k); k = back.get(k).from) moves.unshift(back.get(k).m);
+        return moves;
+      }
+      if (won(cur) && cur !== st) continue;
+      for (const m of Object.keys(MOVES)) {
+        const next = move(cur, m);
+        if (!back.has(key(next))) { back.set(key(next), { from: key(cur), m }); queue.push(next); }
+      }
+    }
+    return null;
+  };
+  const distance = (st) => path(st, won)?.length ?? Infinity;
+  const lost = (st) => !won(st) && distance(st) === Infinity;
+  const optimal = (st, m) => distance(move(st, m)) === distance(st) - 1;
+  return { path, won, lost, move, distance, optimal };
+}
 
-async function runStudy(name, firstTraining) {
+// The practice API's latest answer after `count` answers.
+async function practiceAnswer(page, views, count, what = '') {
+  for (let t = 0; views.length <= count; t += 1) {
+    assert.ok(t < 250, `the practice API answered ${what} (${views.length} answers so far)`);
+    await page.waitForTimeout(20);
+  }
+  return views[views.length - 1];
+}
+
+// practice_control: win and lose the games the block asks for, with the
+// arrow keys. practice_feedback: answer every item right (SfRA: P for an
+// optimal move, N otherwise; SfAA: the arrow of an optimal move).
+async function practice(page, phase, views) {
+  const log = [];
+  let count = views.length;
+  await page.click('.practice-start');
+  let view = await practiceAnswer(page, views, count);
+  count = views.length;
+  const game = sokoban(view.environment);
+  await page.waitForFunction(() => document.activeElement?.id === 'practice-area');
+  for (let turn = 0; !view.ended; turn += 1) {
+    assert.ok(turn < 200, `practice ${phase.type} ended: ${JSON.stringify(view).slice(0, 400)}`);
+    let key;
+    if (phase.type === 'practice_control') {
+      const c = view.control;
+      const target = c.wins < c.wins_needed ? game.won : game.lost;
+      const moves = game.path(view.state, target);
+      assert.ok(moves?.length, `a way to ${c.wins < c.wins_needed ? 'win' : 'lose'} from ${JSON.stringify(view.state)}`);
+      key = MOVES[moves[0]][2];
+    } else {
+      await page.waitForFunction(() => document.querySelector('.practice-controls button:not([disabled])'));
+      const item = view.feedback.item;
+      if (view.feedback.method === 'sfra') {
+        key = game.optimal(item.state, item.action) ? view.feedback.keys.reward : view.feedback.keys.punish;
+      } else {
+        const best = Object.keys(MOVES).find((m) => game.optimal(item.state, m));
+        key = MOVES[best][2];
+      }
+    }
+    await page.keyboard.press(key);
+    view = await practiceAnswer(page, views, count, `${phase.type} turn ${turn} key ${key} ${JSON.stringify(view).slice(0, 600)}`);
+    count = views.length;
+    log.push(key);
+    const result = view.last?.result;
+    if (!view.ended && (result === 'win' || result === 'loss')) {
+      // The page shows the ended game for a moment with the buttons off
+      // (keys pressed then do not count): wait for off, then on again.
+      await page.waitForFunction(() => document.querySelector('.practice-controls button[disabled]'), null, { timeout: 3000 });
+      await page.waitForFunction(() => document.querySelector('.practice-controls button:not([disabled])'));
+    }
+  }
+  if (phase.type === 'practice_control') {
+    assert.deepEqual([view.control.wins >= view.control.wins_needed, view.control.losses >= view.control.losses_needed], [true, true]);
+  } else {
+    assert.ok(view.feedback.streak >= view.feedback.required_streak, JSON.stringify(view.feedback));
+  }
+  await page.getByRole('button', { name: 'Continue' }).click();
+  return log;
+}
+
+// One participant in a fresh browser context, from the Prolific link to the
+// press in the first training block; then the rows, through `clicker export`.
+async function participant(browser, server, dir, known, firstTraining) {
+  const context = await browser.newContext({ viewport: { width: 1280, height: 900 } });
+  await context.route('https://app.prolific.com/**', (route) => route.fulfill({ status: 200, body: 'prolific' }));
+  const page = await context.newPage();
+  page.setDefaultTimeout(10000);
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  const frames = watchFrames(page);
+  const practiceViews = watchPractice(page);
+  const pid = `pid-${randomUUID().slice(0, 8)}`;
+  await page.goto(`${server.url}/?PROLIFIC_PID=${pid}&STUDY_ID=s&SESSION_ID=x`);
+  const log = [];
+  const phase = await walk(page, { frames, practiceViews, log });
+  const press = await firstTraining(page, phase, frames);
+  assert.deepEqual(errors, []);
+  await context.close();
+
+  const participants = exportTable(server.db, dir, 'tables/participants').filter((x) => !known.has(x.participant_id));
+  assert.equal(participants.length, 1, 'one new participant');
+  const me = participants[0].participant_id;
+  known.add(me);
+  assert.equal(participants[0].status, 'active');
+  assert.equal(Number(participants[0].current_phase), phase.index);
+  // The Prolific id is kept out of tables/ and exported with payments.
+  const payments = exportTable(server.db, dir, 'payments').filter((x) => x.participant_id === pid);
+  assert.deepEqual(payments.map((x) => [x.source, x.study_ref, x.session_ref]), [['prolific', 's', 'x']]);
+  const consents = exportTable(server.db, dir, 'tables/consents').filter((c) => c.participant_id === me);
+  assert.deepEqual(consents.map((c) => c.agreed), ['1']);
+  // Every attention check was answered as its wording asks.
+  const checks = exportTable(server.db, dir, 'tables/survey_responses')
+    .filter((r) => r.participant_id === me && r.attention_check === '1');
+  for (const c of checks) assert.equal(c.attention_pass, '1', JSON.stringify(c));
+  // The training block: its session, a few steps, and the press.
+  const sessions = exportTable(server.db, dir, 'tables/training_sessions')
+    .filter((x) => x.participant_id === me && x.phase_type === 'training' && Number(x.phase_index) === phase.index);
+  assert.equal(sessions.length, 1, 'one session for the first training block');
+  const steps = exportTable(server.db, dir, 'tables/training_steps').filter((x) => x.session_id === sessions[0].session_id);
+  assert.ok(steps.length >= 3, `${steps.length} steps`);
+  const rows = exportTable(server.db, dir, press.table).filter((x) => x.session_id === sessions[0].session_id);
+  assert.equal(rows.length, 1, `${press.table}: ${JSON.stringify(rows)}`);
+  for (const [k, v] of Object.entries(press.row)) assert.equal(rows[0][k], v, `${press.table}.${k}: ${JSON.stringify(rows[0])}`);
+  assert.ok(Number(rows[0].shown_step) >= press.step && Number(rows[0].shown_step) <= press.step + 1, JSON.stringify(rows[0]));
+  return { log, me, phase, press, checks: checks.length, cell: participants[0].cell_label ?? participants[0].condition };
+}
+
+async function runStudy(name, count = 1) {
   const dir = freshDir(`shipped-${name}`);
   const server = await startServer(dir, ['--study', studyPath(name)]);
   const browser = await launchBrowser();
   try {
-    const context = await browser.newContext({ viewport: { width: 1280, height: 900 } });
-    await context.route('https://app.prolific.com/**', (route) => route.fulfill({ status: 200, body: 'prolific' }));
-    const page = await context.newPage();
-    page.setDefaultTimeout(10000);
-    const errors = [];
-    page.on('pageerror', (e) => errors.push(e.message));
-    const frames = watchFrames(page);
-    const practiceViews = watchPractice(page);
-    const pid = `pid-${randomUUID().slice(0, 8)}`;
-    await page.goto(`${server.url}/?PROLIFIC_PID=${pid}&STUDY_ID=s&SESSION_ID=x`);
-    const log = [];
-    const phase = await walk(page, { frames, practiceViews, log });
-    await firstTraining(page, phase);
-    assert.deepEqual(errors, []);
-    const participants = exportTable(server.db, dir, 'tables/participants');
-    assert.equal(participants.length, 1);
-    // The Prolific id is kept out of tables/ and exported with payments.
-    const payments = exportTable(server.db, dir, 'payments');
-    assert.deepEqual(payments.map((p) => [p.participant_id, p.source, p.study_ref, p.session_ref]),
-      [[pid, 'prolific', 's', 'x']]);
-    return { server, dir, log, participants };
+    const known = new Set();
+    const runs = [];
+    for (let i = 0; i < count; i += 1) runs.push(await participant(browser, server, dir, known, firstPress));
+    return runs;
   } finally {
     await browser.close();
     await server.stop();
   }
 }
 
-// The first training block: a few steps, then one press of Reward (a click).
-async function rewardClick(page) {
+// The first training block: a few steps, then one press: a click on
+// Reward (feedback blocks) or the Up arrow key (action blocks).
+async function firstPress(page, phase, frames) {
   await waitForStep(page, 2);
-  const before = await acks(page);
-  await page.getByRole('button', { name: /^Reward|Positive reward/ }).click();
-  await waitForAcks(page, before + 1);
+  const step = await stepOnScreen(page);
+  let press;
+  if (phase.params.block.input === 'action') {
+    await page.locator('#trainer').focus();
+    await pressAcked(page, frames, () => page.keyboard.press('ArrowUp'));
+    press = { table: 'tables/training_suggestions', step, row: { input: 'key', action: 'north' } };
+  } else {
+    await pressAcked(page, frames, () => page.getByRole('button', { name: /^(Reward|Positive reward)/ }).click());
+    press = { table: 'tables/training_feedback', step, row: { value: '1', input: 'button' } };
+  }
+  await waitForStep(page, step + 2); // and the block runs on
+  return press;
 }
 
-test('learning-from-nothing: consent, background survey, tutorial pages, first training block', async () => {
-  const r = await runStudy('learning-from-nothing', rewardClick);
-  console.log(r.log);
+test('learning-from-nothing: consent, background survey, tutorial pages, first training block (Chase)', async () => {
+  const [r] = await runStudy('learning-from-nothing');
+  assert.deepEqual(r.log.map((x) => x.split(':')[1]), ['consent', 'survey', 'instructions', 'instructions', 'training']);
+  assert.equal(r.checks, 1, 'the background survey has one attention check');
+  assert.equal(r.phase.params.block.domain, 'chase');
 });
 
-test('need-for-speed: consent, colour check, survey, tutorial, verification, first training block', async () => {
-  const r = await runStudy('need-for-speed', rewardClick);
-  console.log(r.log);
+test('need-for-speed: consent, colour check, survey, tutorial, verification, first training block (Cleanup)', async () => {
+  const [r] = await runStudy('need-for-speed');
+  const passed = r.log.filter((x) => x.startsWith('verification ended'));
+  assert.equal(passed.length >= 1 && passed.at(-1).includes('"passed":true'), true, r.log.join('\n'));
+  assert.ok(r.log.includes('1:colour_vision:colour_vision'), r.log.join('\n'));
+  assert.equal(r.phase.params.block.domain, 'cleanup');
+});
+
+test('action-assignment: consent, instructions, both practice phases, first training block (SfRA and SfAA)', async () => {
+  // Two participants: the balanced design gives the second the other order,
+  // so both kinds of first block (reward buttons, arrow keys) are pressed.
+  const runs = await runStudy('action-assignment', 2);
+  for (const r of runs) {
+    assert.deepEqual(r.log.filter((x) => /^\d/.test(x)).map((x) => x.split(':')[1]),
+      ['consent', 'instructions', 'practice_control', 'practice_feedback', 'instructions', 'training'], r.log.join('\n'));
+  }
+  assert.deepEqual(runs.map((r) => r.phase.params.block.input).sort(), ['action', 'feedback'], runs.map((r) => r.cell).join(', '));
 });
