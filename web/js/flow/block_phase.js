@@ -8,10 +8,6 @@ import { el } from './dom.js';
 export function blockPhaseModule(run, id) {
   return {
     render(ctx) {
-      // Test hooks describe the current block only.
-      delete document.body.dataset.blockEnded;
-      delete document.body.dataset.blockError;
-      delete document.body.dataset.acknowledged;
       const area = el('div', { class: `${id}-phase`, id: `${id}-root` });
       // The runner builds its own heading; this one is for the shell's focus.
       const heading = el('h2', { class: 'visually-hidden', id: 'phase-title', tabindex: '-1', text: ctx.view.study?.title ?? '' });
