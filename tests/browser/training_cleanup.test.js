@@ -45,6 +45,12 @@ test('Cleanup block: clicks and keys are stored with their steps, held keys coun
       new MutationObserver(() => {
         if (line.textContent) window.confirmations.push(line.textContent);
       }).observe(line, { childList: true, characterData: true, subtree: true });
+      // The connection line's texts: the shell replaces the trainer as soon
+      // as the block has ended, so its last words are recorded as they appear.
+      window.statuses = [];
+      const status = document.querySelector('#connection');
+      new MutationObserver(() => window.statuses.push(status.textContent))
+        .observe(status, { childList: true, characterData: true, subtree: true });
     });
     await waitForStepAfter(page, 0);
 
@@ -83,7 +89,7 @@ test('Cleanup block: clicks and keys are stored with their steps, held keys coun
     await page.locator('#trainer').focus();
     await page.keyboard.press('f');
     await page.waitForFunction(() => document.body.dataset.blockEnded === 'true', null, { timeout: 10000 });
-    assert.match(await page.locator('#connection').textContent(), /This block is over/);
+    await page.waitForFunction(() => window.statuses.some((t) => /This block is over/.test(t)), null, { timeout: 10000 });
 
     const confirmations = await page.evaluate(() => window.confirmations);
     assert.deepEqual(confirmations, ['\u2714 Reward sent', '\u2716 Punish sent', '\u2714 Reward sent', '\u25A0 Finishing…']);
