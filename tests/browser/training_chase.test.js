@@ -7,13 +7,11 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { join } from 'node:path';
 import { freshDir, startServer, launchBrowser, exportTable } from './harness.js';
+import { enrol, stepOnScreen, waitForStepAfter } from './trainer_helpers.js';
 
 const study = join(process.env.CLICKER_SOURCE_DIR, 'tests/browser/studies/training-chase');
 const EDGES = new Set(['north', 'south', 'east', 'west']);
 
-const stepOnScreen = (page) => page.evaluate(() => Number(document.querySelector('#world').dataset.step ?? -1));
-const waitForStepAfter = (page, step) => page.waitForFunction(
-  (s) => Number(document.querySelector('#world').dataset.step ?? -1) > s, step, { timeout: 20000 });
 
 test('chase block: the field is drawn, a click and a key are stored, the block ends at 20 steps', async () => {
   const dir = freshDir('training-chase');
@@ -24,10 +22,7 @@ test('chase block: the field is drawn, a click and a key are stored, the block e
     const page = await context.newPage();
     const errors = [];
     page.on('pageerror', (e) => errors.push(e.message));
-    const start = await page.request.post(`${server.url}/api/participants`, { data: { query: '' } });
-    assert.equal(start.status(), 200, await start.text());
-    const consent = await page.request.post(`${server.url}/api/phases/0`, { data: { agree: true } });
-    assert.equal(consent.status(), 200, await consent.text());
+    await enrol(page, server.url);
     await page.goto(`${server.url}/`);
     await waitForStepAfter(page, 0);
     assert.equal(await page.locator('#world').getAttribute('data-domain'), 'chase');

@@ -8,22 +8,10 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { join } from 'node:path';
 import { freshDir, startServer, launchBrowser, exportTable } from './harness.js';
+import { enrol, stepOnScreen, waitForAcks, waitForStepAfter } from './trainer_helpers.js';
 
 const study = join(process.env.CLICKER_SOURCE_DIR, 'tests/browser/studies/training-cleanup');
 
-async function enrol(page, url) {
-  const start = await page.request.post(`${url}/api/participants`, { data: { query: '' } });
-  assert.equal(start.status(), 200, await start.text());
-  const consent = await page.request.post(`${url}/api/phases/0`, { data: { agree: true } });
-  assert.equal(consent.status(), 200, await consent.text());
-  assert.equal((await consent.json()).view.phase.type, 'training');
-}
-
-const stepOnScreen = (page) => page.evaluate(() => Number(document.querySelector('#world').dataset.step ?? -1));
-const waitForStepAfter = (page, step) => page.waitForFunction(
-  (s) => Number(document.querySelector('#world').dataset.step ?? -1) > s, step, { timeout: 20000 });
-const waitForAcks = (page, n) => page.waitForFunction(
-  (k) => document.body.dataset.acknowledged === String(k), n, { timeout: 10000 });
 
 test('Cleanup block: clicks and keys are stored with their steps, held keys count once, Finish ends it', async () => {
   const dir = freshDir('training-cleanup');

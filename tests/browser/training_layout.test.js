@@ -8,6 +8,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { join } from 'node:path';
 import { freshDir, startServer, launchBrowser } from './harness.js';
+import { stepOnScreen, waitForStepAfter } from './trainer_helpers.js';
 
 const study = join(process.env.CLICKER_SOURCE_DIR, 'tests/browser/studies/training-cleanup');
 const REGIONS = ['#world', '#reward', '#punish', '#finish', '#legend', '#confirm', '#training-steps', '#command',
@@ -17,9 +18,6 @@ const boxes = (page) => page.evaluate((ids) => Object.fromEntries(ids.map((id) =
   const r = document.querySelector(id).getBoundingClientRect();
   return [id, [r.x, r.y, r.width, r.height].map((v) => Math.round(v * 10) / 10)];
 })), REGIONS);
-const waitForStepAfter = (page, step) => page.waitForFunction(
-  (s) => Number(document.querySelector('#world').dataset.step ?? -1) > s, step, { timeout: 20000 });
-const stepOnScreen = (page) => page.evaluate(() => Number(document.querySelector('#world').dataset.step ?? -1));
 
 for (const [width, height] of [[1280, 720], [1024, 640]]) {
   test(`at ${width}x${height} the trainer fits and nothing moves while the agent steps`, async () => {

@@ -8,11 +8,11 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { join } from 'node:path';
 import { freshDir, startServer, launchBrowser, exportTable } from './harness.js';
+import { enrol, stepOnScreen } from './trainer_helpers.js';
 
 const study = join(process.env.CLICKER_SOURCE_DIR, 'tests/browser/studies/training-cleanup');
 const HIDDEN_MS = 2500; // five 0.5 s steps would have passed
 
-const stepOnScreen = (page) => page.evaluate(() => Number(document.querySelector('#world').dataset.step ?? -1));
 
 function setVisibility(page, state) {
   return page.evaluate((s) => {
@@ -31,10 +31,7 @@ test('a hidden tab pauses the block until "Click to continue", and the pause is 
     const page = await context.newPage();
     const errors = [];
     page.on('pageerror', (e) => errors.push(e.message));
-    const start = await page.request.post(`${server.url}/api/participants`, { data: { query: '' } });
-    assert.equal(start.status(), 200, await start.text());
-    const consent = await page.request.post(`${server.url}/api/phases/0`, { data: { agree: true } });
-    assert.equal(consent.status(), 200, await consent.text());
+    await enrol(page, server.url);
     await page.goto(`${server.url}/`);
     await page.waitForFunction(() => Number(document.querySelector('#world').dataset.step ?? -1) >= 1, null,
                                { timeout: 20000 });

@@ -7,12 +7,10 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { join } from 'node:path';
 import { freshDir, startServer, launchBrowser, exportTable } from './harness.js';
+import { enrol, stepOnScreen, waitForStepAfter } from './trainer_helpers.js';
 
 const study = join(process.env.CLICKER_SOURCE_DIR, 'tests/browser/studies/training-cleanup');
 
-const stepOnScreen = (page) => page.evaluate(() => Number(document.querySelector('#world').dataset.step ?? -1));
-const waitForStepAfter = (page, step) => page.waitForFunction(
-  (s) => Number(document.querySelector('#world').dataset.step ?? -1) > s, step, { timeout: 20000 });
 
 test('a reload continues the same session, and presses before and after it are each stored once', async () => {
   const dir = freshDir('training-resume');
@@ -23,10 +21,7 @@ test('a reload continues the same session, and presses before and after it are e
     const page = await context.newPage();
     const errors = [];
     page.on('pageerror', (e) => errors.push(e.message));
-    const start = await page.request.post(`${server.url}/api/participants`, { data: { query: '' } });
-    assert.equal(start.status(), 200, await start.text());
-    const consent = await page.request.post(`${server.url}/api/phases/0`, { data: { agree: true } });
-    assert.equal(consent.status(), 200, await consent.text());
+    await enrol(page, server.url);
     await page.goto(`${server.url}/`);
     await waitForStepAfter(page, 0);
     await page.getByRole('button', { name: 'Reward' }).click();

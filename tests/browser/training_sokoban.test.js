@@ -8,14 +8,10 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { join } from 'node:path';
 import { freshDir, startServer, launchBrowser, exportTable } from './harness.js';
+import { enrol, stepOnScreen, waitForAcks, waitForStepAfter } from './trainer_helpers.js';
 
 const study = join(process.env.CLICKER_SOURCE_DIR, 'tests/browser/studies/training-sokoban');
 
-const stepOnScreen = (page) => page.evaluate(() => Number(document.querySelector('#world').dataset.step ?? -1));
-const waitForStepAfter = (page, step) => page.waitForFunction(
-  (s) => Number(document.querySelector('#world').dataset.step ?? -1) > s, step, { timeout: 20000 });
-const waitForAcks = (page, n) => page.waitForFunction(
-  (k) => document.body.dataset.acknowledged === String(k), n, { timeout: 10000 });
 
 test('Sokoban block: arrow keys and arrow buttons suggest actions, stored with their steps', async () => {
   const dir = freshDir('training-sokoban');
@@ -26,10 +22,7 @@ test('Sokoban block: arrow keys and arrow buttons suggest actions, stored with t
     const page = await context.newPage();
     const errors = [];
     page.on('pageerror', (e) => errors.push(e.message));
-    const start = await page.request.post(`${server.url}/api/participants`, { data: { query: '' } });
-    assert.equal(start.status(), 200, await start.text());
-    const consent = await page.request.post(`${server.url}/api/phases/0`, { data: { agree: true } });
-    assert.equal(consent.status(), 200, await consent.text());
+    await enrol(page, server.url);
     await page.goto(`${server.url}/`);
     // The study shell builds the trainer once it has the participant's phase.
     await page.waitForSelector('#confirm', { state: 'attached' });
