@@ -1,5 +1,6 @@
 #include "learner/language/ibm2.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -47,7 +48,92 @@ void validate(const Ibm2Parameters& p)
     }
 }
 
+// The training data with every word replaced by its number: natural words
+// in vocabulary order, machine words in first-seen order (the null word first).
+struct InternedSentence {
+    std::vector<std::size_t> words; // [0] is the null word, then the sentence
+    double weight = 0.0;
+};
+
+struct InternedExample {
+    std::vector<std::size_t> command;
+    std::vector<InternedSentence> sentences;
+};
+
+struct Interned {
+    explicit Interned(const std::vector<TrainingExample>& data)
+    {
+        std::unordered_map<std::string, std::size_t> natural_ids;
+        std::unordered_map<std::string, std::size_t> machine_ids;
+        for (const TrainingExample& ex : data) {
+            for (const std::string& w : ex.command) {
+                natural_ids.emplace(w, 0);
+            }
+        }
+        // Vocabulary order (sorted, as std::set holds it) fixes the natural ids.
+        std::vector<std::string> sorted;
+        for (const auto& [w, id] : natural_ids) {
+            sorted.push_back(w);
+        }
+        std::sort(sorted.begin(), sorted.end());
+        for (std::size_t i = 0; i < sorted.size(); ++i) {
+            natural_ids[sorted[i]] = i;
+        }
+        natural = std::move(sorted);
+        const auto machine_id = [&](const std::string& w) {
+            const auto [it, added] = machine_ids.emplace(w, machine.size());
+            if (added) {
+                machine.push_back(w);
+            }
+            return it->second;
+        };
+        const std::size_t null_id = machine_id(null_word);
+        for (const TrainingExample& ex : data) {
+            InternedExample ie;
+            for (const std::string& w : ex.command) {
+                ie.command.push_back(natural_ids.at(w));
+            }
+            for (const WeightedSentence& ws : ex.sentences) {
+                InternedSentence is;
+                is.weight = ws.weight;
+                is.words.push_back(null_id);
+                for (const std::string& w : ws.sentence) {
+                    is.words.push_back(machine_id(w));
+                }
+                ie.sentences.push_back(std::move(is));
+            }
+            examples.push_back(std::move(ie));
+        }
+    }
+
+    std::vector<std::string> natural;
+    std::vector<std::string> machine;
+    std::vector<InternedExample> examples;
+};
+
 } // namespace
+
+Ibm2Model::WordIndex::WordIndex(const Ibm2Parameters& p)
+{
+    for (const std::string& w : p.vocabulary) {
+        natural.emplace(w, natural.size());
+    }
+    const auto add_machine = [this](const std::string& w) { machine.emplace(w, machine.size()); };
+    for (const auto& [key, c] : p.word_counts) {
+        add_machine(key.second);
+    }
+    for (const auto& [w, c] : p.machine_counts) {
+        add_machine(w);
+    }
+    joint.assign(natural.size() * machine.size(), 0.0);
+    single.assign(machine.size(), 0.0);
+    for (const auto& [key, c] : p.word_counts) {
+        joint[natural.at(key.first) * machine.size() + machine.at(key.second)] = c;
+    }
+    for (const auto& [w, c] : p.machine_counts) {
+        single[machine.at(w)] = c;
+    }
+}
 
 Ibm2Model::Ibm2Model(double pseudo_count)
 {
@@ -58,18 +144,20 @@ Ibm2Model::Ibm2Model(double pseudo_count)
 Ibm2Model::Ibm2Model(Ibm2Parameters parameters) : p_(std::move(parameters))
 {
     validate(p_);
+    index_ = WordIndex(p_);
 }
 
 double Ibm2Model::word_probability(const std::string& natural, const std::string& machine) const
 {
-    if (p_.vocabulary.count(natural) == 0) {
+    const auto e = index_.natural.find(natural);
+    if (e == index_.natural.end()) {
         return 0.0;
     }
     const double n = static_cast<double>(p_.vocabulary.size());
-    const auto jc = p_.word_counts.find({natural, machine});
-    const auto sc = p_.machine_counts.find(machine);
-    const double joint = jc == p_.word_counts.end() ? 0.0 : jc->second;
-    const double single = sc == p_.machine_counts.end() ? 0.0 : sc->second;
+    const auto s = index_.machine.find(machine);
+    const bool counted = s != index_.machine.end();
+    const double joint = counted ? index_.joint[e->second * index_.machine.size() + s->second] : 0.0;
+    const double single = counted ? index_.single[s->second] : 0.0;
     return (p_.pseudo_count + joint) / (p_.pseudo_count * n + single);
 }
 
@@ -149,40 +237,57 @@ void Ibm2Model::train(const std::vector<TrainingExample>& data, int iterations)
     }
     p_ = std::move(next);
 
+    // EM runs on interned words and dense count tables: the string-keyed maps
+    // of Ibm2Parameters cost most of a block's learning time. The additions
+    // happen in the same order as over the maps, so the counts are the same
+    // doubles, and the maps are filled once at the end.
+    Interned words(data);
+    const std::size_t n_machine = words.machine.size();
+    const double alpha = p_.pseudo_count;
+    const double alpha_n = alpha * static_cast<double>(p_.vocabulary.size());
+    std::vector<double> joint(words.natural.size() * n_machine, 0.0);
+    std::vector<double> single(n_machine, 0.0);
+    std::vector<char> touched(joint.size(), 0);
+    std::vector<char> machine_touched(n_machine, 0);
+
     // The first E-step sees a uniform word table (any constant cancels).
     bool uniform_words = true;
     for (int it = 0; it < iterations; ++it) {
-        std::map<std::pair<std::string, std::string>, double> joint;
-        std::map<std::string, double> single;
+        std::vector<double> next_joint(joint.size(), 0.0);
+        std::vector<double> next_single(n_machine, 0.0);
         std::map<LengthPair, std::vector<double>> align_counts;
-        for (const TrainingExample& ex : data) {
+        for (const InternedExample& ex : words.examples) {
             const std::size_t m = ex.command.size();
-            for (const WeightedSentence& ws : ex.sentences) {
-                const std::size_t l = ws.sentence.size();
+            for (const InternedSentence& ws : ex.sentences) {
+                const std::size_t l = ws.words.size() - 1; // words[0] is the null word
                 const std::vector<double>& q = p_.alignment.at({l, m});
                 std::vector<double>& qc = align_counts[{l, m}];
                 qc.resize(q.size(), 0.0);
                 std::vector<double> terms(l + 1);
                 for (std::size_t i = 1; i <= m; ++i) {
-                    const std::string& e = ex.command[i - 1];
+                    const std::size_t e = ex.command[i - 1];
                     double sum = 0.0;
                     for (std::size_t j = 0; j <= l; ++j) {
-                        const double r = uniform_words ? 1.0 : word_probability(e, machine_word(ws.sentence, j));
+                        const std::size_t s = ws.words[j];
+                        const double r = uniform_words ? 1.0 : (alpha + joint[e * n_machine + s]) / (alpha_n + single[s]);
                         terms[j] = q[(i - 1) * (l + 1) + j] * r;
                         sum += terms[j];
                     }
                     for (std::size_t j = 0; j <= l; ++j) {
+                        const std::size_t s = ws.words[j];
                         const double delta = sum > 0.0 ? ws.weight * terms[j] / sum : 0.0;
-                        joint[{e, machine_word(ws.sentence, j)}] += delta;
-                        single[machine_word(ws.sentence, j)] += delta;
+                        next_joint[e * n_machine + s] += delta;
+                        touched[e * n_machine + s] = 1;
+                        next_single[s] += delta;
+                        machine_touched[s] = 1;
                         qc[(i - 1) * (l + 1) + j] += delta;
                     }
                 }
             }
         }
         // M-step: normalise the expected counts.
-        p_.word_counts = std::move(joint);
-        p_.machine_counts = std::move(single);
+        joint = std::move(next_joint);
+        single = std::move(next_single);
         for (auto& [key, qc] : align_counts) {
             const std::size_t l = key.first;
             const std::size_t m = key.second;
@@ -200,6 +305,20 @@ void Ibm2Model::train(const std::vector<TrainingExample>& data, int iterations)
         }
         uniform_words = false;
     }
+    // The tables hold every pair EM met, zero counts included, as before.
+    for (std::size_t e = 0; e < words.natural.size(); ++e) {
+        for (std::size_t s = 0; s < n_machine; ++s) {
+            if (touched[e * n_machine + s]) {
+                p_.word_counts.emplace(std::make_pair(words.natural[e], words.machine[s]), joint[e * n_machine + s]);
+            }
+        }
+    }
+    for (std::size_t s = 0; s < n_machine; ++s) {
+        if (machine_touched[s]) {
+            p_.machine_counts.emplace(words.machine[s], single[s]);
+        }
+    }
+    index_ = WordIndex(p_);
 }
 
 } // namespace clicker::learner::language

@@ -22,6 +22,7 @@
 #include <map>
 #include <set>
 #include <string>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -86,7 +87,19 @@ public:
     [[nodiscard]] const Ibm2Parameters& parameters() const noexcept { return p_; }
 
 private:
+    // Hash lookups for word_probability(): searching the string-pair map was
+    // most of a prior's cost. Rebuilt whenever the parameters change.
+    struct WordIndex {
+        WordIndex() = default;
+        explicit WordIndex(const Ibm2Parameters& p);
+        std::unordered_map<std::string, std::size_t> natural; // the vocabulary
+        std::unordered_map<std::string, std::size_t> machine; // every machine word counted
+        std::vector<double> joint;                            // c(e, s) at [e * machine.size() + s]
+        std::vector<double> single;                           // c(s)
+    };
+
     Ibm2Parameters p_;
+    WordIndex index_;
 };
 
 } // namespace clicker::learner::language
