@@ -86,6 +86,12 @@ void VirtualScheduler::release()
     changed_.notify_all();
 }
 
+void VirtualScheduler::set_idle_work(std::function<bool()> work)
+{
+    const std::lock_guard lock(mutex_);
+    idle_work_ = std::move(work);
+}
+
 std::uint64_t VirtualScheduler::add_timer(SteadyTime deadline, std::function<void()> fn)
 {
     const std::lock_guard lock(mutex_);
@@ -133,6 +139,14 @@ std::size_t VirtualScheduler::run(SteadyTime until)
         if (run_one_posted(lock)) {
             ++count;
             continue;
+        }
+        if (idle_work_) {
+            lock.unlock();
+            const bool worked = idle_work_();
+            lock.lock();
+            if (worked) {
+                continue;
+            }
         }
         if (holds_ > 0) {
             changed_.wait(lock, [&] { return !posted_.empty() || holds_ == 0; });

@@ -34,6 +34,11 @@ public:
     void hold() override;
     void release() override;
 
+    // Work run() does on its own thread whenever nothing is posted, before it
+    // waits for holds or moves time on (clicker simulate: the writer's queued
+    // jobs). Returns whether it did anything. Set before run().
+    void set_idle_work(std::function<bool()> work);
+
     // Runs until nothing is posted, held or waiting, or until virtual time
     // would pass `until`. Returns the number of callbacks run.
     std::size_t run(SteadyTime until = SteadyTime::max());
@@ -58,6 +63,7 @@ private:
     std::deque<std::function<void()>> posted_;
     std::map<Key, std::function<void()>> timers_;
     std::map<std::uint64_t, Key> timer_keys_;
+    std::function<bool()> idle_work_;
     std::uint64_t next_id_ = 1;
     int holds_ = 0;
     bool destroying_ = false;

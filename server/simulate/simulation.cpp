@@ -40,11 +40,13 @@ SimulationResult run_simulation(const SimulationConfig& config, const std::funct
     net::ServerContext ctx;
     ctx.db_file = config.db_file;
     ctx.study = std::move(*loaded.study);
-    storage::Writer writer(config.db_file, write_queue_capacity);
+    // The scheduler runs the writer's jobs itself when idle (storage/writer.hpp).
+    storage::Writer writer(config.db_file, write_queue_capacity, 512, storage::Writer::Drive::caller);
     ctx.writer = &writer;
 
     const session::SteadyTime start = session::SteadyTime{} + std::chrono::hours(1);
     auto scheduler = std::make_shared<session::VirtualScheduler>(start, virtual_epoch_us);
+    scheduler->set_idle_work([&writer] { return writer.run_queued() > 0; });
     flow::FlowEngine engine(ctx.study, writer, [scheduler] { return scheduler->wall_now_us(); });
     // As in clicker serve: language-prior blocks are resolved on their way to the session.
     language::LanguageGateway language(engine, ctx.study.resources, writer,
@@ -100,6 +102,10 @@ SimulationResult run_simulation(const SimulationConfig& config, const std::funct
     writer.stop();
     result.write_jobs = writer.stats().committed_jobs;
     result.transactions = writer.stats().transactions;
+    if (writer.stats().failed_jobs > 0 || !writer.healthy()) {
+        result.problems.push_back(std::to_string(writer.stats().failed_jobs) + " writes failed" +
+                                  (writer.healthy() ? "" : " (the database is unhealthy)"));
+    }
 
     for (const auto& r : result.participants) {
         ++result.statuses[r.status.empty() ? "(none)" : r.status];

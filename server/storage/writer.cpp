@@ -5,14 +5,24 @@
 #include <SQLiteCpp/Database.h>
 #include <SQLiteCpp/Transaction.h>
 
+#include <algorithm>
+#include <utility>
 #include <vector>
 
 namespace clicker::storage {
 
-Writer::Writer(const std::filesystem::path& file, std::size_t queue_capacity, std::size_t max_batch)
-    : db_(open_database(file, Access::read_write)), capacity_(queue_capacity), max_batch_(max_batch)
+Writer::Writer(const std::filesystem::path& file, std::size_t queue_capacity, std::size_t max_batch, Drive drive,
+               std::size_t commit_every)
+    : db_(open_database(file, Access::read_write)), capacity_(queue_capacity), max_batch_(max_batch), drive_(drive),
+      commit_every_(commit_every == 0 ? 1 : commit_every)
 {
-    thread_ = std::thread([this] { run(); });
+    if (drive_ == Drive::own_thread) {
+        thread_ = std::thread([this] { run(); });
+    } else {
+        // A long transaction spills dirty pages to the WAL once SQLite's
+        // default 2 MiB cache is full; 256 MiB keeps thousands of jobs in memory.
+        db_->exec("PRAGMA cache_size = -262144");
+    }
 }
 
 Writer::~Writer() { stop(); }
@@ -34,11 +44,152 @@ void Writer::stop()
 {
     {
         std::lock_guard lock(mutex_);
+        if (drive_ == Drive::caller && stopping_) {
+            return;
+        }
         stopping_ = true;
     }
     wake_.notify_one();
     if (thread_.joinable()) {
         thread_.join();
+    }
+    if (drive_ == Drive::caller) {
+        (void)run_queued(); // what was queued before stop(); later submits are refused
+        commit_open_transaction();
+    }
+}
+
+std::size_t Writer::run_queued()
+{
+    if (drive_ != Drive::caller) {
+        return 0;
+    }
+    std::deque<WriteJob> batch;
+    {
+        std::lock_guard lock(mutex_);
+        batch.swap(queue_);
+    }
+    if (batch.empty()) {
+        return 0;
+    }
+    const std::size_t n = batch.size();
+    run_in_savepoints(batch);
+    return n;
+}
+
+void Writer::commit_open_transaction()
+{
+    if (!in_transaction_) {
+        return;
+    }
+    in_transaction_ = false;
+    const std::size_t jobs = std::exchange(uncommitted_jobs_, 0);
+    try {
+        db_->exec("COMMIT");
+        std::lock_guard lock(mutex_);
+        ++stats_.transactions;
+    } catch (const std::exception&) {
+        try {
+            db_->exec("ROLLBACK");
+        } catch (const std::exception&) {
+        }
+        // The completions have run already: the loss must show in the stats
+        // and in healthy(), for good.
+        std::lock_guard lock(mutex_);
+        commit_failed_ = true;
+        const std::size_t lost = std::min(jobs, stats_.committed_jobs);
+        stats_.committed_jobs -= lost;
+        stats_.failed_jobs += lost;
+    }
+}
+
+void Writer::run_in_savepoints(std::deque<WriteJob>& batch)
+{
+    std::vector<std::pair<WriteJob*, std::string>> outcomes; // error text empty = ok
+    outcomes.reserve(batch.size());
+    try {
+        if (!in_transaction_) {
+            db_->exec("BEGIN");
+            in_transaction_ = true;
+        }
+        db_->exec("SAVEPOINT batch");
+    } catch (const std::exception& e) {
+        for (auto& job : batch) {
+            outcomes.emplace_back(&job, e.what());
+        }
+        record(outcomes, 0);
+        return;
+    }
+    bool batch_ok = true;
+    try {
+        for (auto& job : batch) {
+            job.apply(*db_);
+        }
+        db_->exec("RELEASE batch");
+        for (auto& job : batch) {
+            outcomes.emplace_back(&job, std::string{});
+        }
+    } catch (const std::exception&) {
+        batch_ok = false;
+    }
+    if (!batch_ok) {
+        // As run_batch: one bad job must not lose the others.
+        bool rolled_back = true;
+        try {
+            db_->exec("ROLLBACK TO batch");
+            db_->exec("RELEASE batch");
+        } catch (const std::exception&) {
+            rolled_back = false;
+        }
+        for (auto& job : batch) {
+            if (!rolled_back) {
+                outcomes.emplace_back(&job, "the database could not roll back a failed write");
+                continue;
+            }
+            try {
+                db_->exec("SAVEPOINT job");
+                try {
+                    job.apply(*db_);
+                } catch (...) {
+                    db_->exec("ROLLBACK TO job");
+                    db_->exec("RELEASE job");
+                    throw;
+                }
+                db_->exec("RELEASE job");
+                outcomes.emplace_back(&job, std::string{});
+            } catch (const std::exception& e) {
+                outcomes.emplace_back(&job, std::string(e.what()).empty() ? "write failed" : e.what());
+            }
+        }
+    }
+    uncommitted_jobs_ += batch.size();
+    if (uncommitted_jobs_ >= commit_every_) {
+        commit_open_transaction();
+    }
+    record(outcomes, 0);
+}
+
+void Writer::record(const std::vector<std::pair<WriteJob*, std::string>>& outcomes, std::size_t transactions)
+{
+    {
+        std::lock_guard lock(mutex_);
+        stats_.transactions += transactions;
+        std::size_t failed = 0;
+        for (const auto& outcome : outcomes) {
+            failed += outcome.second.empty() ? 0 : 1;
+        }
+        stats_.committed_jobs += outcomes.size() - failed;
+        stats_.failed_jobs += failed;
+        // One job failing alone is bad input; every job of a batch failing
+        // means the file or disk is in trouble, which /healthz reports.
+        if (!outcomes.empty()) {
+            healthy_ = failed < outcomes.size();
+        }
+    }
+    for (const auto& [job, error] : outcomes) {
+        if (job->done) {
+            job->done(error.empty(), error);
+        }
     }
 }
 
@@ -53,7 +204,7 @@ WriterStats Writer::stats() const
 bool Writer::healthy() const
 {
     std::lock_guard lock(mutex_);
-    return healthy_;
+    return healthy_ && !commit_failed_;
 }
 
 void Writer::run()
@@ -108,24 +259,7 @@ void Writer::run_batch(std::deque<WriteJob>& batch)
             }
         }
     }
-    {
-        std::lock_guard lock(mutex_);
-        stats_.transactions += batch_ok ? 1 : batch.size();
-        std::size_t failed = 0;
-        for (const auto& outcome : outcomes) {
-            failed += outcome.second.empty() ? 0 : 1;
-        }
-        stats_.committed_jobs += outcomes.size() - failed;
-        stats_.failed_jobs += failed;
-        // One job failing alone is bad input; every job of a batch failing
-        // means the file or disk is in trouble, which /healthz reports.
-        healthy_ = failed < outcomes.size();
-    }
-    for (const auto& [job, error] : outcomes) {
-        if (job->done) {
-            job->done(error.empty(), error);
-        }
-    }
+    record(outcomes, batch_ok ? 1 : batch.size());
 }
 
 } // namespace clicker::storage

@@ -4,6 +4,13 @@
 // so no I/O thread ever waits on the disk and SQLITE_BUSY cannot happen.
 // A job's completion runs (on the writer thread) only after its transaction
 // committed; callers post from there back to their own strand.
+//
+// clicker simulate drives the writer itself instead (Drive::caller): no
+// thread; the virtual-time scheduler runs the queued jobs whenever it is
+// idle, each batch in a savepoint of one long transaction that commits every
+// `commit_every` jobs. A job's completion then follows its savepoint, not a
+// commit: hundreds of thousands of one-row commits and thread hand-offs were
+// most of a simulation's wall time, and nothing else reads the file meanwhile.
 
 #include <condition_variable>
 #include <cstddef>
@@ -14,6 +21,8 @@
 #include <mutex>
 #include <string>
 #include <thread>
+#include <utility>
+#include <vector>
 
 namespace SQLite {
 class Database;
@@ -37,8 +46,11 @@ struct WriterStats {
 
 class Writer {
 public:
+    enum class Drive { own_thread, caller };
+
     // Opens the database read-write (applying migrations); throws on failure.
-    Writer(const std::filesystem::path& file, std::size_t queue_capacity, std::size_t max_batch = 512);
+    Writer(const std::filesystem::path& file, std::size_t queue_capacity, std::size_t max_batch = 512,
+           Drive drive = Drive::own_thread, std::size_t commit_every = 4096);
     ~Writer();
     Writer(const Writer&) = delete;
     Writer& operator=(const Writer&) = delete;
@@ -47,7 +59,11 @@ public:
     // queue is full or the writer has stopped: the caller must report it.
     [[nodiscard]] bool submit(WriteJob job);
 
-    // Runs every queued job, then stops the thread. Idempotent.
+    // Drive::caller only: runs what is queued now, on the calling thread.
+    // Returns the number of jobs run (0 for Drive::own_thread).
+    std::size_t run_queued();
+
+    // Runs every queued job (and commits), then stops the thread. Idempotent.
     void stop();
 
     [[nodiscard]] WriterStats stats() const;
@@ -56,10 +72,18 @@ public:
 private:
     void run();
     void run_batch(std::deque<WriteJob>& batch);
+    void run_in_savepoints(std::deque<WriteJob>& batch);
+    void record(const std::vector<std::pair<WriteJob*, std::string>>& outcomes, std::size_t transactions);
+    void commit_open_transaction();
 
     std::unique_ptr<SQLite::Database> db_;
     const std::size_t capacity_;
     const std::size_t max_batch_;
+    const Drive drive_;
+    const std::size_t commit_every_;
+    bool in_transaction_ = false;     // Drive::caller: the long transaction is open
+    bool commit_failed_ = false;      // Drive::caller: completed jobs were lost
+    std::size_t uncommitted_jobs_ = 0;
     mutable std::mutex mutex_;
     std::condition_variable wake_;
     std::deque<WriteJob> queue_;

@@ -80,3 +80,76 @@ TEST(Writer, AFullQueueRefusesInsteadOfGrowing)
     EXPECT_EQ(writer.stats().committed_jobs, 3u);
     EXPECT_FALSE(writer.submit(insert_session("late"))); // stopped
 }
+
+// clicker simulate's writer: no thread; the caller runs what is queued, in
+// savepoints of one long transaction that commits every `commit_every` jobs.
+TEST(CallerDrivenWriter, RunsJobsOnlyWhenAskedAndCommitsEveryNJobs)
+{
+    const auto dir = clicker::testing::fresh_temp_dir("writer");
+    const auto file = dir / "w.sqlite";
+    const auto committed_rows = [&] {
+        SQLite::Database reader(file.string(), SQLite::OPEN_READONLY);
+        return reader.execAndGet("SELECT count(*) FROM sessions").getInt();
+    };
+    Writer writer(file, 1000, 512, Writer::Drive::caller, 3);
+    int done = 0;
+    const auto count = [&](bool ok, const std::string&) { done += ok ? 1 : 0; };
+    ASSERT_TRUE(writer.submit(insert_session("a", count)));
+    ASSERT_TRUE(writer.submit(insert_session("b", count)));
+    EXPECT_EQ(done, 0); // nothing runs by itself
+    EXPECT_EQ(writer.run_queued(), 2U);
+    EXPECT_EQ(done, 2);
+    EXPECT_EQ(committed_rows(), 0); // still in the open transaction
+    ASSERT_TRUE(writer.submit(insert_session("c", count)));
+    EXPECT_EQ(writer.run_queued(), 1U);
+    EXPECT_EQ(committed_rows(), 3); // the third job reached commit_every
+    EXPECT_EQ(writer.run_queued(), 0U);
+    ASSERT_TRUE(writer.submit(insert_session("d", count)));
+    writer.stop(); // runs and commits what is left
+    EXPECT_EQ(done, 4);
+    EXPECT_EQ(committed_rows(), 4);
+    EXPECT_EQ(writer.stats().committed_jobs, 4U);
+    EXPECT_EQ(writer.stats().transactions, 2U);
+    EXPECT_TRUE(writer.healthy());
+}
+
+TEST(CallerDrivenWriter, ABadJobFailsAloneAndItsBatchIsKept)
+{
+    const auto dir = clicker::testing::fresh_temp_dir("writer");
+    const auto file = dir / "w.sqlite";
+    int ok = 0;
+    int failed = 0;
+    std::string error;
+    {
+        Writer writer(file, 1000, 512, Writer::Drive::caller);
+        const auto count = [&](bool success, const std::string& why) {
+            ++(success ? ok : failed);
+            if (!success) {
+                error = why;
+            }
+        };
+        ASSERT_TRUE(writer.submit(insert_session("a", count)));
+        ASSERT_TRUE(writer.submit(insert_session("b", count)));
+        ASSERT_TRUE(writer.submit(insert_session("a", count))); // duplicate primary key
+        ASSERT_TRUE(writer.submit(insert_session("c", count)));
+        EXPECT_EQ(writer.run_queued(), 4U);
+        // stop() runs what is queued; a job submitted once it is stopping is
+        // refused, as the threaded writer refuses it, so its caller can say so.
+        bool late_refused = false;
+        ASSERT_TRUE(writer.submit(insert_session("d", [&](bool success, const std::string&) {
+            ++(success ? ok : failed);
+            late_refused = !writer.submit(insert_session("e", count));
+        })));
+        writer.stop();
+        EXPECT_TRUE(late_refused);
+        EXPECT_TRUE(writer.healthy());
+        EXPECT_EQ(writer.stats().failed_jobs, 1U);
+    }
+    EXPECT_EQ(ok, 4);
+    EXPECT_EQ(failed, 1);
+    EXPECT_NE(error.find("UNIQUE"), std::string::npos) << error;
+    SQLite::Database db(file.string(), SQLite::OPEN_READONLY);
+    EXPECT_EQ(db.execAndGet("SELECT group_concat(session_id, '') FROM (SELECT session_id FROM sessions ORDER BY 1)")
+                  .getString(),
+              "abcd");
+}

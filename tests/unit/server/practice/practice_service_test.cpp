@@ -87,11 +87,12 @@ struct Fixture {
         // The participants row the practice rows refer to.
         storage::Writer w(db, 10);
         std::promise<bool> p;
-        w.submit({[](SQLite::Database& d) {
+        const bool queued = w.submit({[](SQLite::Database& d) {
                       d.exec("INSERT INTO participants (participant_id, token, study, source, seed, status, "
                              "created_us, last_active_us) VALUES ('p-1', 'tok', 's', 'direct', 1, 'active', 0, 0)");
                   },
                   [&p](bool ok, const std::string&) { p.set_value(ok); }});
+        EXPECT_TRUE(queued);
         EXPECT_TRUE(p.get_future().get());
     }
     int count(const std::string& sql) const
