@@ -4,4 +4,5 @@ target_sources(clicker_learner PRIVATE
   astar_2015.cpp
   region_graph.cpp
   amdp_planner.cpp
+  plan_memo.cpp
   burlap2015_task_policy.cpp)

@@ -30,8 +30,9 @@ const cleanup::CleanupWorld& checked(const std::shared_ptr<const cleanup::Cleanu
 
 } // namespace
 
-AmdpPlanner::AmdpPlanner(std::shared_ptr<const cleanup::CleanupWorld> planning_world, Subgoal task)
-    : world_(std::move(planning_world)), graph_(checked(world_)), task_(task)
+AmdpPlanner::AmdpPlanner(std::shared_ptr<const cleanup::CleanupWorld> planning_world, Subgoal task,
+                         std::shared_ptr<PlanMemo> memo)
+    : world_(std::move(planning_world)), memo_(std::move(memo)), graph_(checked(world_)), task_(task)
 {
     const bool is_block = task_.kind == Subgoal::Kind::block_in_room;
     if (task_.kind != Subgoal::Kind::agent_in_room && !is_block) {
@@ -43,7 +44,7 @@ AmdpPlanner::AmdpPlanner(std::shared_ptr<const cleanup::CleanupWorld> planning_w
 }
 
 cleanup::Positions AmdpPlanner::decompose(cleanup::Positions cur, const std::vector<Region>& route,
-                                          bool move_agent, PlanCache& cache) const
+                                          bool move_agent, PlanEntries& out) const
 {
     for (const Region& r : route) {
         Subgoal sub;
@@ -56,7 +57,7 @@ cleanup::Positions AmdpPlanner::decompose(cleanup::Positions cur, const std::vec
         }
         Segment seg = astar_segment(*world_, cur, sub);
         for (std::size_t i = 0; i < seg.actions.size(); ++i) {
-            cache.put(seg.states[i], seg.actions[i]);
+            out.emplace_back(plan_key(seg.states[i]), seg.actions[i]);
         }
         cur = std::move(seg.end);
     }
@@ -65,16 +66,30 @@ cleanup::Positions AmdpPlanner::decompose(cleanup::Positions cur, const std::vec
 
 void AmdpPlanner::plan(const cleanup::Positions& s, PlanCache& cache) const
 {
+    std::shared_ptr<const PlanEntries> entries = memo_ ? memo_->find(task_, s) : nullptr;
+    if (!entries) {
+        entries = memo_ ? memo_->insert(task_, s, search(s)) : std::make_shared<const PlanEntries>(search(s));
+    }
+    // Later entries overwrite earlier ones, as the study's cache did.
+    for (const auto& [key, a] : *entries) {
+        cache.put(key, a);
+    }
+}
+
+PlanEntries AmdpPlanner::search(const cleanup::Positions& s) const
+{
+    PlanEntries out;
     const Region goal{false, task_.region};
     if (task_.kind == Subgoal::Kind::agent_in_room) {
-        decompose(s, graph_.route(graph_.region_of(s.agent_x, s.agent_y), goal), true, cache);
-        return;
+        decompose(s, graph_.route(graph_.region_of(s.agent_x, s.agent_y), goal), true, out);
+        return out;
     }
     // First bring the agent to the block's region, then move the block.
     const Region block_region = graph_.region_of(s.block_x[task_.block], s.block_y[task_.block]);
     const cleanup::Positions at_block =
-        decompose(s, graph_.route(graph_.region_of(s.agent_x, s.agent_y), block_region), true, cache);
-    decompose(at_block, graph_.route(graph_.region_of(at_block.agent_x, at_block.agent_y), goal), false, cache);
+        decompose(s, graph_.route(graph_.region_of(s.agent_x, s.agent_y), block_region), true, out);
+    decompose(at_block, graph_.route(graph_.region_of(at_block.agent_x, at_block.agent_y), goal), false, out);
+    return out;
 }
 
 std::optional<ActionId> AmdpPlanner::action(const cleanup::Positions& s, PlanCache& cache) const

@@ -7,6 +7,7 @@
 // and replans from a state only when it is missing.
 
 #include "learner/burlap2015/plan_key.hpp"
+#include "learner/burlap2015/plan_memo.hpp"
 #include "learner/burlap2015/region_graph.hpp"
 #include "learner/burlap2015/subgoal.hpp"
 #include "learner/cleanup/cleanup_world.hpp"
@@ -21,6 +22,7 @@ class PlanCache {
 public:
     [[nodiscard]] std::optional<ActionId> find(const cleanup::Positions& s) const;
     void put(const cleanup::Positions& s, ActionId a) { entries_[plan_key(s)] = a; }
+    void put(const PlanKey& k, ActionId a) { entries_[k] = a; }
     [[nodiscard]] std::size_t size() const noexcept { return entries_.size(); }
 
 private:
@@ -31,8 +33,11 @@ class AmdpPlanner {
 public:
     // `planning_world` must allow pull and not noop (the planner's domain had
     // no noop). `task` is agent_in_room or block_in_room. Throws
-    // std::invalid_argument otherwise or for indices out of range.
-    AmdpPlanner(std::shared_ptr<const cleanup::CleanupWorld> planning_world, Subgoal task);
+    // std::invalid_argument otherwise or for indices out of range. A memo,
+    // if given, must belong to this planning world; plans are then searched
+    // once per (task, start state) for everyone who shares it.
+    AmdpPlanner(std::shared_ptr<const cleanup::CleanupWorld> planning_world, Subgoal task,
+                std::shared_ptr<PlanMemo> memo = nullptr);
 
     [[nodiscard]] const Subgoal& task() const noexcept { return task_; }
     [[nodiscard]] const cleanup::CleanupWorld& world() const noexcept { return *world_; }
@@ -45,11 +50,14 @@ public:
     [[nodiscard]] std::optional<ActionId> action(const cleanup::Positions& s, PlanCache& cache) const;
 
 private:
-    // Follows route regions with agent (or block) subgoals, filling cache.
+    // What plan(s) writes into a cache, in order.
+    [[nodiscard]] PlanEntries search(const cleanup::Positions& s) const;
+    // Follows route regions with agent (or block) subgoals, appending to out.
     cleanup::Positions decompose(cleanup::Positions cur, const std::vector<Region>& route, bool move_agent,
-                                 PlanCache& cache) const;
+                                 PlanEntries& out) const;
 
     std::shared_ptr<const cleanup::CleanupWorld> world_;
+    std::shared_ptr<PlanMemo> memo_;
     RegionGraph graph_;
     Subgoal task_;
 };

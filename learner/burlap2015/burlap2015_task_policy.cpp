@@ -42,9 +42,9 @@ std::shared_ptr<const cleanup::CleanupWorld> checked(const std::shared_ptr<const
 
 Burlap2015TaskPolicy::Burlap2015TaskPolicy(std::shared_ptr<const cleanup::StateSpace> space,
                                            std::shared_ptr<const cleanup::CleanupWorld> planner_world,
-                                           cleanup::GoalTask task, StateId start)
+                                           cleanup::GoalTask task, StateId start, std::shared_ptr<PlanMemo> memo)
     : space_(std::move(space)), task_(std::move(task)),
-      planner_(checked(space_, std::move(planner_world)), subgoal_of(task_))
+      planner_(checked(space_, std::move(planner_world)), subgoal_of(task_), std::move(memo))
 {
     if (start >= space_->size()) {
         throw std::invalid_argument("Burlap2015TaskPolicy: start state outside the space");

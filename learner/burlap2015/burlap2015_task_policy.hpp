@@ -32,11 +32,12 @@ class Burlap2015TaskPolicy final : public sabl::TaskPolicy {
 public:
     // `space` enumerates the states (its world has the noop action);
     // `planner_world` comes from planning_world(space->world()). Plans from
-    // `start` right away. Throws std::invalid_argument for null arguments or
-    // a start id outside the space.
+    // `start` right away. `memo` (optional) is shared by every policy of this
+    // environment (see PlanMemo). Throws std::invalid_argument for null
+    // arguments or a start id outside the space.
     Burlap2015TaskPolicy(std::shared_ptr<const cleanup::StateSpace> space,
                          std::shared_ptr<const cleanup::CleanupWorld> planner_world, cleanup::GoalTask task,
-                         StateId start);
+                         StateId start, std::shared_ptr<PlanMemo> memo = nullptr);
 
     // One-hot on the chosen action (all zeros in the one case BURLAP returned
     // null: a non-goal state that its own plan does not pass through).

@@ -283,7 +283,11 @@ void TrainingSession::on_plans(std::shared_ptr<const learner::planning::Environm
         return fail("planning failed: " + error);
     }
     try {
-        agent_ = training::make_agent(*spec_, environment_, std::move(plans), seed_);
+        std::shared_ptr<learner::burlap2015::PlanMemo> memo;
+        if (environment_ && services_.plans && spec_->learner.policy == training::PolicyMode::burlap_2015) {
+            memo = services_.plans->burlap_memo(*environment_);
+        }
+        agent_ = training::make_agent(*spec_, environment_, std::move(plans), seed_, std::move(memo));
     } catch (const std::exception& e) {
         fail(std::string("the learner could not be built: ") + e.what());
     }

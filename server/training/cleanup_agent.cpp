@@ -49,7 +49,8 @@ Eigen::VectorXd task_prior_of(const LearnerSpec& spec, const std::vector<std::st
 } // namespace
 
 CleanupAgent::CleanupAgent(const BlockSpec& spec, const lc::Environment& environment,
-                           std::shared_ptr<const learner::planning::EnvironmentPlans> plans, std::uint64_t seed)
+                           std::shared_ptr<const learner::planning::EnvironmentPlans> plans, std::uint64_t seed,
+                           std::shared_ptr<learner::burlap2015::PlanMemo> memo)
     : spec_(spec), world_(environment.layout), plans_(std::move(plans)), positions_(world_.start())
 {
     target_name_ = spec.target_task.empty() ? environment.true_task : spec.target_task;
@@ -81,11 +82,12 @@ CleanupAgent::CleanupAgent(const BlockSpec& spec, const lc::Environment& environ
         }
     } else {
         // The 2015 planner emulation keeps a per-session plan cache, so each
-        // session gets its own policies (still deterministic).
+        // session gets its own policies (still deterministic); only the
+        // searches themselves are shared, through the memo.
         const auto planner_world = learner::burlap2015::planning_world(plans_->space()->world());
         for (const auto& t : tasks) {
             policies.push_back(std::make_shared<learner::burlap2015::Burlap2015TaskPolicy>(
-                plans_->space(), planner_world, lc::GoalTask::parse(environment.layout, t), plans_->space()->start()));
+                plans_->space(), planner_world, lc::GoalTask::parse(environment.layout, t), plans_->space()->start(), memo));
         }
     }
     sabl_ = std::make_unique<learner::sabl::GoalSabl>(std::move(policies), tasks, task_prior_of(spec.learner, tasks),

@@ -5,6 +5,7 @@
 // block, seed and credited feedback give the same actions and beliefs, which
 // is what lets a session be rebuilt by replaying its stored steps.
 
+#include "learner/burlap2015/plan_memo.hpp"
 #include "learner/cleanup/cleanup_world.hpp"
 #include "learner/cleanup/goal_task.hpp"
 #include "learner/cleanup/layout_json.hpp"
@@ -27,10 +28,13 @@ namespace clicker::training {
 class CleanupAgent final : public Agent {
 public:
     // `plans` must cover environment.task_hypotheses (in that order) for
-    // goal_sabl; it may be null for scripted. Throws std::invalid_argument
-    // for a block a live session cannot run (check_block reports those first).
+    // goal_sabl; it may be null for scripted. `memo` (optional) is shared by
+    // the burlap-2015 policies of every session of this environment. Throws
+    // std::invalid_argument for a block a live session cannot run
+    // (check_block reports those first).
     CleanupAgent(const BlockSpec& spec, const learner::cleanup::Environment& environment,
-                 std::shared_ptr<const learner::planning::EnvironmentPlans> plans, std::uint64_t seed);
+                 std::shared_ptr<const learner::planning::EnvironmentPlans> plans, std::uint64_t seed,
+                 std::shared_ptr<learner::burlap2015::PlanMemo> memo = nullptr);
 
     [[nodiscard]] Choice choose() override;
     void apply(learner::ActionId action) override;

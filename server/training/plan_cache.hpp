@@ -4,8 +4,10 @@
 // session. Building it can take most of a second for the largest 2015
 // environment, so it runs on this cache's own thread pool, never on an I/O
 // thread; callers get the result through a callback on a pool thread and
-// hop back to their own strand.
+// hop back to their own strand. Entries are keyed by the whole layout, not
+// the command: two environments may share a command.
 
+#include "learner/burlap2015/plan_memo.hpp"
 #include "learner/cleanup/layout_json.hpp"
 #include "learner/planning/environment_plans.hpp"
 
@@ -34,6 +36,10 @@ public:
     void get(const learner::cleanup::Environment& environment, const std::vector<std::string>& tasks,
              PlansReady done);
 
+    // The 2015 planner's memo for this environment's layout, shared by every
+    // burlap-2015 session of it (learner/burlap2015/plan_memo.hpp).
+    [[nodiscard]] std::shared_ptr<learner::burlap2015::PlanMemo> burlap_memo(const learner::cleanup::Environment& environment);
+
     [[nodiscard]] std::size_t size() const;
 
 private:
@@ -45,7 +51,8 @@ private:
     };
 
     mutable std::mutex mutex_;
-    std::map<std::string, Entry> entries_;
+    std::map<std::string, Entry> entries_; // by layout and task list
+    std::map<std::string, std::shared_ptr<learner::burlap2015::PlanMemo>> memos_; // by layout
     boost::asio::thread_pool pool_;
 };
 
