@@ -5,6 +5,7 @@
 #include "server/session/session_id.hpp"
 #include "server/session/session_registry.hpp"
 #include "server/session/state_json.hpp"
+#include "server/storage/prepared_statement.hpp"
 #include "server/storage/writer.hpp"
 #include "server/study/study_resources.hpp"
 #include "server/training/make_agent.hpp"
@@ -560,35 +561,35 @@ void TrainingSession::close_step()
     store(
         [id = id_, st = open_, credited, closed, paused, beliefs = beliefs.is_null() ? std::string() : beliefs.dump()](
             SQLite::Database& db) {
-            SQLite::Statement s(db, "INSERT INTO training_steps (session_id, step_index, state_before, action, "
+            storage::Prepared s(db, "INSERT INTO training_steps (session_id, step_index, state_before, action, "
                                     "state_after, entropy, num_applicable, top_probabilities, interval_ms, "
                                     "scheduled_us, sent_us, closed_us, paused_us, credited_value, beliefs, optimal) "
                                     "VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
-            s.bind(1, id);
-            s.bind(2, st.index);
-            s.bind(3, st.state_before);
-            s.bind(4, st.action);
-            s.bind(5, st.state_after.dump());
-            s.bind(6, std::clamp(st.entropy, 0.0, 1.0));
-            s.bind(7, static_cast<std::int64_t>(st.num_applicable));
-            s.bind(8, st.top.dump());
-            s.bind(9, st.interval_ms);
-            s.bind(10, st.scheduled_us);
-            s.bind(11, st.sent_us);
-            s.bind(12, closed);
-            s.bind(13, paused);
-            s.bind(14, credited);
+            s->bind(1, id);
+            s->bind(2, st.index);
+            s->bind(3, st.state_before);
+            s->bind(4, st.action);
+            s->bind(5, st.state_after.dump());
+            s->bind(6, std::clamp(st.entropy, 0.0, 1.0));
+            s->bind(7, static_cast<std::int64_t>(st.num_applicable));
+            s->bind(8, st.top.dump());
+            s->bind(9, st.interval_ms);
+            s->bind(10, st.scheduled_us);
+            s->bind(11, st.sent_us);
+            s->bind(12, closed);
+            s->bind(13, paused);
+            s->bind(14, credited);
             if (beliefs.empty()) {
-                s.bind(15);
+                s->bind(15);
             } else {
-                s.bind(15, beliefs);
+                s->bind(15, beliefs);
             }
             if (st.optimal) {
-                s.bind(16, *st.optimal ? 1 : 0);
+                s->bind(16, *st.optimal ? 1 : 0);
             } else {
-                s.bind(16);
+                s->bind(16);
             }
-            s.exec();
+            s->exec();
         },
         [](bool) {});
     actions_.push_back(open_.action);
@@ -789,23 +790,23 @@ void TrainingSession::on_feedback(const protocol::FeedbackMessage& m, std::int64
     ++presses_;
     store(
         [id = id_, p, credited, correct](SQLite::Database& db) {
-            SQLite::Statement s(db, "INSERT OR IGNORE INTO training_feedback (session_id, client_seq, shown_step, "
+            storage::Prepared s(db, "INSERT OR IGNORE INTO training_feedback (session_id, client_seq, shown_step, "
                                     "credited_step, value, input, client_time_ms, received_us, correct) "
                                     "VALUES (?,?,?,?,?,?,?,?,?)");
-            s.bind(1, id);
-            s.bind(2, p.seq);
-            s.bind(3, p.shown_step);
-            s.bind(4, credited);
-            s.bind(5, p.value);
-            s.bind(6, std::string(protocol::to_string(p.input)));
-            s.bind(7, p.client_time_ms);
-            s.bind(8, p.received_us);
+            s->bind(1, id);
+            s->bind(2, p.seq);
+            s->bind(3, p.shown_step);
+            s->bind(4, credited);
+            s->bind(5, p.value);
+            s->bind(6, std::string(protocol::to_string(p.input)));
+            s->bind(7, p.client_time_ms);
+            s->bind(8, p.received_us);
             if (correct) {
-                s.bind(9, *correct ? 1 : 0);
+                s->bind(9, *correct ? 1 : 0);
             } else {
-                s.bind(9);
+                s->bind(9);
             }
-            s.exec();
+            s->exec();
         },
         [self = shared_from_this(), seq = m.seq](bool ok) {
             self->send(ok ? protocol::ack_message(seq)
@@ -849,24 +850,24 @@ void TrainingSession::on_suggest(const protocol::SuggestMessage& m, std::int64_t
     ++presses_;
     store(
         [id = id_, m, received_us, credited, matched, correct](SQLite::Database& db) {
-            SQLite::Statement s(db, "INSERT OR IGNORE INTO training_suggestions (session_id, client_seq, shown_step, "
+            storage::Prepared s(db, "INSERT OR IGNORE INTO training_suggestions (session_id, client_seq, shown_step, "
                                     "credited_step, action, matched, correct, input, client_time_ms, received_us) "
                                     "VALUES (?,?,?,?,?,?,?,?,?,?)");
-            s.bind(1, id);
-            s.bind(2, m.seq);
-            s.bind(3, m.step);
-            s.bind(4, credited);
-            s.bind(5, m.action);
-            s.bind(6, matched ? 1 : 0);
+            s->bind(1, id);
+            s->bind(2, m.seq);
+            s->bind(3, m.step);
+            s->bind(4, credited);
+            s->bind(5, m.action);
+            s->bind(6, matched ? 1 : 0);
             if (correct) {
-                s.bind(7, *correct ? 1 : 0);
+                s->bind(7, *correct ? 1 : 0);
             } else {
-                s.bind(7);
+                s->bind(7);
             }
-            s.bind(8, std::string(protocol::to_string(m.input)));
-            s.bind(9, m.client_time_ms);
-            s.bind(10, received_us);
-            s.exec();
+            s->bind(8, std::string(protocol::to_string(m.input)));
+            s->bind(9, m.client_time_ms);
+            s->bind(10, received_us);
+            s->exec();
         },
         [self = shared_from_this(), seq = m.seq](bool ok) {
             self->send(ok ? protocol::ack_message(seq)
@@ -878,14 +879,14 @@ void TrainingSession::on_rendered(const protocol::RenderedMessage& m, std::int64
 {
     store(
         [id = id_, m, received_us](SQLite::Database& db) {
-            SQLite::Statement s(db, "INSERT OR IGNORE INTO training_renders (session_id, step_index, frame_time_ms, "
+            storage::Prepared s(db, "INSERT OR IGNORE INTO training_renders (session_id, step_index, frame_time_ms, "
                                     "drawn_ms, received_us) VALUES (?,?,?,?,?)");
-            s.bind(1, id);
-            s.bind(2, m.step);
-            s.bind(3, m.frame_time_ms);
-            s.bind(4, m.drawn_ms);
-            s.bind(5, received_us);
-            s.exec();
+            s->bind(1, id);
+            s->bind(2, m.step);
+            s->bind(3, m.frame_time_ms);
+            s->bind(4, m.drawn_ms);
+            s->bind(5, received_us);
+            s->exec();
         },
         [](bool) {});
 }
@@ -920,16 +921,16 @@ void TrainingSession::on_pong(const protocol::PongMessage& m, std::int64_t recei
     }
     store(
         [id = id_, ping = m.id, sent, client = m.client_time_ms, received_us, rtt, offset_ms](SQLite::Database& db) {
-            SQLite::Statement s(db, "INSERT OR IGNORE INTO training_clock_samples (session_id, ping_id, sent_us, "
+            storage::Prepared s(db, "INSERT OR IGNORE INTO training_clock_samples (session_id, ping_id, sent_us, "
                                     "client_time_ms, received_us, rtt_us, offset_ms) VALUES (?,?,?,?,?,?,?)");
-            s.bind(1, id);
-            s.bind(2, ping);
-            s.bind(3, sent);
-            s.bind(4, client);
-            s.bind(5, received_us);
-            s.bind(6, rtt);
-            s.bind(7, offset_ms);
-            s.exec();
+            s->bind(1, id);
+            s->bind(2, ping);
+            s->bind(3, sent);
+            s->bind(4, client);
+            s->bind(5, received_us);
+            s->bind(6, rtt);
+            s->bind(7, offset_ms);
+            s->exec();
         },
         [](bool) {});
 }

@@ -2,5 +2,6 @@
 target_sources(clicker_server_core PRIVATE
   database.cpp
   migrations.cpp
+  prepared_statement.cpp
   writer.cpp
 )

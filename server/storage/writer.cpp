@@ -14,7 +14,7 @@ namespace clicker::storage {
 Writer::Writer(const std::filesystem::path& file, std::size_t queue_capacity, std::size_t max_batch, Drive drive,
                std::size_t commit_every)
     : db_(open_database(file, Access::read_write)), capacity_(queue_capacity), max_batch_(max_batch), drive_(drive),
-      commit_every_(commit_every == 0 ? 1 : commit_every)
+      commit_every_(commit_every == 0 ? 1 : commit_every), statements_(std::make_unique<StatementCache>(*db_))
 {
     if (drive_ == Drive::own_thread) {
         thread_ = std::thread([this] { run(); });
@@ -107,6 +107,7 @@ void Writer::run_in_savepoints(std::deque<WriteJob>& batch)
 {
     std::vector<std::pair<WriteJob*, std::string>> outcomes; // error text empty = ok
     outcomes.reserve(batch.size());
+    const StatementCacheScope use_cache(*statements_);
     try {
         if (!in_transaction_) {
             db_->exec("BEGIN");
@@ -232,6 +233,7 @@ void Writer::run_batch(std::deque<WriteJob>& batch)
 {
     std::vector<std::pair<WriteJob*, std::string>> outcomes; // error text empty = ok
     outcomes.reserve(batch.size());
+    const StatementCacheScope use_cache(*statements_);
     bool batch_ok = true;
     try {
         SQLite::Transaction tx(*db_);

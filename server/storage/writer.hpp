@@ -12,6 +12,8 @@
 // commit: hundreds of thousands of one-row commits and thread hand-offs were
 // most of a simulation's wall time, and nothing else reads the file meanwhile.
 
+#include "server/storage/prepared_statement.hpp"
+
 #include <condition_variable>
 #include <cstddef>
 #include <deque>
@@ -81,6 +83,7 @@ private:
     const std::size_t max_batch_;
     const Drive drive_;
     const std::size_t commit_every_;
+    std::unique_ptr<StatementCache> statements_; // declared after db_: finalised before it closes
     bool in_transaction_ = false;     // Drive::caller: the long transaction is open
     bool commit_failed_ = false;      // Drive::caller: completed jobs were lost
     std::size_t uncommitted_jobs_ = 0;

@@ -153,3 +153,48 @@ TEST(CallerDrivenWriter, ABadJobFailsAloneAndItsBatchIsKept)
                   .getString(),
               "abcd");
 }
+
+// The writer keeps prepared statements between jobs; a job must see a fresh
+// statement (reset, no bindings left over), and a nested use of the same SQL
+// or a use outside the writer gets a statement of its own.
+TEST(PreparedStatement, TheWriterReusesAStatementResetBetweenJobs)
+{
+    const auto dir = clicker::testing::fresh_temp_dir("writer");
+    const auto file = dir / "w.sqlite";
+    static constexpr const char* insert = "INSERT INTO sessions VALUES (?, 's', 'e', 1, 1, ?, 0)";
+    std::vector<const SQLite::Statement*> seen;
+    int nested = 0;
+    int nested_shared = 0;
+    {
+        Writer writer(file, 1000, 512, Writer::Drive::caller);
+        for (int i = 0; i < 3; ++i) {
+            ASSERT_TRUE(writer.submit({[&, i](SQLite::Database& db) {
+                                           Prepared s(db, insert);
+                                           seen.push_back(&*s);
+                                           s->bind(1, "id" + std::to_string(i));
+                                           if (i != 1) {
+                                               s->bind(2, 1000); // job 1 leaves ?2 unbound: NULL, refused
+                                           }
+                                           if (i == 2) {
+                                               Prepared inner(db, insert);
+                                               ++nested;
+                                               nested_shared += &*inner == &*s ? 1 : 0;
+                                           }
+                                           s->exec();
+                                       },
+                                       {}}));
+        }
+        EXPECT_EQ(writer.run_queued(), 3U);
+        writer.stop();
+        EXPECT_EQ(writer.stats().failed_jobs, 1U); // job 1: step_interval_ms NOT NULL
+    }
+    ASSERT_GE(seen.size(), 3U);
+    EXPECT_EQ(seen[0], seen[2]); // the cached statement came back
+    EXPECT_GE(nested, 1); // the failed batch is redone job by job, so job 2 ran twice
+    EXPECT_EQ(nested_shared, 0);
+    SQLite::Database db(file.string(), SQLite::OPEN_READWRITE);
+    EXPECT_EQ(db.execAndGet("SELECT group_concat(session_id) FROM sessions").getString(), "id0,id2");
+    Prepared outside(db, "SELECT count(*) FROM sessions");
+    ASSERT_TRUE(outside->executeStep());
+    EXPECT_EQ(outside->getColumn(0).getInt(), 2);
+}
