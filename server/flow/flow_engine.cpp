@@ -4,6 +4,7 @@
 #include "server/flow/colour_plates.hpp"
 #include "server/flow/submission.hpp"
 #include "server/participants/completion_target.hpp"
+#include "server/session/id_source.hpp"
 #include "server/session/session_id.hpp"
 #include "server/storage/writer.hpp"
 #include "server/study/rich_text.hpp"
@@ -22,17 +23,6 @@ namespace {
 
 using nlohmann::json;
 using Writes = std::vector<std::function<void(SQLite::Database&)>>;
-
-std::string new_token()
-{
-    std::random_device rd;
-    static const char* hex = "0123456789abcdef";
-    std::string t;
-    for (int i = 0; i < 32; ++i) {
-        t += hex[rd() & 15U];
-    }
-    return t;
-}
 
 std::string external_key(const std::string& source, const std::string& id) { return source + "\n" + id; }
 
@@ -491,14 +481,14 @@ void FlowEngine::start(const std::map<std::string, std::string>& query, const st
         }
     }
     auto p = std::make_shared<Participant>();
-    p->id = session::new_session_id();
-    p->token = new_token();
+    p->id = ids_->uuid();
+    p->token = ids_->token();
     p->source = id.source;
     p->external_id = id.external_id;
     p->study_ref = id.study_ref;
     p->session_ref = id.session_ref;
     p->return_to = id.return_to;
-    p->seed = session::new_seed() >> 1; // stored as a non-negative SQLite INTEGER
+    p->seed = ids_->seed(); // below 2^63: a non-negative SQLite INTEGER
     std::vector<study::StudyError> errors;
     p->phases = {study::resolve_first_phase(study_, p->seed, errors)};
     p->last_active_us = clock_();

@@ -10,6 +10,7 @@
 #include "server/flow/training_gateway.hpp"
 #include "server/participants/identity.hpp"
 #include "server/participants/participant.hpp"
+#include "server/session/id_source.hpp"
 #include "server/study/flow_resolver.hpp"
 #include "server/study/study.hpp"
 
@@ -49,6 +50,9 @@ public:
     using Clock = std::function<std::int64_t()>; // microseconds since the Unix epoch
 
     FlowEngine(const study::Study& study, storage::Writer& writer, Clock clock = {});
+    // clicker simulate --seed: new participants' ids, tokens and seeds from
+    // `ids` (which must outlive the engine) instead of the system's source.
+    void use_ids(session::IdSource& ids) { ids_ = &ids; }
     ~FlowEngine() override;
     FlowEngine(const FlowEngine&) = delete;
     FlowEngine& operator=(const FlowEngine&) = delete;
@@ -87,6 +91,7 @@ private:
     const study::Study& study_;
     storage::Writer& writer_;
     Clock clock_;
+    session::IdSource* ids_ = &session::IdSource::system();
     std::mutex mutex_;
     std::map<std::string, std::shared_ptr<Participant>> by_token_;
     std::map<std::string, std::shared_ptr<Participant>> by_id_;

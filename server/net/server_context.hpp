@@ -5,6 +5,7 @@
 
 #include "server/http/route_table.hpp"
 #include "server/net/beast.hpp"
+#include "server/session/id_source.hpp"
 #include "server/session/lateness_histogram.hpp"
 #include "server/session/session_registry.hpp"
 #include "server/training/plan_cache.hpp"
@@ -49,6 +50,9 @@ struct ServerContext {
     training::PlanCache plans{1};
     session::LatenessHistogram step_lateness;
     asio::any_io_executor session_executor;
+    // New sessions' ids; null: the system's random source (clicker simulate
+    // --seed sets a seeded one, so a seed writes the same rows).
+    session::IdSource* ids = nullptr;
 };
 
 } // namespace clicker::net

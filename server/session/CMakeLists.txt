@@ -5,6 +5,7 @@ target_sources(clicker_server_core PRIVATE
   clock.cpp
   feedback_window.cpp
   lateness_histogram.cpp
+  id_source.cpp
   session_id.cpp
   session_registry.cpp
   state_json.cpp

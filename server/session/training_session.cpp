@@ -1,6 +1,7 @@
 #include "server/session/training_session.hpp"
 
 #include "server/protocol/server_message.hpp"
+#include "server/session/id_source.hpp"
 #include "server/session/lateness_histogram.hpp"
 #include "server/session/session_id.hpp"
 #include "server/session/session_registry.hpp"
@@ -159,7 +160,7 @@ void TrainingSession::on_loaded(std::shared_ptr<Stored> stored)
             passed_ = stored->passed;
         }
     } else {
-        id_ = new_session_id();
+        id_ = services_.ids ? services_.ids->uuid() : new_session_id();
         seed_ = assignment_.seed;
         block_json_ = assignment_.block;
     }

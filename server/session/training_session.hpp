@@ -53,6 +53,7 @@ class PlanCache;
 
 namespace clicker::session {
 
+class IdSource;
 class LatenessHistogram;
 class SessionRegistry;
 
@@ -63,6 +64,7 @@ struct SessionServices {
     const study::StudyResources* resources = nullptr;
     SessionRegistry* registry = nullptr;        // null: not registered
     LatenessHistogram* lateness = nullptr;      // null: not measured
+    IdSource* ids = nullptr;                    // null: the system's random source
 };
 
 // What a test or clicker simulate may read about a session (on its scheduler's thread).

@@ -162,6 +162,7 @@ void SimulatedParticipant::run_block(const json& phase)
     }
     session::SessionServices services{ctx.writer,           ctx.training_gateway,       &ctx.plans,
                                       &ctx.study.resources, &ctx.training_sessions, &ctx.step_lateness};
+    services.ids = ctx.ids;
     bool created = false;
     auto session = ctx.training_sessions.find_or_create(session::TrainingSession::key_of(*assignment), [&] {
         created = true;

@@ -7,6 +7,7 @@
 #include "server/session/virtual_scheduler.hpp"
 #include "server/storage/database.hpp"
 #include "server/storage/writer.hpp"
+#include "server/study/seeds.hpp"
 #include "server/study/study.hpp"
 #include "server/study/study_summary.hpp"
 
@@ -47,7 +48,12 @@ SimulationResult run_simulation(const SimulationConfig& config, const std::funct
     const session::SteadyTime start = session::SteadyTime{} + std::chrono::hours(1);
     auto scheduler = std::make_shared<session::VirtualScheduler>(start, virtual_epoch_us);
     scheduler->set_idle_work([&writer] { return writer.run_queued() > 0; });
+    // The server's own draws (ids, tokens, participant seeds) come from the
+    // run's seed too, so one seed writes the same rows every time.
+    session::IdSource ids(study::derive_seed(config.seed, "server ids"));
+    ctx.ids = &ids;
     flow::FlowEngine engine(ctx.study, writer, [scheduler] { return scheduler->wall_now_us(); });
+    engine.use_ids(ids);
     // As in clicker serve: language-prior blocks are resolved on their way to the session.
     language::LanguageGateway language(engine, ctx.study.resources, writer,
                                        [scheduler] { return scheduler->wall_now_us(); });

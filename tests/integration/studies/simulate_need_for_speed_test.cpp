@@ -150,3 +150,50 @@ TEST(NeedForSpeedSimulation, ScreenedOutAndExcludedParticipantsEndWithTheirOutco
                         "s.participant_id WHERE p.status <> 'completed' AND s.phase_type = 'training'"),
               0);
 }
+
+// A pilot is reproducible: the same seed writes the same rows, every table,
+// ids and timestamps included; another seed writes other rows.
+TEST(NeedForSpeedSimulation, TheSameSeedWritesTheSameRows)
+{
+    const auto dir = fresh_dir("same-seed");
+    const auto table_text = [](const std::filesystem::path& file) {
+        SQLite::Database db(file.string(), SQLite::OPEN_READONLY);
+        std::vector<std::string> tables;
+        SQLite::Statement names(db, "SELECT name FROM sqlite_master WHERE type = 'table' ORDER BY name");
+        while (names.executeStep()) {
+            tables.push_back(names.getColumn(0).getString());
+        }
+        std::map<std::string, std::string> text;
+        for (const auto& t : tables) {
+            // Some tables are WITHOUT ROWID: compare the sorted rows.
+            SQLite::Statement rows(db, "SELECT * FROM \"" + t + "\"");
+            std::vector<std::string> lines;
+            while (rows.executeStep()) {
+                std::string line;
+                for (int c = 0; c < rows.getColumnCount(); ++c) {
+                    line += rows.getColumn(c).getText();
+                    line += '\x1f';
+                }
+                lines.push_back(std::move(line));
+            }
+            std::sort(lines.begin(), lines.end());
+            std::string& out = text[t];
+            for (const auto& line : lines) {
+                out += line + '\n';
+            }
+        }
+        return text;
+    };
+    std::map<std::string, std::map<std::string, std::string>> runs;
+    for (const auto& [name, seed] : std::vector<std::pair<std::string, std::uint64_t>>{{"a", 7}, {"b", 7}, {"c", 8}}) {
+        const auto result = simulate::run_simulation(config(dir / (name + ".sqlite"), 6, seed));
+        ASSERT_TRUE(result.problems.empty()) << result.problems.front();
+        runs[name] = table_text(dir / (name + ".sqlite"));
+    }
+    ASSERT_GT(runs["a"].at("training_steps").size(), 1000U);
+    for (const auto& [table, text] : runs["a"]) {
+        EXPECT_EQ(text, runs["b"].at(table)) << table << " differs between two runs with seed 7";
+    }
+    EXPECT_NE(runs["a"].at("training_steps"), runs["c"].at("training_steps"));
+    EXPECT_NE(runs["a"].at("participants"), runs["c"].at("participants"));
+}
