@@ -49,4 +49,26 @@ bool CleanupJudge::is_right(learner::StateId s, learner::ActionId a) const
 
 bool CleanupJudge::at_goal(learner::StateId s) const { return plans_->planner(task_)->is_goal(s); }
 
+std::optional<learner::StateId> CleanupJudge::shown_state(const json& state) const
+{
+    const auto p = parse_positions(state);
+    return p ? state_of(*p) : std::nullopt;
+}
+
+std::optional<learner::ActionId> CleanupJudge::action_of(const std::string& name) const
+{
+    return learner::cleanup::parse_action(name);
+}
+
+std::string CleanupJudge::action_name(learner::ActionId a) const
+{
+    return std::string(learner::cleanup::action_name(a));
+}
+
+int CleanupJudge::progress(int so_far, const JudgedStep& step) const
+{
+    // Counted, not reset: the dog may step out of the goal and back while the participant watches.
+    return so_far + (step.after && at_goal(*step.after) ? 1 : 0);
+}
+
 } // namespace clicker::simulate

@@ -1,5 +1,9 @@
 #include "server/simulate/judge_cache.hpp"
 
+#include "learner/sokoban/raza_layout.hpp"
+#include "server/simulate/chase_judge.hpp"
+#include "server/simulate/sokoban_judge.hpp"
+
 #include <future>
 #include <stdexcept>
 
@@ -25,7 +29,7 @@ std::shared_ptr<const learner::planning::EnvironmentPlans> plans_now(training::P
 } // namespace
 
 JudgeCache::JudgeCache(training::PlanCache& plans, const study::StudyResources& resources)
-    : plans_(plans), resources_(resources)
+    : plans_(plans), resources_(resources), chase_(std::make_shared<const ChaseJudge>())
 {
     for (const auto& env : resources_.environments) {
         if (env.task_hypotheses.empty()) {
@@ -39,9 +43,22 @@ JudgeCache::JudgeCache(training::PlanCache& plans, const study::StudyResources& 
     }
 }
 
-std::shared_ptr<const CleanupJudge> JudgeCache::for_block(const nlohmann::json& block)
+std::shared_ptr<const BlockJudge> JudgeCache::for_block(const nlohmann::json& block)
 {
-    if (!block.is_object() || block.value("domain", "") != "cleanup") {
+    const std::string domain = block.is_object() ? block.value("domain", "") : std::string();
+    if (domain == "chase") {
+        return chase_;
+    }
+    if (domain == "sokoban") {
+        const std::lock_guard lock(mutex_);
+        if (!sokoban_) {
+            // The maze of training::SokobanAgent: every Sokoban block plays it.
+            sokoban_ = std::make_shared<const SokobanJudge>(
+                std::make_shared<const learner::sokoban::World>(learner::sokoban::raza_layout()));
+        }
+        return sokoban_;
+    }
+    if (domain != "cleanup") {
         return nullptr;
     }
     const auto* env = resources_.environment(block.value("environment", ""));
