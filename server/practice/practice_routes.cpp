@@ -2,7 +2,6 @@
 
 #include "server/http/cookies.hpp"
 #include "server/http/responses.hpp"
-#include "server/practice/practice_service.hpp"
 
 #include <memory>
 
@@ -60,9 +59,9 @@ web::RouteHandler input_route(std::shared_ptr<PracticeService> service, Input in
 } // namespace
 
 void add_practice_routes(web::RouteTable& routes, flow::TrainingGateway& gateway, storage::Writer& writer,
-                         const study::Study& study)
+                         const study::Study& study, PracticeService::Clock clock)
 {
-    auto service = std::make_shared<PracticeService>(gateway, writer, study);
+    auto service = std::make_shared<PracticeService>(gateway, writer, study, std::move(clock));
     routes.add(web::Route{http::verb::get, "/api/practice", false,
                           [service](net::ServerContext&, web::Request&& req, web::Respond respond) {
                               service->view(token_of(req), replier(req, std::move(respond)));
