@@ -99,8 +99,11 @@ int run_simulate(const cli::ParsedArgs& args)
         std::cout << " " << i << ":" << result.cell_fill[i];
     }
     std::cout << "\ntraining: " << result.steps << " steps, " << result.presses << " presses, "
-              << result.protocol_errors << " protocol errors"
+              << result.suggestions << " suggestions, " << result.protocol_errors << " protocol errors"
               << (result.first_protocol_error.empty() ? "" : " (the first: " + result.first_protocol_error + ")") << "\n";
+    if (result.practice_inputs > 0) {
+        std::cout << "practice: " << result.practice_inputs << " moves and answers\n";
+    }
     std::cout << "writes: " << result.write_jobs << " jobs in " << result.transactions << " transactions\n";
     std::cout << "database: " << config.db_file.string() << " (clicker export --db " << config.db_file.string()
               << " --out DIR)\n";

@@ -1,6 +1,5 @@
 #include "server/simulate/simulated_page.hpp"
 
-#include "learner/cleanup/cleanup_world.hpp"
 #include "server/protocol/server_message.hpp"
 #include "server/session/training_session.hpp"
 
@@ -15,8 +14,11 @@ SimulatedPage::SimulatedPage(std::shared_ptr<session::Scheduler> scheduler, Page
 {
     const auto judge = behaviour_.judge;
     const bool inverted = behaviour_.inverted;
+    // Asked only where the judge judges (on_step), so value_or never decides.
     trainer_.emplace(
-        [judge, inverted](learner::StateId s, learner::ActionId a) { return judge->is_right(s, a) != inverted; },
+        [judge, inverted](learner::StateId s, learner::ActionId a) {
+            return judge->judge(s, a).value_or(false) != inverted;
+        },
         behaviour_.strategy, behaviour_.delay, learner::Rng(rng_()));
 }
 
@@ -85,22 +87,42 @@ void SimulatedPage::send(std::string text)
 void SimulatedPage::on_welcome(const json& m)
 {
     next_seq_ = m.value("next_seq", std::int64_t{0});
-    finish_allowed_ = m.contains("block") && m["block"].value("finish_allowed", false);
-    const auto p = parse_positions(m.value("state", json()));
-    state_ = p ? behaviour_.judge->state_of(*p) : std::nullopt;
+    const json block = m.value("block", json::object());
+    finish_allowed_ = block.value("finish_allowed", false);
+    action_input_ = block.value("input", std::string("feedback")) == "action";
+    const auto& judge = behaviour_.judge;
+    if (action_input_ && !suggester_ && judge->suggestible_actions() > 0) {
+        const bool inverted = behaviour_.inverted;
+        suggester_.emplace(
+            [judge, inverted](learner::StateId s, learner::ActionId a) {
+                return judge->judge(s, a).value_or(false) != inverted;
+            },
+            judge->suggestible_actions(), behaviour_.suggestion_error, 1.0 - behaviour_.suggest_rate,
+            learner::Rng(rng_()));
+    }
+    state_ = judge->shown_state(m.value("state", json()));
 }
 
 void SimulatedPage::on_step(const json& m)
 {
+    const BlockJudge& judge = *behaviour_.judge;
     const std::int64_t index = m.value("index", std::int64_t{-1});
-    const auto action = learner::cleanup::parse_action(m.value("action", ""));
-    const auto after_pos = parse_positions(m.value("state", json()));
-    const auto next = after_pos ? behaviour_.judge->state_of(*after_pos) : std::nullopt;
+    const auto action = judge.action_of(m.value("action", ""));
+    const auto before = judge.acted_in(m, state_);
+    const auto next = judge.shown_state(m.value("state", json()));
     const double t = page_ms();
     reply("rendered", {{"step", index}, {"t", t}, {"drawn", t + 1.0}});
     ++result_.steps;
-    if (state_ && action) {
-        const auto response = trainer_->respond(*state_, *action);
+    const std::optional<bool> right = before && action ? judge.judge(*before, *action) : std::nullopt;
+    if (action_input_) {
+        // SfAA: the suggestion is for the agent's next action, from the state now on screen.
+        if (suggester_ && next && judge.can_suggest_in(*next)) {
+            if (const auto a = suggester_->suggest(*next)) {
+                after(behaviour_.delay.sample(rng_), [this, index, a = *a] { suggest(index, a); });
+            }
+        }
+    } else if (right) {
+        const auto response = trainer_->respond(*before, *action);
         if (response.feedback != learner::Feedback::none && response.delay) {
             const int value = static_cast<int>(response.feedback);
             after(*response.delay, [this, index, value] { press(index, value); });
@@ -110,10 +132,8 @@ void SimulatedPage::on_step(const json& m)
     if (!finish_allowed_ || finishing_) {
         return;
     }
-    if (state_ && behaviour_.judge->at_goal(*state_)) {
-        ++steps_at_goal_;
-    }
-    if (steps_at_goal_ > behaviour_.finish_after_goal_steps || result_.steps >= behaviour_.patience_steps) {
+    progress_ = judge.progress(progress_, JudgedStep{before, action, next, right && *right != behaviour_.inverted});
+    if (progress_ >= behaviour_.finish_progress || result_.steps >= behaviour_.patience_steps) {
         finishing_ = true;
         after(behaviour_.delay.sample(rng_), [this, index] { finish(index); });
     }
@@ -125,6 +145,14 @@ void SimulatedPage::press(std::int64_t step, int value)
     ++result_.presses;
     reply("feedback", {{"seq", next_seq_++}, {"step", step}, {"value", value}, {"input", key(rng_) ? "key" : "button"},
                        {"t", page_ms()}});
+}
+
+void SimulatedPage::suggest(std::int64_t step, learner::ActionId action)
+{
+    std::bernoulli_distribution key(behaviour_.key_share);
+    ++result_.suggestions;
+    reply("suggest", {{"seq", next_seq_++}, {"step", step}, {"action", behaviour_.judge->action_name(action)},
+                      {"input", key(rng_) ? "key" : "button"}, {"t", page_ms()}});
 }
 
 void SimulatedPage::finish(std::int64_t step) { reply("finish", {{"seq", next_seq_++}, {"step", step}, {"t", page_ms()}}); }

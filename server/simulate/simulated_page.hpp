@@ -3,17 +3,20 @@
 // WebSocket protocol's JSON text (docs/PROTOCOL.md) to a TrainingSession as
 // a session::Peer, on the session's scheduler (virtual time). It draws each
 // step (answers `rendered`), answers pings, and a simulated human judges
-// each action with Loftin et al.'s generative model and presses Reward or
-// Punish after a response delay. A press later than its step's window is
-// received in a later window, exactly as a late human press would be.
+// each action through the block's BlockJudge: with feedback input by Loftin
+// et al.'s generative model (Reward or Punish after a response delay), with
+// action input (SfAA) by suggesting a move for the state on screen (Raza et
+// al.'s ActionAssignmentTrainer). An input later than its step's window is
+// received in a later window, exactly as a late human one would be.
 // It presses "Finish training" when its stopping rule says so.
 
+#include "learner/trainers/action_assignment_trainer.hpp"
 #include "learner/trainers/loftin_trainer.hpp"
 #include "learner/trainers/response_delay.hpp"
 #include "server/session/clock.hpp"
 #include "server/session/peer.hpp"
 #include "server/session/scheduler.hpp"
-#include "server/simulate/cleanup_judge.hpp"
+#include "server/simulate/block_judge.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -32,13 +35,15 @@ namespace clicker::simulate {
 
 // How the simulated human treats one block.
 struct PageBehaviour {
-    std::shared_ptr<const CleanupJudge> judge;
+    std::shared_ptr<const BlockJudge> judge;
     learner::FeedbackStrategy strategy;
     bool inverted = false;            // did not understand: judges every action the wrong way round
     learner::trainers::ResponseDelay delay = learner::trainers::ResponseDelay::gamma();
     double key_share = 0.5;           // presses with the keyboard, the rest with the buttons
-    int finish_after_goal_steps = 1;  // steps watched at the goal before "Finish training"
+    int finish_progress = 2;          // "Finish training" once the judge's progress count reaches this
     int patience_steps = 150;         // "Finish training" after this many steps in any case
+    double suggestion_error = 0.1;    // action input: a suggestion is a random wrong move
+    double suggest_rate = 0.8;        // action input: suggests at all while a step is on screen
 };
 
 // What the page saw of the block.
@@ -48,6 +53,7 @@ struct PageResult {
     int close_code = 0;
     std::int64_t steps = 0;
     std::int64_t presses = 0;
+    std::int64_t suggestions = 0;
     std::int64_t acks = 0;
     std::int64_t errors = 0;
     std::string first_error;
@@ -70,6 +76,7 @@ private:
     void on_welcome(const nlohmann::json& m);
     void on_step(const nlohmann::json& m);
     void press(std::int64_t step, int value);
+    void suggest(std::int64_t step, learner::ActionId action);
     void finish(std::int64_t step);
     void reply(const std::string& type, nlohmann::json body);
     void after(double seconds, std::function<void()> fn);
@@ -79,6 +86,7 @@ private:
     PageBehaviour behaviour_;
     learner::Rng rng_;
     std::optional<learner::trainers::LoftinTrainer> trainer_;
+    std::optional<learner::trainers::ActionAssignmentTrainer> suggester_; // action-input blocks only
     std::function<void(PageResult)> done_;
     std::shared_ptr<session::TrainingSession> session_;
     session::SteadyTime opened_;
@@ -86,9 +94,10 @@ private:
     std::optional<learner::StateId> state_;
     std::int64_t next_seq_ = 0;
     bool finish_allowed_ = false;
+    bool action_input_ = false;
     bool finishing_ = false;
     bool closed_ = false;
-    int steps_at_goal_ = 0;
+    int progress_ = 0;
     std::uint64_t next_timer_ = 0;
     std::map<std::uint64_t, std::unique_ptr<session::Timer>> timers_;
 };

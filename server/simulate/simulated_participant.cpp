@@ -1,9 +1,11 @@
 #include "server/simulate/simulated_participant.hpp"
 
 #include "server/simulate/page_answers.hpp"
+#include "server/simulate/practice_driver.hpp"
 
 #include "server/flow/training_gateway.hpp"
 #include "server/net/server_context.hpp"
+#include "server/practice/practice_block.hpp"
 #include "server/session/training_session.hpp"
 #include "server/study/study.hpp"
 
@@ -24,6 +26,14 @@ learner::FeedbackStrategy draw_strategy(const TrainerConfig& t, learner::Rng& rn
     }
     std::discrete_distribution<std::size_t> d(weights.begin(), weights.end());
     return t.strategies.at(d(rng)).strategy;
+}
+
+// The count the block's judge must reach before "Finish training"
+// (BlockJudge::progress): Cleanup counts steps at the goal and finishes after
+// more than finish_after_goal_steps of them; chase counts a run of right actions.
+int finish_progress(const TrainerConfig& t, const std::string& domain)
+{
+    return domain == "chase" ? t.finish_after_correct_steps : t.finish_after_goal_steps + 1;
 }
 
 learner::trainers::ResponseDelay delay_of(const DelayConfig& d)
@@ -115,6 +125,9 @@ void SimulatedParticipant::show(const json& view)
     if (repeats_ > 3) {
         return stop("phase " + std::to_string(index) + " (" + type + ") did not advance");
     }
+    if (practice::is_practice_phase_type(type)) {
+        return run_practice(phase);
+    }
     if (study::is_training_phase_type(type)) {
         return run_block(phase);
     }
@@ -178,14 +191,17 @@ void SimulatedParticipant::run_block(const json& phase)
     behaviour.inverted = !record_.understood;
     behaviour.delay = delay_of(t.delay);
     behaviour.key_share = t.key_presses;
-    behaviour.finish_after_goal_steps = t.finish_after_goal_steps;
+    behaviour.finish_progress = finish_progress(t, assignment->block.value("domain", std::string()));
     behaviour.patience_steps = t.patience_steps;
+    behaviour.suggestion_error = t.action_assignment.error_rate;
+    behaviour.suggest_rate = t.action_assignment.suggest_rate;
     ++record_.blocks;
     auto page = std::make_shared<SimulatedPage>(services_.scheduler, behaviour, rng_(),
                                                 [self = shared_from_this()](PageResult r) {
                                                     auto& sum = self->record_.totals;
                                                     sum.steps += r.steps;
                                                     sum.presses += r.presses;
+                                                    sum.suggestions += r.suggestions;
                                                     sum.acks += r.acks;
                                                     if (sum.errors == 0 && r.errors > 0) {
                                                         sum.first_error = r.first_error;
@@ -199,6 +215,37 @@ void SimulatedParticipant::run_block(const json& phase)
                                                     self->refresh();
                                                 });
     page->connect(std::move(session));
+}
+
+void SimulatedParticipant::run_practice(const json& phase)
+{
+    const auto& a = services_.trainers->action_assignment;
+    PracticeBehaviour behaviour;
+    behaviour.error_rate = a.practice_error_rate;
+    behaviour.input_seconds_min = a.input_seconds_min;
+    behaviour.input_seconds_max = a.input_seconds_max;
+    behaviour.key_share = services_.trainers->key_presses;
+    const bool feedback = phase.value("type", "") == "practice_feedback";
+    auto driver = std::make_shared<PracticeDriver>(
+        services_.scheduler,
+        [self = shared_from_this()](http::verb method, const std::string& target, const json& body,
+                                    std::function<void(ApiResponse)> then) {
+            self->call(method, target, body, std::move(then));
+        },
+        behaviour, rng_(), [self = shared_from_this(), feedback](const PracticeResult& r) {
+            self->record_.practice_inputs += r.inputs;
+            self->record_.practice_wrong += r.wrong;
+            if (!r.problem.empty()) {
+                return self->stop(r.problem);
+            }
+            // The practice says "Correct." or "Not correct." after every
+            // answer, so whoever passed it judges the training the right way round.
+            if (feedback) {
+                self->record_.understood = true;
+            }
+            self->refresh();
+        });
+    driver->start();
 }
 
 void SimulatedParticipant::stop(std::string problem)

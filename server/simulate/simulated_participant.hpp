@@ -44,6 +44,8 @@ struct ParticipantRecord {
     int pages = 0;             // non-training pages submitted
     int blocks = 0;            // training-type blocks run
     PageResult totals;         // summed over the blocks (stop_reason: the last block's)
+    int practice_inputs = 0;   // practice moves and answers the server accepted
+    int practice_wrong = 0;    // practice answers it scored wrong
     std::string problem;       // why the simulation could not go on, if it could not
 };
 
@@ -60,6 +62,7 @@ private:
     void show(const nlohmann::json& view);
     void submit(const nlohmann::json& phase);
     void run_block(const nlohmann::json& phase);
+    void run_practice(const nlohmann::json& phase);
     void refresh();
     void stop(std::string problem = {});
     [[nodiscard]] std::string token() const;

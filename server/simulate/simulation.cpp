@@ -4,6 +4,7 @@
 #include "server/flow/flow_engine.hpp"
 #include "server/language/language_gateway.hpp"
 #include "server/net/server_context.hpp"
+#include "server/practice/practice_routes.hpp"
 #include "server/session/virtual_scheduler.hpp"
 #include "server/storage/database.hpp"
 #include "server/storage/writer.hpp"
@@ -56,6 +57,8 @@ SimulationResult run_simulation(const SimulationConfig& config, const std::funct
     }
     ctx.training_gateway = &language;
     api::add_participant_routes(ctx.routes, engine);
+    // As clicker serve does: the practice phases behind the study engine itself.
+    practice::add_practice_routes(ctx.routes, engine, writer, ctx.study, [scheduler] { return scheduler->wall_now_us(); });
     JudgeCache judges(ctx.plans, ctx.study.resources);
     const InProcessApi api(ctx.routes, ctx);
 
@@ -105,6 +108,8 @@ SimulationResult run_simulation(const SimulationConfig& config, const std::funct
         ++result.statuses[r.status.empty() ? "(none)" : r.status];
         result.steps += r.totals.steps;
         result.presses += r.totals.presses;
+        result.suggestions += r.totals.suggestions;
+        result.practice_inputs += r.practice_inputs;
         if (result.protocol_errors == 0 && r.totals.errors > 0) {
             result.first_protocol_error = r.totals.first_error;
         }

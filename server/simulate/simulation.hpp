@@ -26,6 +26,8 @@ struct SimulationResult {
     std::size_t transactions = 0;
     std::int64_t steps = 0;
     std::int64_t presses = 0;
+    std::int64_t suggestions = 0;      // SfAA action suggestions
+    std::int64_t practice_inputs = 0;  // practice moves and answers
     std::int64_t protocol_errors = 0;  // `error` messages the server sent the pages
     std::string first_protocol_error;
     std::vector<std::string> problems; // "participant N: why" for every participant that could not finish

@@ -56,6 +56,45 @@ bool whole(const json& j, const char* key, int& out, int min, int max, std::stri
     return true;
 }
 
+bool seconds_range(const json& j, const char* key, double& low, double& high, std::string& error)
+{
+    if (!j.contains(key)) {
+        return true;
+    }
+    const json& p = j[key];
+    if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number() || p[0].get<double>() < 0 ||
+        p[0].get<double>() > p[1].get<double>()) {
+        error = std::string(key) + ": expected [min, max] seconds";
+        return false;
+    }
+    low = p[0].get<double>();
+    high = p[1].get<double>();
+    return true;
+}
+
+std::string apply_action_assignment(const json& j, ActionAssignmentConfig& a)
+{
+    if (!j.is_object()) {
+        return "expected {error_rate, suggest_rate, practice_error_rate, input_seconds}";
+    }
+    for (const auto& [k, v] : j.items()) {
+        if (k != "error_rate" && k != "suggest_rate" && k != "practice_error_rate" && k != "input_seconds") {
+            return k + ": unknown field";
+        }
+    }
+    std::string e;
+    if (!probability(j, "error_rate", a.error_rate, e) || !probability(j, "suggest_rate", a.suggest_rate, e) ||
+        !probability(j, "practice_error_rate", a.practice_error_rate, e) ||
+        !seconds_range(j, "input_seconds", a.input_seconds_min, a.input_seconds_max, e)) {
+        return e;
+    }
+    // Seven right answers in a row must be possible, or the practice never ends.
+    if (a.practice_error_rate >= 1.0) {
+        return "practice_error_rate: must be below 1, or the practice can never be passed";
+    }
+    return {};
+}
+
 } // namespace
 
 std::string apply_trainer_json(const json& j, TrainerConfig& t)
@@ -65,7 +104,7 @@ std::string apply_trainer_json(const json& j, TrainerConfig& t)
     }
     static const std::vector<std::string> known{"strategies", "delay", "screening_pass", "verification_pass",
                                                 "decline_consent", "key_presses", "finish_after_goal_steps", "patience_steps", "page_seconds",
-                                                "arrival_seconds"};
+                                                "arrival_seconds", "finish_after_correct_steps", "action_assignment"};
     for (const auto& [k, v] : j.items()) {
         if (std::find(known.begin(), known.end(), k) == known.end()) {
             return k + ": unknown field";
@@ -115,17 +154,18 @@ std::string apply_trainer_json(const json& j, TrainerConfig& t)
     if (!probability(j, "screening_pass", t.screening_pass, e) || !probability(j, "verification_pass", t.verification_pass, e) ||
         !probability(j, "decline_consent", t.decline_consent, e) || !probability(j, "key_presses", t.key_presses, e) ||
         !whole(j, "finish_after_goal_steps", t.finish_after_goal_steps, 0, 1000, e) ||
-        !whole(j, "patience_steps", t.patience_steps, 1, 100000, e) || !positive(j, "arrival_seconds", t.arrival_seconds, e, true)) {
+        !whole(j, "patience_steps", t.patience_steps, 1, 100000, e) ||
+        !whole(j, "finish_after_correct_steps", t.finish_after_correct_steps, 1, 1000, e) ||
+        !positive(j, "arrival_seconds", t.arrival_seconds, e, true)) {
         return e;
     }
-    if (j.contains("page_seconds")) {
-        const json& p = j["page_seconds"];
-        if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number() || p[0].get<double>() < 0 ||
-            p[0].get<double>() > p[1].get<double>()) {
-            return "page_seconds: expected [min, max] seconds";
+    if (j.contains("action_assignment")) {
+        if (e = apply_action_assignment(j["action_assignment"], t.action_assignment); !e.empty()) {
+            return "action_assignment/" + e;
         }
-        t.page_seconds_min = p[0].get<double>();
-        t.page_seconds_max = p[1].get<double>();
+    }
+    if (!seconds_range(j, "page_seconds", t.page_seconds_min, t.page_seconds_max, e)) {
+        return e;
     }
     return {};
 }

@@ -29,6 +29,16 @@ struct DelayConfig {
     double high = 2.0;
 };
 
+// Raza et al.'s action-assignment study (Sokoban): the SfAA trainer and the
+// practice phases. SfRA blocks use the participant's Loftin strategy.
+struct ActionAssignmentConfig {
+    double error_rate = 0.1;          // SfAA: a suggestion is a random non-optimal move
+    double suggest_rate = 0.8;        // SfAA: suggests at all while a step is on screen
+    double practice_error_rate = 0.1; // practice_feedback: an answer is wrong
+    double input_seconds_min = 0.5;   // practice: time before each move or answer
+    double input_seconds_max = 2.0;
+};
+
 struct TrainerConfig {
     std::vector<StrategyShare> strategies; // drawn once per participant
     DelayConfig delay;
@@ -40,6 +50,10 @@ struct TrainerConfig {
     // and stayed this many further steps, or after `patience_steps` steps.
     int finish_after_goal_steps = 1;
     int patience_steps = 150;
+    // Chase: "Finish training" once the agent's last this-many actions were
+    // all right (in the participant's eyes), or after `patience_steps`.
+    int finish_after_correct_steps = 10;
+    ActionAssignmentConfig action_assignment;
     double page_seconds_min = 3.0;     // time spent on each non-training page
     double page_seconds_max = 25.0;
     double arrival_seconds = 2.0;      // mean gap between two participants' arrivals
