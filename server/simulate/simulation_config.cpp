@@ -74,9 +74,6 @@ bool seconds_range(const json& j, const char* key, double& low, double& high, st
 
 std::string apply_action_assignment(const json& j, ActionAssignmentConfig& a)
 {
-    if (!j.is_object()) {
-        return "expected {error_rate, suggest_rate, practice_error_rate, input_seconds}";
-    }
     for (const auto& [k, v] : j.items()) {
         if (k != "error_rate" && k != "suggest_rate" && k != "practice_error_rate" && k != "input_seconds") {
             return k + ": unknown field";
@@ -160,6 +157,9 @@ std::string apply_trainer_json(const json& j, TrainerConfig& t)
         return e;
     }
     if (j.contains("action_assignment")) {
+        if (!j["action_assignment"].is_object()) {
+            return "action_assignment: expected {error_rate, suggest_rate, practice_error_rate, input_seconds}";
+        }
         if (e = apply_action_assignment(j["action_assignment"], t.action_assignment); !e.empty()) {
             return "action_assignment/" + e;
         }

@@ -53,3 +53,32 @@ TEST(SimulationConfig, EachBadFieldIsNamed)
     EXPECT_EQ(apply_trainer_json(json::parse(R"({"page_seconds": [5, 1]})"), t), "page_seconds: expected [min, max] seconds");
     EXPECT_EQ(apply_trainer_json(json::parse("[]"), t), "expected a JSON object");
 }
+
+TEST(SimulationConfig, ChaseAndActionAssignmentSettingsHaveDefaultsAndAreChecked)
+{
+    auto t = default_trainers();
+    EXPECT_EQ(t.finish_after_correct_steps, 10);
+    EXPECT_DOUBLE_EQ(t.action_assignment.error_rate, 0.1);
+    EXPECT_DOUBLE_EQ(t.action_assignment.suggest_rate, 0.8);
+    EXPECT_DOUBLE_EQ(t.action_assignment.practice_error_rate, 0.1);
+    ASSERT_EQ(apply_trainer_json(json::parse(R"({"finish_after_correct_steps": 6,
+        "action_assignment": {"error_rate": 0.3, "suggest_rate": 1, "input_seconds": [0.1, 0.4]}})"),
+                                 t),
+              "");
+    EXPECT_EQ(t.finish_after_correct_steps, 6);
+    EXPECT_DOUBLE_EQ(t.action_assignment.error_rate, 0.3);
+    EXPECT_DOUBLE_EQ(t.action_assignment.suggest_rate, 1.0);
+    EXPECT_DOUBLE_EQ(t.action_assignment.input_seconds_max, 0.4);
+    EXPECT_DOUBLE_EQ(t.action_assignment.practice_error_rate, 0.1); // untouched
+
+    EXPECT_EQ(apply_trainer_json(json::parse(R"({"finish_after_correct_steps": 0})"), t),
+              "finish_after_correct_steps: expected a whole number from 1 to 1000");
+    EXPECT_EQ(apply_trainer_json(json::parse(R"({"action_assignment": {"error": 0.2}})"), t),
+              "action_assignment/error: unknown field");
+    EXPECT_EQ(apply_trainer_json(json::parse(R"({"action_assignment": {"suggest_rate": 2}})"), t),
+              "action_assignment/suggest_rate: expected a probability from 0 to 1");
+    EXPECT_EQ(apply_trainer_json(json::parse(R"({"action_assignment": {"practice_error_rate": 1}})"), t),
+              "action_assignment/practice_error_rate: must be below 1, or the practice can never be passed");
+    EXPECT_EQ(apply_trainer_json(json::parse(R"({"action_assignment": [0.1]})"), t),
+              "action_assignment: expected {error_rate, suggest_rate, practice_error_rate, input_seconds}");
+}
