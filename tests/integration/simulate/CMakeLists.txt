@@ -1,0 +1,11 @@
+# clicker simulate end to end: simulated participants of the chase and
+# Sokoban studies in virtual time, into a real SQLite file that `clicker
+# export` reads completely (need-for-speed's is in ../studies).
+clicker_add_test(NAME simulate_integration_test
+  SOURCES
+    simulate_action_assignment_test.cpp
+    simulate_learning_from_nothing_test.cpp
+    simulate_test_support.cpp
+  LIBS clicker_test_support SQLiteCpp
+  LABELS integration)
+add_dependencies(simulate_integration_test clicker)

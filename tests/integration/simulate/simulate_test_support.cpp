@@ -1,0 +1,50 @@
+#include "simulate_test_support.hpp"
+
+#include "server_process.hpp"
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <regex>
+
+namespace clicker::testing {
+
+std::filesystem::path fresh_simulation_dir(const std::string& name)
+{
+    const auto dir = std::filesystem::temp_directory_path() /
+                     ("clicker-simulate-" + name + "-" + std::to_string(::getpid()));
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    return dir;
+}
+
+int count(SQLite::Database& db, const std::string& sql) { return db.execAndGet(sql).getInt(); }
+
+void expect_complete_export(const std::filesystem::path& db_file, const std::filesystem::path& dir,
+                            const std::vector<std::string>& tables, std::map<std::string, int>& analysis)
+{
+    const auto exported = run_clicker({"export", "--db", db_file.string(), "--out", (dir / "out").string()});
+    ASSERT_EQ(exported.exit_code, 0) << exported.output;
+    // "out/tables/participants.csv: 200 rows"; the analysis files (steps.csv, ...) sit outside tables/.
+    std::map<std::string, int> rows;
+    const std::regex line(R"(([^\s:]+\.csv): (\d+) rows)");
+    for (std::sregex_iterator it(exported.output.begin(), exported.output.end(), line), end; it != end; ++it) {
+        const std::filesystem::path file((*it)[1].str());
+        const int n = std::stoi((*it)[2].str());
+        if (file.parent_path().filename() == "tables") {
+            rows[file.stem().string()] = n;
+        } else {
+            analysis[file.filename().string()] = n;
+        }
+    }
+    SQLite::Database db(db_file.string(), SQLite::OPEN_READONLY);
+    for (const auto& table : tables) {
+        const auto it = rows.find(table);
+        ASSERT_NE(it, rows.end()) << table << " was not exported:\n" << exported.output;
+        EXPECT_EQ(it->second, count(db, "SELECT COUNT(*) FROM " + table)) << table;
+        EXPECT_GT(it->second, 0) << table << " is empty";
+    }
+}
+
+} // namespace clicker::testing
