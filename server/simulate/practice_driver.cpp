@@ -64,9 +64,6 @@ void PracticeDriver::on_view(const ApiResponse& r, const std::string& what)
     seq_ = std::max(seq_, view.value("seq", std::int64_t{-1}));
     if (view.contains("last") && !view.value("duplicate", false)) {
         ++result_.inputs;
-        if (view["last"].value("correct", true) == false) {
-            ++result_.wrong;
-        }
     }
     if (view.value("ended", false)) {
         return end();

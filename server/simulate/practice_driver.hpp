@@ -42,7 +42,6 @@ struct PracticeBehaviour {
 
 struct PracticeResult {
     int inputs = 0;      // moves or answers the server accepted
-    int wrong = 0;       // practice_feedback answers the server scored wrong
     std::string problem; // empty when the phase ended
 };
 

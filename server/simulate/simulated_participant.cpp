@@ -234,7 +234,6 @@ void SimulatedParticipant::run_practice(const json& phase)
         },
         behaviour, rng_(), [self = shared_from_this(), feedback](const PracticeResult& r) {
             self->record_.practice_inputs += r.inputs;
-            self->record_.practice_wrong += r.wrong;
             if (!r.problem.empty()) {
                 return self->stop(r.problem);
             }

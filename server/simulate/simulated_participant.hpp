@@ -45,7 +45,6 @@ struct ParticipantRecord {
     int blocks = 0;            // training-type blocks run
     PageResult totals;         // summed over the blocks (stop_reason: the last block's)
     int practice_inputs = 0;   // practice moves and answers the server accepted
-    int practice_wrong = 0;    // practice answers it scored wrong
     std::string problem;       // why the simulation could not go on, if it could not
 };
 
