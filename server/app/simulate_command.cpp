@@ -2,6 +2,7 @@
 // time, through the server's own code (docs/SIMULATE.md), into the same
 // database a real study writes.
 #include "server/app/commands.hpp"
+#include "server/simulate/learner_table.hpp"
 #include "server/simulate/metrics_table.hpp"
 #include "server/simulate/simulation.hpp"
 #include "server/study/study.hpp"
@@ -113,9 +114,15 @@ int run_simulate(const cli::ParsedArgs& args)
     if (args.has("table")) {
         const study::StudyLoad loaded = study::load_study(config.study_dir);
         try {
-            std::cout << "\n"
-                      << simulate::format_metrics_table(
-                             simulate::metrics_table(config.db_file, loaded.study->resources.environments));
+            // Need-for-speed's metrics for Cleanup blocks, a per-learner table for chase and Sokoban blocks.
+            const auto cleanup = simulate::metrics_table(config.db_file, loaded.study->resources.environments);
+            if (!cleanup.empty()) {
+                std::cout << "\n" << simulate::format_metrics_table(cleanup);
+            }
+            const auto learners = simulate::learner_table(config.db_file);
+            if (!learners.empty()) {
+                std::cout << "\n" << simulate::format_learner_table(learners);
+            }
         } catch (const std::exception& e) {
             std::cerr << "clicker simulate: the metrics table: " << e.what() << "\n";
             return 1;
@@ -140,7 +147,7 @@ Command simulate_command()
                              {"db", "FILE", "the SQLite file to write (default data/simulated.sqlite; added to if it exists)"},
                              {"speed", "MODE", "\"virtual\" (the default and, for now, the only mode)"},
                              {"trainers", "FILE", "a JSON file with the simulated trainers' settings (docs/SIMULATE.md)"},
-                             {"table", "", "also print the need-for-speed metrics per condition and environment"},
+                             {"table", "", "also print the metrics per condition and environment (Cleanup blocks) and per learner (chase, Sokoban)"},
                              {"quiet", "", "no progress bar"},
                          },
                          {},

@@ -5,6 +5,7 @@ target_sources(clicker_server_core PRIVATE
   control_player.cpp
   in_process_api.cpp
   judge_cache.cpp
+  learner_table.cpp
   metrics_table.cpp
   page_answers.cpp
   practice_driver.cpp

@@ -84,7 +84,8 @@ std::vector<MetricsRow> metrics_table(const std::filesystem::path& db_file,
     std::map<std::pair<std::string, std::string>, Sums> sums;
     while (sessions.executeStep()) {
         const json block = json::parse(sessions.getColumn(1).getString(), nullptr, false);
-        if (!block.is_object()) {
+        // Its metrics (final MAP task, first optimal policy) are Cleanup's goal-directed ones.
+        if (!block.is_object() || block.value("domain", "") != "cleanup") {
             continue;
         }
         // The block's target task, else its environment's true task (what the block defaults to).

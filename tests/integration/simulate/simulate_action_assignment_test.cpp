@@ -6,6 +6,7 @@
 // 200 steps with presses (SfRA) or suggestions (SfAA) scored against the
 // optimal moves at the simulated trainer's rates, Q1-Q7 are answered, and
 // `clicker export` writes every row it stores.
+#include "server/simulate/learner_table.hpp"
 #include "server/simulate/simulation.hpp"
 #include "simulate_test_support.hpp"
 
@@ -104,6 +105,20 @@ TEST(ActionAssignmentSimulation, TwoHundredParticipantsLeaveEveryRowAndExportCom
     EXPECT_EQ(count(db, "SELECT COUNT(*) FROM survey_responses WHERE item_id <> 'q7_comments' AND value IS NOT NULL"),
               200 * 8);
     EXPECT_EQ(count(db, "SELECT COUNT(*) FROM survey_responses WHERE attention_check = 1 AND attention_pass = 1"), 200 * 2);
+
+    // --table's per-learner rows: SfAA and SfRA, 200 blocks of 200 steps each, with the Sokoban columns.
+    const auto table = simulate::learner_table(c.db_file);
+    ASSERT_EQ(table.size(), 2u);
+    EXPECT_EQ(table[0].learner, "q_sfaa");
+    EXPECT_EQ(table[1].learner, "q_sfra");
+    for (const auto& row : table) {
+        EXPECT_EQ(row.blocks, 200) << row.learner;
+        EXPECT_DOUBLE_EQ(row.mean_steps, 200.0) << row.learner;
+        ASSERT_TRUE(row.mean_wins && row.mean_losses && row.correct_share) << row.learner;
+        EXPECT_FALSE(row.mean_accuracy) << row.learner;
+        EXPECT_NEAR(*row.correct_share, 0.9, 0.03) << row.learner;
+    }
+    EXPECT_GT(table[0].mean_inputs, table[1].mean_inputs); // suggestions in 80% of the windows, presses in about 20%
 
     std::map<std::string, int> analysis;
     clicker::testing::expect_complete_export(c.db_file, dir,

@@ -5,6 +5,7 @@
 // four training sessions with steps, renders and scored presses, the bonus
 // rule's verdict), the simulated trainer judges as Loftin's model says and
 // stops by its rule, and `clicker export` writes every row it stores.
+#include "server/simulate/learner_table.hpp"
 #include "server/simulate/simulation.hpp"
 #include "simulate_test_support.hpp"
 
@@ -88,6 +89,18 @@ TEST(LearningFromNothingSimulation, TwoHundredParticipantsLeaveEveryRowAndExport
     EXPECT_EQ(count(db, "SELECT COUNT(*) FROM bonuses WHERE eligible = 1"),
               count(db, "SELECT COUNT(*) FROM (SELECT participant_id FROM training_sessions GROUP BY participant_id "
                         "HAVING MIN(json_extract(summary, '$.accuracy')) > 0.9)"));
+
+    // --table's per-learner rows: one per learner, 200 blocks each, with the chase columns.
+    const auto table = simulate::learner_table(c.db_file);
+    ASSERT_EQ(table.size(), 4u);
+    for (const auto& row : table) {
+        EXPECT_EQ(row.domain, "chase");
+        EXPECT_EQ(row.blocks, 200) << row.learner;
+        ASSERT_TRUE(row.mean_accuracy && row.correct_share) << row.learner;
+        EXPECT_GT(*row.mean_accuracy, 0.25) << row.learner; // better than a random policy
+        EXPECT_NEAR(*row.correct_share, 0.9, 0.03) << row.learner;
+        EXPECT_FALSE(row.mean_wins) << row.learner;
+    }
 
     std::map<std::string, int> analysis;
     clicker::testing::expect_complete_export(c.db_file, dir,
