@@ -47,14 +47,7 @@ ApiResponse parse_response(const std::string& wire)
         r.body = nlohmann::json(nlohmann::json::value_t::discarded);
         return r;
     }
-    const auto& res = parser.get();
-    r.status = static_cast<int>(res.result_int());
-    r.body = nlohmann::json::parse(res.body(), nullptr, false);
-    if (const auto it = res.find(http::field::set_cookie); it != res.end()) {
-        const std::string set(it->value());
-        r.cookie = set.substr(0, set.find(';'));
-    }
-    return r;
+    return api_response_of(parser.get());
 }
 
 } // namespace

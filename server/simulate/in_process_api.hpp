@@ -5,19 +5,12 @@
 // status, JSON body and Set-Cookie go through exactly the code a page meets.
 
 #include "server/http/route_table.hpp"
-
-#include <nlohmann/json.hpp>
+#include "server/simulate/api_response.hpp"
 
 #include <functional>
 #include <string>
 
 namespace clicker::simulate {
-
-struct ApiResponse {
-    int status = 0;
-    nlohmann::json body;  // discarded (is_discarded) if the answer was not JSON
-    std::string cookie;   // "name=value" from Set-Cookie, empty if none was set
-};
 
 class InProcessApi {
 public:

@@ -2,7 +2,6 @@
 
 #include "learner/cleanup/cleanup_world.hpp"
 #include "server/protocol/server_message.hpp"
-#include "server/session/training_session.hpp"
 
 namespace clicker::simulate {
 
@@ -20,10 +19,10 @@ SimulatedPage::SimulatedPage(std::shared_ptr<session::Scheduler> scheduler, Page
         behaviour_.strategy, behaviour_.delay, learner::Rng(rng_()));
 }
 
-void SimulatedPage::connect(std::shared_ptr<session::TrainingSession> session)
+void SimulatedPage::connect(std::shared_ptr<TrainingLink> link)
 {
-    session_ = std::move(session);
-    session_->attach(shared_from_this());
+    link_ = std::move(link);
+    link_->open(shared_from_this());
 }
 
 double SimulatedPage::page_ms() const
@@ -34,10 +33,10 @@ double SimulatedPage::page_ms() const
 
 void SimulatedPage::reply(const std::string& type, json body)
 {
-    if (closed_ || !session_) {
+    if (closed_ || !link_) {
         return;
     }
-    session_->receive(this, protocol::encode(type, std::move(body)));
+    link_->send(protocol::encode(type, std::move(body)));
 }
 
 void SimulatedPage::after(double seconds, std::function<void()> fn)
@@ -136,7 +135,7 @@ void SimulatedPage::close(int code, std::string)
     }
     closed_ = true;
     result_.close_code = code;
-    session_.reset();
+    link_.reset();
     // Cancelling inside a timer callback is safe: each timer is erased before its own callback runs.
     for (auto& [id, timer] : timers_) {
         timer->cancel();

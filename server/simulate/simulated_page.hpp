@@ -1,7 +1,8 @@
 #pragma once
 // The trainer's page of one training block, simulated: it speaks the
-// WebSocket protocol's JSON text (docs/PROTOCOL.md) to a TrainingSession as
-// a session::Peer, on the session's scheduler (virtual time). It draws each
+// WebSocket protocol's JSON text (docs/PROTOCOL.md) through a TrainingLink
+// (straight to a TrainingSession in virtual time, or a WebSocket in real
+// time) as a session::Peer, on the participant's scheduler. It draws each
 // step (answers `rendered`), answers pings, and a simulated human judges
 // each action with Loftin et al.'s generative model and presses Reward or
 // Punish after a response delay. A press later than its step's window is
@@ -14,6 +15,7 @@
 #include "server/session/peer.hpp"
 #include "server/session/scheduler.hpp"
 #include "server/simulate/cleanup_judge.hpp"
+#include "server/simulate/participant_transport.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -23,10 +25,6 @@
 #include <memory>
 #include <optional>
 #include <string>
-
-namespace clicker::session {
-class TrainingSession;
-}
 
 namespace clicker::simulate {
 
@@ -59,8 +57,8 @@ public:
     SimulatedPage(std::shared_ptr<session::Scheduler> scheduler, PageBehaviour behaviour, std::uint64_t seed,
                   std::function<void(PageResult)> done);
 
-    // Attaches to the session (as a WebSocket connection would).
-    void connect(std::shared_ptr<session::TrainingSession> session);
+    // Opens the block's connection (as the trainer's page does).
+    void connect(std::shared_ptr<TrainingLink> link);
 
     // session::Peer: called on the scheduler's thread.
     void send(std::string text) override;
@@ -80,7 +78,7 @@ private:
     learner::Rng rng_;
     std::optional<learner::trainers::LoftinTrainer> trainer_;
     std::function<void(PageResult)> done_;
-    std::shared_ptr<session::TrainingSession> session_;
+    std::shared_ptr<TrainingLink> link_;
     session::SteadyTime opened_;
     PageResult result_;
     std::optional<learner::StateId> state_;

@@ -2,9 +2,7 @@
 
 #include "server/simulate/page_answers.hpp"
 
-#include "server/flow/training_gateway.hpp"
-#include "server/net/server_context.hpp"
-#include "server/session/training_session.hpp"
+#include "server/session/peer.hpp"
 #include "server/study/study.hpp"
 
 #include <random>
@@ -49,12 +47,6 @@ SimulatedParticipant::SimulatedParticipant(Services services, int number, std::u
     sees_colours_ = std::bernoulli_distribution(t.screening_pass)(rng_);
 }
 
-std::string SimulatedParticipant::token() const
-{
-    const auto eq = cookie_.find('=');
-    return eq == std::string::npos ? std::string() : cookie_.substr(eq + 1);
-}
-
 void SimulatedParticipant::call(http::verb method, const std::string& target, const json& body,
                                 std::function<void(ApiResponse)> then)
 {
@@ -62,7 +54,7 @@ void SimulatedParticipant::call(http::verb method, const std::string& target, co
     // The answer may come from the writer thread after a commit: virtual
     // time waits for it, and the rest runs back on the scheduler.
     scheduler->hold();
-    services_.api->call(method, target, body.is_null() ? std::string() : body.dump(), cookie_,
+    services_.transport->call(method, target, body.is_null() ? std::string() : body.dump(), cookie_,
                         [self = shared_from_this(), scheduler, then = std::move(then)](ApiResponse r) {
                             scheduler->post([self, scheduler, then, r = std::move(r)] {
                                 scheduler->release();
@@ -149,27 +141,14 @@ void SimulatedParticipant::submit(const json& phase)
 
 void SimulatedParticipant::run_block(const json& phase)
 {
-    auto& ctx = *services_.context;
-    // What the WebSocket endpoint does on upgrade (server/net/websocket_session.cpp).
-    const auto assignment = ctx.training_gateway->current_training(token());
-    if (!assignment) {
-        return stop("no training block is open for phase " + std::to_string(phase.value("index", -1)));
+    auto opening = services_.transport->open_training(cookie_, phase);
+    if (!opening.link) {
+        return stop(opening.problem);
     }
-    auto judge = services_.judges->for_block(assignment->block);
+    auto judge = services_.judges->for_block(opening.block);
     if (!judge) {
-        return stop("the simulated trainer cannot judge a " + assignment->block.value("domain", std::string("?")) +
+        return stop("the simulated trainer cannot judge a " + opening.block.value("domain", std::string("?")) +
                     " block yet");
-    }
-    session::SessionServices services{ctx.writer,           ctx.training_gateway,       &ctx.plans,
-                                      &ctx.study.resources, &ctx.training_sessions, &ctx.step_lateness};
-    bool created = false;
-    auto session = ctx.training_sessions.find_or_create(session::TrainingSession::key_of(*assignment), [&] {
-        created = true;
-        ++ctx.counters.sessions_started;
-        return std::make_shared<session::TrainingSession>(services, *assignment, services_.scheduler);
-    });
-    if (created) {
-        session->start();
     }
     const TrainerConfig& t = *services_.trainers;
     PageBehaviour behaviour;
@@ -198,7 +177,7 @@ void SimulatedParticipant::run_block(const json& phase)
                                                     }
                                                     self->refresh();
                                                 });
-    page->connect(std::move(session));
+    page->connect(std::move(opening.link));
 }
 
 void SimulatedParticipant::stop(std::string problem)

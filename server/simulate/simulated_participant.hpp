@@ -1,14 +1,15 @@
 #pragma once
 // One simulated participant, start to end, through the same server code a
-// browser uses: the participant API routes (a Prolific-style landing query,
-// then each page's answers as the page would submit them) and, for every
-// training-type phase, a SimulatedPage on a TrainingSession found or made
-// exactly as the WebSocket endpoint does. Everything runs on the
-// simulation's scheduler; work done elsewhere (the writer) holds virtual time.
+// browser uses: the participant API (a Prolific-style landing query, then
+// each page's answers as the page would submit them) and, for every
+// training-type phase, a SimulatedPage on the block's training connection,
+// both through a ParticipantTransport (in process or over the network).
+// Everything runs on the participant's scheduler; in virtual time, work done
+// elsewhere (the writer) holds it.
 
 #include "learner/core/types.hpp"
-#include "server/simulate/in_process_api.hpp"
 #include "server/simulate/judge_cache.hpp"
+#include "server/simulate/participant_transport.hpp"
 #include "server/simulate/simulated_page.hpp"
 #include "server/simulate/simulation_config.hpp"
 
@@ -18,9 +19,6 @@
 #include <memory>
 #include <string>
 
-namespace clicker::net {
-struct ServerContext;
-}
 namespace clicker::session {
 class Scheduler;
 }
@@ -29,8 +27,7 @@ namespace clicker::simulate {
 
 // What the simulation shares with every participant; all outlive them.
 struct Services {
-    const InProcessApi* api = nullptr;
-    net::ServerContext* context = nullptr;
+    ParticipantTransport* transport = nullptr;
     std::shared_ptr<session::Scheduler> scheduler;
     JudgeCache* judges = nullptr;
     const TrainerConfig* trainers = nullptr;
@@ -62,7 +59,6 @@ private:
     void run_block(const nlohmann::json& phase);
     void refresh();
     void stop(std::string problem = {});
-    [[nodiscard]] std::string token() const;
 
     Services services_;
     learner::Rng rng_;

@@ -5,6 +5,7 @@
 #include "server/language/language_gateway.hpp"
 #include "server/net/server_context.hpp"
 #include "server/session/virtual_scheduler.hpp"
+#include "server/simulate/in_process_transport.hpp"
 #include "server/storage/database.hpp"
 #include "server/storage/writer.hpp"
 #include "server/study/study.hpp"
@@ -58,8 +59,9 @@ SimulationResult run_simulation(const SimulationConfig& config, const std::funct
     api::add_participant_routes(ctx.routes, engine);
     JudgeCache judges(ctx.plans, ctx.study.resources);
     const InProcessApi api(ctx.routes, ctx);
+    InProcessTransport transport(api, ctx, scheduler);
 
-    Services services{&api, &ctx, scheduler, &judges, &config.trainers};
+    Services services{&transport, scheduler, &judges, &config.trainers};
     SimulationResult result;
     result.participants.resize(static_cast<std::size_t>(config.participants));
     int finished = 0;
