@@ -1,8 +1,10 @@
 // clicker simulate: N simulated participants through a study in virtual
 // time, through the server's own code (docs/SIMULATE.md), into the same
-// database a real study writes.
+// database a real study writes; or, with --connect, in real time against a
+// running clicker serve (the load generator).
 #include "server/app/commands.hpp"
 #include "server/simulate/metrics_table.hpp"
+#include "server/simulate/network_simulation.hpp"
 #include "server/simulate/simulation.hpp"
 #include "server/study/study.hpp"
 
@@ -11,6 +13,7 @@
 #include <unistd.h>
 
 #include <charconv>
+#include <cstdio>
 #include <fstream>
 #include <iostream>
 
@@ -29,6 +32,17 @@ std::optional<T> whole_number(const std::string& text, T min, T max)
     return v;
 }
 
+// A rate in participants per second, or nullopt.
+std::optional<double> positive_number(const std::string& text)
+{
+    double v = 0.0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+    if (ec != std::errc{} || end != text.data() + text.size() || !(v > 0.0) || v > 1e6) {
+        return std::nullopt;
+    }
+    return v;
+}
+
 void draw_bar(int done, int total)
 {
     constexpr int width = 40;
@@ -36,6 +50,113 @@ void draw_bar(int done, int total)
     std::cerr << "\r  [" << std::string(static_cast<std::size_t>(filled), '#')
               << std::string(static_cast<std::size_t>(width - filled), '.') << "] " << done << "/" << total
               << " participants" << std::flush;
+}
+
+void print_outcomes(const simulate::SimulationResult& result)
+{
+    std::cout << "outcomes:";
+    for (const auto& [status, n] : result.statuses) {
+        std::cout << " " << status << "=" << n;
+    }
+    std::cout << "\n";
+}
+
+void print_training(const simulate::SimulationResult& result)
+{
+    std::cout << "training: " << result.steps << " steps, " << result.presses << " presses, "
+              << result.protocol_errors << " protocol errors"
+              << (result.first_protocol_error.empty() ? "" : " (the first: " + result.first_protocol_error + ")") << "\n";
+}
+
+std::string ms(double v)
+{
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.1f", v);
+    return buf;
+}
+
+std::string bucket(std::int64_t le_us)
+{
+    return le_us < 0 ? std::string("> 50 ms") : "<= " + ms(static_cast<double>(le_us) / 1000.0) + " ms";
+}
+
+int run_connected(const cli::ParsedArgs& args, simulate::SimulationConfig& config, bool terminal)
+{
+    auto options = simulate::parse_connect_url(*args.get("connect"));
+    if (!options) {
+        std::cerr << "clicker simulate: --connect: expected ws://HOST:PORT (the address clicker serve listens on)\n";
+        return 2;
+    }
+    // The participants are stored by the server, in its database.
+    if (args.has("db") || args.has("table")) {
+        std::cerr << "clicker simulate: --" << (args.has("db") ? "db" : "table")
+                  << " cannot be used with --connect: the participants go into the server's database (its --db); "
+                     "read it with clicker export --db FILE\n";
+        return 2;
+    }
+    if (args.has("speed")) {
+        std::cerr << "clicker simulate: --speed cannot be used with --connect, which always runs in real time\n";
+        return 2;
+    }
+    const double arrival_s = config.trainers.arrival_seconds;
+    options->arrivals_per_second = arrival_s > 0 ? 1.0 / arrival_s : 0.0;
+    if (const auto rate = args.get("rate")) {
+        const auto r = positive_number(*rate);
+        if (!r) {
+            std::cerr << "clicker simulate: --rate must be a number of participants per second above 0\n";
+            return 2;
+        }
+        options->arrivals_per_second = *r;
+    }
+    simulate::NetworkSimulationResult result;
+    try {
+        result = simulate::run_network_simulation(config, *options, terminal ? std::function<void(int, int)>(draw_bar) : nullptr);
+    } catch (const std::exception& e) {
+        std::cerr << (terminal ? "\n" : "") << "clicker simulate: " << e.what() << "\n";
+        return 1;
+    }
+    if (terminal) {
+        std::cerr << "\r\033[K";
+    }
+    const auto& run = result.run;
+    const auto& load = result.load;
+    const double seconds = run.virtual_seconds > 0 ? run.virtual_seconds : 1.0;
+    std::cout << "simulated " << config.participants << " participants of " << config.study_dir.string() << " (seed "
+              << config.seed << ") against " << *args.get("connect") << " in real time: " << ms(run.wall_seconds)
+              << " s; arrivals "
+              << (options->arrivals_per_second > 0 ? ms(options->arrivals_per_second) + "/s" : std::string("all at once"))
+              << "\n";
+    print_outcomes(run);
+    print_training(run);
+    std::cout << "load: " << load.requests << " HTTP requests (" << ms(static_cast<double>(load.requests) / seconds)
+              << "/s), " << load.ws_connections << " WebSockets, " << load.ws_received << " messages received ("
+              << ms(static_cast<double>(load.ws_received) / seconds) << "/s) and " << load.ws_sent << " sent ("
+              << ms(static_cast<double>(load.ws_sent) / seconds) << "/s) over " << ms(seconds) << " s\n";
+    const auto& h = load.http_latency_ms;
+    std::cout << "HTTP latency (connect to full answer): p50 " << ms(h.p50) << " ms, p95 " << ms(h.p95) << " ms, p99 "
+              << ms(h.p99) << " ms, max " << ms(h.max) << " ms\n";
+    const auto& l = load.step_lateness_ms;
+    std::cout << "step lateness seen by the pages (fixed-speed blocks, against each block's most punctual step): "
+              << l.count << " steps, p50 " << ms(l.p50) << " ms, p95 " << ms(l.p95) << " ms, p99 " << ms(l.p99)
+              << " ms, max " << ms(l.max) << " ms\n";
+    const auto& s = result.server_lateness;
+    std::cout << "server send lateness (/healthz, due to sent): " << s.steps << " steps, p50 " << bucket(s.p50_le_us)
+              << ", p99 " << bucket(s.p99_le_us) << "\n";
+    std::cout << "server: " << run.write_jobs << " write jobs in " << run.transactions << " transactions, "
+              << result.server_failed_writes << " failed writes, " << result.server_rejected_messages
+              << " rejected messages\n";
+    std::cout << "failures:";
+    if (load.failures.empty()) {
+        std::cout << " none";
+    }
+    for (const auto& [kind, n] : load.failures) {
+        std::cout << " " << kind << "=" << n;
+    }
+    std::cout << "\n";
+    for (const auto& p : run.problems) {
+        std::cout << "problem: " << p << "\n";
+    }
+    return run.problems.empty() && load.failures.empty() ? 0 : 1;
 }
 
 int run_simulate(const cli::ParsedArgs& args)
@@ -56,9 +177,14 @@ int run_simulate(const cli::ParsedArgs& args)
         return 2;
     }
     config.seed = *seed;
-    if (args.get_or("speed", "virtual") != "virtual") {
-        std::cerr << "clicker simulate: --speed: only \"virtual\" is available (real time against a running server, "
-                     "--connect, is not built yet)\n";
+    if (!args.has("connect") && args.get_or("speed", "virtual") != "virtual") {
+        std::cerr << "clicker simulate: --speed: only \"virtual\" runs in process; real time needs a running server "
+                     "(--connect ws://HOST:PORT)\n";
+        return 2;
+    }
+    if (!args.has("connect") && args.has("rate")) {
+        std::cerr << "clicker simulate: --rate needs --connect (in virtual time, arrivals follow arrival_seconds of "
+                     "--trainers)\n";
         return 2;
     }
     if (const auto file = args.get("trainers")) {
@@ -77,6 +203,9 @@ int run_simulate(const cli::ParsedArgs& args)
     // Session and flow errors are logged; the summary counts the problems.
     spdlog::set_level(spdlog::level::warn);
     const bool terminal = isatty(STDERR_FILENO) != 0 && !args.has("quiet");
+    if (args.has("connect")) {
+        return run_connected(args, config, terminal);
+    }
     simulate::SimulationResult result;
     try {
         result = simulate::run_simulation(config, terminal ? std::function<void(int, int)>(draw_bar) : nullptr);
@@ -90,17 +219,13 @@ int run_simulate(const cli::ParsedArgs& args)
     std::cout << "simulated " << config.participants << " participants of " << config.study_dir.string() << " (seed "
               << config.seed << ") in " << result.wall_seconds << " s; virtual time "
               << result.virtual_seconds / 3600.0 << " h\n";
-    std::cout << "outcomes:";
-    for (const auto& [status, n] : result.statuses) {
-        std::cout << " " << status << "=" << n;
-    }
-    std::cout << "\ncells (completed + active):";
+    print_outcomes(result);
+    std::cout << "cells (completed + active):";
     for (std::size_t i = 0; i < result.cell_fill.size(); ++i) {
         std::cout << " " << i << ":" << result.cell_fill[i];
     }
-    std::cout << "\ntraining: " << result.steps << " steps, " << result.presses << " presses, "
-              << result.protocol_errors << " protocol errors"
-              << (result.first_protocol_error.empty() ? "" : " (the first: " + result.first_protocol_error + ")") << "\n";
+    std::cout << "\n";
+    print_training(result);
     std::cout << "writes: " << result.write_jobs << " jobs in " << result.transactions << " transactions\n";
     std::cout << "database: " << config.db_file.string() << " (clicker export --db " << config.db_file.string()
               << " --out DIR)\n";
@@ -128,16 +253,19 @@ Command simulate_command()
     return Command{
         cli::CommandSpec{"simulate",
                          "Run simulated participants through a study in virtual time, through the server's own "
-                         "participant API and training sessions, into the database a real study writes "
-                         "(docs/SIMULATE.md).",
+                         "participant API and training sessions, into the database a real study writes; or, with "
+                         "--connect, in real time over HTTP and WebSockets against a running clicker serve, as a "
+                         "load test (docs/SIMULATE.md).",
                          {
                              {"study", "DIR", "the study folder (default: studies/need-for-speed)"},
                              {"participants", "N", "how many participants (default 100)"},
                              {"seed", "S", "the seed of the simulated participants (default 1)"},
-                             {"db", "FILE", "the SQLite file to write (default data/simulated.sqlite; added to if it exists)"},
-                             {"speed", "MODE", "\"virtual\" (the default and, for now, the only mode)"},
+                             {"db", "FILE", "the SQLite file to write (default data/simulated.sqlite; added to if it exists); not with --connect"},
+                             {"speed", "MODE", "\"virtual\" (the default; --connect runs in real time)"},
+                             {"connect", "ws://HOST:PORT", "run in real time against clicker serve at HOST:PORT (its database, its study: give --study the same folder)"},
+                             {"rate", "P", "with --connect: participants arriving per second, Poisson (default 1 / arrival_seconds of the trainers, 0.5)"},
                              {"trainers", "FILE", "a JSON file with the simulated trainers' settings (docs/SIMULATE.md)"},
-                             {"table", "", "also print the need-for-speed metrics per condition and environment"},
+                             {"table", "", "also print the need-for-speed metrics per condition and environment (not with --connect)"},
                              {"quiet", "", "no progress bar"},
                          },
                          {},

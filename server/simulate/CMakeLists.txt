@@ -1,14 +1,20 @@
-# server/simulate: clicker simulate (simulated participants in virtual time).
+# server/simulate: clicker simulate (simulated participants, in virtual time or
+# in real time against a running server).
 target_sources(clicker_server_core PRIVATE
   api_response.cpp
   cleanup_judge.cpp
+  http_exchange.cpp
   in_process_api.cpp
   in_process_transport.cpp
   judge_cache.cpp
+  load_stats.cpp
   metrics_table.cpp
+  network_simulation.cpp
+  network_transport.cpp
   page_answers.cpp
   simulated_page.cpp
   simulated_participant.cpp
   simulation.cpp
   simulation_config.cpp
+  ws_training_link.cpp
 )

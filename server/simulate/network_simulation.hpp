@@ -1,0 +1,52 @@
+#pragma once
+// `clicker simulate --connect ws://HOST:PORT`: the same simulated participants
+// in real time against a running `clicker serve`, over HTTP and WebSockets
+// as browsers (this is also the load generator). The database is the
+// server's; the client loads the study only for its environments (the
+// simulated humans' judges) and checks it is the study the server runs.
+
+#include "server/simulate/load_stats.hpp"
+#include "server/simulate/simulation.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <optional>
+#include <string>
+
+namespace clicker::simulate {
+
+struct NetworkOptions {
+    std::string host;
+    std::string port;
+    double arrivals_per_second = 0.5; // Poisson arrivals at this rate
+    int threads = 2;                  // client I/O threads
+};
+
+// "ws://HOST:PORT" (an optional trailing "/"), or nullopt.
+[[nodiscard]] std::optional<NetworkOptions> parse_connect_url(const std::string& url);
+
+// The server's own step send lateness (due -> handed to the connection)
+// over the run, from the difference of /healthz's histograms before and after.
+struct ServerLateness {
+    std::int64_t steps = 0;
+    std::int64_t p50_le_us = 0; // the bucket bounds holding the median and the 99th percentile;
+    std::int64_t p99_le_us = 0; // -1: above the last bound (50 ms)
+};
+
+struct NetworkSimulationResult {
+    // virtual_seconds is real time here; write_jobs and transactions are the
+    // server's writer over the run (from /healthz); cell_fill is left empty
+    // (the dashboard shows it).
+    SimulationResult run;
+    LoadReport load;
+    ServerLateness server_lateness;
+    std::int64_t server_rejected_messages = 0; // /healthz messages_rejected over the run (rate limits, refusals)
+    std::int64_t server_failed_writes = 0;     // /healthz db.failed_jobs over the run
+};
+
+// Throws std::runtime_error for a study that does not load, a server that
+// cannot be reached, or a server running another study.
+[[nodiscard]] NetworkSimulationResult run_network_simulation(const SimulationConfig& config, const NetworkOptions& options,
+                                                             const std::function<void(int done, int total)>& progress = {});
+
+} // namespace clicker::simulate

@@ -1,0 +1,87 @@
+#include "server/simulate/network_transport.hpp"
+
+#include "server/session/scheduler.hpp"
+#include "server/simulate/http_exchange.hpp"
+#include "server/simulate/load_stats.hpp"
+
+#include <chrono>
+
+namespace clicker::simulate {
+
+namespace http = net::http;
+
+namespace {
+
+// The server answers a participant request after one commit; a request this
+// slow has failed as far as a participant is concerned.
+constexpr std::chrono::seconds request_timeout{30};
+
+const nlohmann::json* member(const nlohmann::json& j, const char* key)
+{
+    if (!j.is_object()) {
+        return nullptr;
+    }
+    const auto it = j.find(key);
+    return it == j.end() ? nullptr : &*it;
+}
+
+} // namespace
+
+NetworkTransport::NetworkTransport(net::asio::io_context& ioc, WsTarget server,
+                                   std::shared_ptr<session::Scheduler> scheduler, LoadStats& stats)
+    : ioc_(ioc), server_(std::move(server)), scheduler_(std::move(scheduler)), stats_(stats)
+{
+}
+
+void NetworkTransport::call(http::verb method, const std::string& target, const std::string& body,
+                            const std::string& cookie, std::function<void(ApiResponse)> done)
+{
+    http::request<http::string_body> req{method, target, 11};
+    req.set(http::field::host, server_.host);
+    req.set(http::field::user_agent, "clicker-simulate");
+    if (!cookie.empty()) {
+        req.set(http::field::cookie, cookie);
+    }
+    if (!body.empty()) {
+        req.set(http::field::content_type, "application/json");
+        req.body() = body;
+    }
+    req.keep_alive(false);
+    req.prepare_payload();
+    const auto started = std::chrono::steady_clock::now();
+    HttpExchange::run(ioc_, server_.endpoint, std::move(req), request_timeout,
+                      [this, started, what = std::string(http::to_string(method)) + " " + target,
+                       done = std::move(done)](std::optional<http::response<http::string_body>> res, std::string error) {
+                          if (!res) {
+                              stats_.add_failure("http " + error.substr(0, error.find(':')));
+                              // Status 0 and the reason as the body, so the participant's problem names it.
+                              return done(ApiResponse{0, {{"error", what + ": " + error}}, {}});
+                          }
+                          stats_.add_request(
+                              std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count());
+                          if (res->result_int() >= 400) {
+                              stats_.add_failure("http status " + std::to_string(res->result_int()));
+                          }
+                          done(api_response_of(*res));
+                      });
+}
+
+TrainingOpening NetworkTransport::open_training(const std::string& cookie, const nlohmann::json& phase)
+{
+    // The server's answers are parsed without trusting their shape (json::value throws on a wrong type).
+    const nlohmann::json* params = member(phase, "params");
+    const nlohmann::json* block = params ? member(*params, "block") : nullptr;
+    if (!block || !block->is_object()) {
+        return {{}, nullptr, "the flow's view of the training phase has no block"};
+    }
+    std::optional<double> fixed_ms;
+    const nlohmann::json* speed = member(*block, "speed");
+    const nlohmann::json* model = speed ? member(*speed, "model") : nullptr;
+    const nlohmann::json* interval = speed ? member(*speed, "interval_ms") : nullptr;
+    if (model && *model == "fixed" && interval && interval->is_number() && interval->get<double>() > 0) {
+        fixed_ms = interval->get<double>();
+    }
+    return {*block, std::make_shared<WsTrainingLink>(ioc_, server_, cookie, scheduler_, fixed_ms, stats_), {}};
+}
+
+} // namespace clicker::simulate

@@ -1,0 +1,123 @@
+// `clicker simulate --connect`: five simulated participants of a one-block
+// study run in real time against a real `clicker serve` (127.0.0.1, an
+// ephemeral port, a real SQLite file) and complete; the server's database
+// holds their participants, training sessions, steps and presses, and the
+// summary's counts match those rows. The options that make no sense against
+// a server are refused.
+#include "server_process.hpp"
+
+#include <SQLiteCpp/Database.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <regex>
+
+using clicker::testing::run_clicker;
+using clicker::testing::ServerProcess;
+using clicker::testing::temp_dir;
+
+namespace {
+
+// tests/fixtures/one-block-study with faster steps (250 and 400 ms instead
+// of 500 and 2000), so a block of the trainers' 20-step patience takes
+// seconds; its two speed conditions still exercise balanced assignment.
+std::filesystem::path fast_study(const std::filesystem::path& dir)
+{
+    const auto study = dir / "study";
+    std::filesystem::copy(std::filesystem::path(CLICKER_SOURCE_DIR) / "tests" / "fixtures" / "one-block-study", study,
+                          std::filesystem::copy_options::recursive);
+    std::ifstream in(study / "study.json");
+    auto j = nlohmann::json::parse(in);
+    in.close();
+    auto& levels = j["design"]["between"][0]["levels"];
+    levels[0]["values"]["step_interval_ms"] = 250;
+    levels[1]["values"]["step_interval_ms"] = 400;
+    std::ofstream(study / "study.json") << j.dump(2);
+    return study;
+}
+
+std::filesystem::path fast_trainers(const std::filesystem::path& dir)
+{
+    const auto file = dir / "trainers.json";
+    std::ofstream(file) << R"({"page_seconds": [0.2, 0.6], "patience_steps": 20, "verification_pass": 1.0,
+                              "screening_pass": 1.0})";
+    return file;
+}
+
+// The number after `prefix` in the summary, or -1.
+long long number_after(const std::string& output, const std::string& prefix)
+{
+    const std::regex pattern(prefix + R"((\d+))");
+    std::smatch m;
+    return std::regex_search(output, m, pattern) ? std::stoll(m[1].str()) : -1;
+}
+
+int count(SQLite::Database& db, const std::string& sql) { return db.execAndGet(sql).getInt(); }
+
+} // namespace
+
+TEST(SimulateConnect, FiveParticipantsCompleteInRealTimeAgainstARunningServer)
+{
+    const auto dir = temp_dir("simulate-connect");
+    const auto study = fast_study(dir);
+    ServerProcess server(dir / "server.sqlite", {"--study", study.string()});
+    const std::string url = "ws://127.0.0.1:" + std::to_string(server.port());
+
+    const auto run = run_clicker({"simulate", "--study", study.string(), "--connect", url, "--participants", "5",
+                                  "--rate", "5", "--seed", "7", "--trainers", fast_trainers(dir).string(), "--quiet"});
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+    EXPECT_NE(run.output.find("outcomes: completed=5\n"), std::string::npos) << run.output;
+    EXPECT_NE(run.output.find("failures: none"), std::string::npos) << run.output;
+    EXPECT_NE(run.output.find(" 0 protocol errors"), std::string::npos) << run.output;
+    EXPECT_EQ(number_after(run.output, R"(load: \d+ HTTP requests \([0-9.]+/s\), )"), 5) << run.output; // WebSockets
+    const long long steps = number_after(run.output, "training: ");
+    const long long presses = number_after(run.output, R"(training: \d+ steps, )");
+    ASSERT_GT(steps, 0) << run.output;
+    // Five blocks of at least a few steps each, and at most 20 (the patience) plus the finish delay's steps.
+    EXPECT_GE(steps, 5 * 2);
+    EXPECT_LE(steps, 5 * 30);
+    EXPECT_EQ(server.stop(), 0);
+
+    SQLite::Database db(server.db_file().string(), SQLite::OPEN_READONLY);
+    // Ids carry the seed (S7) and the run (R<unix seconds>).
+    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM external_ids WHERE external_id LIKE 'SIMS7R%'"), 5);
+    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM participants WHERE status = 'completed'"), 5);
+    EXPECT_EQ(count(db, "SELECT COUNT(DISTINCT cell) FROM participants"), 2); // balanced over both speeds
+    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_sessions WHERE stop_reason = 'finish_button'"), 5);
+    EXPECT_EQ(count(db, "SELECT COUNT(DISTINCT session_id) FROM training_steps"), 5);
+    // Every step the pages drew is a stored step (the page sees a step only after the server sent it).
+    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_steps"), steps);
+    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_renders"), steps);
+    // A press sent after the block ended is not stored, so at most as many as were sent.
+    const int stored = count(db, "SELECT COUNT(*) FROM training_feedback");
+    EXPECT_GT(stored, 0);
+    EXPECT_LE(stored, presses);
+}
+
+TEST(SimulateConnect, RefusesOptionsThatBelongToTheServer)
+{
+    const auto db = run_clicker({"simulate", "--connect", "ws://127.0.0.1:9", "--db", "/tmp/never.sqlite"});
+    EXPECT_EQ(db.exit_code, 2);
+    EXPECT_NE(db.output.find("--db cannot be used with --connect"), std::string::npos) << db.output;
+    const auto url = run_clicker({"simulate", "--connect", "http://127.0.0.1:9"});
+    EXPECT_EQ(url.exit_code, 2);
+    EXPECT_NE(url.output.find("expected ws://HOST:PORT"), std::string::npos) << url.output;
+    const auto rate = run_clicker({"simulate", "--rate", "2"});
+    EXPECT_EQ(rate.exit_code, 2);
+    EXPECT_NE(rate.output.find("--rate needs --connect"), std::string::npos) << rate.output;
+}
+
+TEST(SimulateConnect, ANoServerAtTheAddressIsReportedNotWaitedFor)
+{
+    // A port that was just free: nothing listens there.
+    boost::asio::io_context ioc;
+    boost::asio::ip::tcp::acceptor probe(ioc, {boost::asio::ip::make_address("127.0.0.1"), 0});
+    const auto port = probe.local_endpoint().port();
+    probe.close();
+    const auto run = run_clicker({"simulate", "--study", std::string(CLICKER_SOURCE_DIR) + "/tests/fixtures/one-block-study",
+                                  "--connect", "ws://127.0.0.1:" + std::to_string(port), "--participants", "1", "--quiet"});
+    EXPECT_EQ(run.exit_code, 1);
+    EXPECT_NE(run.output.find("cannot reach clicker serve at 127.0.0.1:" + std::to_string(port)), std::string::npos)
+        << run.output;
+}
