@@ -1,12 +1,19 @@
-# server/simulate: clicker simulate (simulated participants in virtual time).
+# server/simulate: clicker simulate (simulated participants, in virtual time or
+# in real time against a running server).
 target_sources(clicker_server_core PRIVATE
+  api_response.cpp
   chase_judge.cpp
   cleanup_judge.cpp
   control_player.cpp
+  http_exchange.cpp
   in_process_api.cpp
+  in_process_transport.cpp
   judge_cache.cpp
   learner_table.cpp
+  load_stats.cpp
   metrics_table.cpp
+  network_simulation.cpp
+  network_transport.cpp
   page_answers.cpp
   practice_driver.cpp
   simulated_page.cpp
@@ -14,4 +21,5 @@ target_sources(clicker_server_core PRIVATE
   simulation.cpp
   simulation_config.cpp
   sokoban_judge.cpp
+  ws_training_link.cpp
 )

@@ -1,7 +1,8 @@
 #pragma once
 // The trainer's page of one training block, simulated: it speaks the
-// WebSocket protocol's JSON text (docs/PROTOCOL.md) to a TrainingSession as
-// a session::Peer, on the session's scheduler (virtual time). It draws each
+// WebSocket protocol's JSON text (docs/PROTOCOL.md) through a TrainingLink
+// (straight to a TrainingSession in virtual time, or a WebSocket in real
+// time) as a session::Peer, on the participant's scheduler. It draws each
 // step (answers `rendered`), answers pings, and a simulated human judges
 // each action through the block's BlockJudge: with feedback input by Loftin
 // et al.'s generative model (Reward or Punish after a response delay), with
@@ -17,6 +18,7 @@
 #include "server/session/peer.hpp"
 #include "server/session/scheduler.hpp"
 #include "server/simulate/block_judge.hpp"
+#include "server/simulate/participant_transport.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -26,10 +28,6 @@
 #include <memory>
 #include <optional>
 #include <string>
-
-namespace clicker::session {
-class TrainingSession;
-}
 
 namespace clicker::simulate {
 
@@ -65,8 +63,8 @@ public:
     SimulatedPage(std::shared_ptr<session::Scheduler> scheduler, PageBehaviour behaviour, std::uint64_t seed,
                   std::function<void(PageResult)> done);
 
-    // Attaches to the session (as a WebSocket connection would).
-    void connect(std::shared_ptr<session::TrainingSession> session);
+    // Opens the block's connection (as the trainer's page does).
+    void connect(std::shared_ptr<TrainingLink> link);
 
     // session::Peer: called on the scheduler's thread.
     void send(std::string text) override;
@@ -88,7 +86,7 @@ private:
     std::optional<learner::trainers::LoftinTrainer> trainer_;
     std::optional<learner::trainers::ActionAssignmentTrainer> suggester_; // action-input blocks only
     std::function<void(PageResult)> done_;
-    std::shared_ptr<session::TrainingSession> session_;
+    std::shared_ptr<TrainingLink> link_;
     session::SteadyTime opened_;
     PageResult result_;
     std::optional<learner::StateId> state_;

@@ -6,6 +6,7 @@
 #include "server/net/server_context.hpp"
 #include "server/practice/practice_routes.hpp"
 #include "server/session/virtual_scheduler.hpp"
+#include "server/simulate/in_process_transport.hpp"
 #include "server/storage/database.hpp"
 #include "server/storage/writer.hpp"
 #include "server/study/seeds.hpp"
@@ -69,8 +70,9 @@ SimulationResult run_simulation(const SimulationConfig& config, const std::funct
     practice::add_practice_routes(ctx.routes, engine, writer, ctx.study, [scheduler] { return scheduler->wall_now_us(); });
     JudgeCache judges(ctx.plans, ctx.study.resources);
     const InProcessApi api(ctx.routes, ctx);
+    InProcessTransport transport(api, ctx, scheduler);
 
-    Services services{&api, &ctx, scheduler, &judges, &config.trainers};
+    Services services{&transport, scheduler, &judges, &config.trainers};
     SimulationResult result;
     result.participants.resize(static_cast<std::size_t>(config.participants));
     int finished = 0;

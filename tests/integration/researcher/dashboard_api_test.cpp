@@ -178,7 +178,7 @@ TEST(DashboardApi, EveryDashboardRouteRefusesWithoutASession)
         {http::verb::get, "/researcher/downloads.js"},
     };
     for (const auto& [verb, target] : routes) {
-        for (const std::string cookie : {std::string(), std::string("clicker_researcher=") + std::string(64, 'b')}) {
+        for (const std::string& cookie : {std::string(), std::string("clicker_researcher=") + std::string(64, 'b')}) {
             Headers headers;
             if (!cookie.empty()) {
                 headers.emplace_back("Cookie", cookie);

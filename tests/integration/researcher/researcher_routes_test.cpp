@@ -87,7 +87,7 @@ TEST(ResearcherRoutes, EveryRouteRefusesWithoutASession)
     const auto dir = clicker::testing::temp_dir("researcher");
     ServerProcess server(prepared_db(dir));
     for (const auto& [verb, target] : guarded_routes) {
-        for (const std::string cookie : {std::string(), "clicker_researcher=" + std::string(64, 'a'), std::string("clicker_researcher=junk")}) {
+        for (const std::string& cookie : {std::string(), "clicker_researcher=" + std::string(64, 'a'), std::string("clicker_researcher=junk")}) {
             std::vector<std::pair<std::string, std::string>> headers;
             if (!cookie.empty()) {
                 headers.emplace_back("Cookie", cookie);
