@@ -750,10 +750,44 @@ void TrainingSession::ack_after_queue(std::int64_t seq)
     });
 }
 
+void TrainingSession::keep_after_end(const LateInput& in)
+{
+    seen_seqs_.insert(in.seq);
+    store(
+        [id = id_, in](SQLite::Database& db) {
+            // OR IGNORE: a resend after a restart (seen_seqs_ is not rebuilt for these).
+            storage::Prepared s(db, "INSERT OR IGNORE INTO training_inputs_after_end (session_id, client_seq, kind, "
+                                    "shown_step, value, action, input, client_time_ms, received_us) "
+                                    "VALUES (?,?,?,?,?,?,?,?,?)");
+            s->bind(1, id);
+            s->bind(2, in.seq);
+            s->bind(3, in.value ? "feedback" : "suggestion");
+            s->bind(4, in.shown_step);
+            if (in.value) {
+                s->bind(5, *in.value);
+                s->bind(6);
+            } else {
+                s->bind(5);
+                s->bind(6, in.action.value_or(""));
+            }
+            s->bind(7, std::string(protocol::to_string(in.input)));
+            s->bind(8, in.client_time_ms);
+            s->bind(9, in.received_us);
+            s->exec();
+        },
+        [self = shared_from_this(), seq = in.seq](bool ok) {
+            self->send(ok ? protocol::ack_message(seq)
+                          : protocol::error_message("input " + std::to_string(seq) + " was not stored; resend it"));
+        });
+}
+
 void TrainingSession::on_feedback(const protocol::FeedbackMessage& m, std::int64_t received_us)
 {
-    if (seen_seqs_.contains(m.seq) || ended_ || ending_) {
+    if (seen_seqs_.contains(m.seq)) {
         return ack_after_queue(m.seq);
+    }
+    if (ended_ || ending_) {
+        return keep_after_end({m.seq, m.step, m.value, std::nullopt, m.input, m.client_time_ms, received_us});
     }
     if (action_input()) {
         send(protocol::error_message("this block takes action suggestions, not reward and punishment; feedback " +
@@ -817,8 +851,11 @@ void TrainingSession::on_feedback(const protocol::FeedbackMessage& m, std::int64
 
 void TrainingSession::on_suggest(const protocol::SuggestMessage& m, std::int64_t received_us)
 {
-    if (seen_seqs_.contains(m.seq) || ended_ || ending_) {
+    if (seen_seqs_.contains(m.seq)) {
         return ack_after_queue(m.seq);
+    }
+    if (ended_ || ending_) {
+        return keep_after_end({m.seq, m.step, std::nullopt, m.action, m.input, m.client_time_ms, received_us});
     }
     if (!action_input()) {
         send(protocol::error_message("this block takes reward and punishment, not action suggestions; suggestion " +

@@ -158,6 +158,19 @@ private:
     void on_suggest(const protocol::SuggestMessage& m, std::int64_t received_us);
     // A client event seen before (or after the end): ack it once its row committed.
     void ack_after_queue(std::int64_t seq);
+    // An input that came after the block stopped taking input: kept in
+    // training_inputs_after_end, not credited, acknowledged once stored if
+    // the connection is still open (the "ended" message closes it).
+    struct LateInput {
+        std::int64_t seq = 0;
+        std::int64_t shown_step = 0;
+        std::optional<int> value;          // feedback
+        std::optional<std::string> action; // suggestion
+        protocol::InputDevice input = protocol::InputDevice::button;
+        double client_time_ms = 0.0;
+        std::int64_t received_us = 0;
+    };
+    void keep_after_end(const LateInput& in);
     // Takes the next action: the pending one (action input) or a new choice.
     training::Choice take_choice();
     // Action input: credits step `index` (the last applied action) with its

@@ -279,6 +279,34 @@ TEST_F(TrainingSessionTest, TheFinishButtonEndsTheBlockAndClosesTheOpenWindow)
     EXPECT_EQ(stored_stop_reason(db()), "finish_button");
 }
 
+// A press that reaches the block after "Finish training" belongs to no
+// window: it is not credited, but it is stored, so no input is lost. (Its
+// ack would follow "ended", which closes the connection first.)
+TEST_F(TrainingSessionTest, AnInputAfterFinishIsKeptUncredited)
+{
+    session::VirtualScheduler s;
+    auto page = std::make_shared<ScriptedPage>(s);
+    auto session = make_session(scripted_block(1000, 50), s);
+    page->session = session;
+    session->start();
+    session->attach(page);
+    s.run(s.now() + milliseconds(1500)); // step 1's window is open
+    // Both arrive before the finish is stored: the press lands while the block is ending.
+    page->reply({{"v", 1}, {"type", "finish"}, {"seq", 0}, {"step", 1}, {"t", 9.0}});
+    page->reply({{"v", 1}, {"type", "feedback"}, {"seq", 1}, {"step", 1}, {"value", 1}, {"input", "key"}, {"t", 9.5}});
+    s.run();
+    const auto snap = session->snapshot();
+    EXPECT_EQ(snap.stop_reason, "finish_button");
+    EXPECT_EQ(snap.credited, (std::vector<int>{0, 0}));
+    auto d = db();
+    EXPECT_EQ(d.execAndGet("SELECT count(*) FROM training_feedback").getInt(), 0);
+    ASSERT_EQ(d.execAndGet("SELECT count(*) FROM training_inputs_after_end").getInt(), 1);
+    EXPECT_EQ(d.execAndGet("SELECT kind || ' ' || value || ' ' || shown_step || ' ' || input || ' ' || client_seq "
+                           "FROM training_inputs_after_end")
+                  .getString(),
+              "feedback 1 1 key 1");
+}
+
 TEST_F(TrainingSessionTest, TheStepLimitIsStored)
 {
     session::VirtualScheduler s;
