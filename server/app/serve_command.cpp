@@ -101,6 +101,12 @@ int serve(const cli::ParsedArgs& args)
         return 2;
     }
 
+    // Declared before the context: the training sessions it holds own timers
+    // and sockets of this io_context, so they must go first. (The other way
+    // round, a session still in its reconnect grace period at shutdown
+    // cancelled its timers on a destroyed reactor, and the server hung on
+    // SIGTERM.)
+    net::asio::io_context ioc(*threads);
     net::ServerContext context;
     context.web_root = web_root;
     context.db_file = db_file;
@@ -132,7 +138,6 @@ int serve(const cli::ParsedArgs& args)
     web::add_core_routes(context.routes);
     const auto researcher_area = researcher::add_researcher_routes(context);
 
-    net::asio::io_context ioc(*threads);
     context.session_executor = ioc.get_executor(); // training sessions make their strands on it
     std::shared_ptr<net::Listener> listener;
     try {
