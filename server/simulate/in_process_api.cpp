@@ -1,5 +1,7 @@
 #include "server/simulate/in_process_api.hpp"
 
+#include "server/simulate/api_response.hpp"
+
 #include <boost/asio/buffer.hpp>
 #include <boost/beast/http.hpp>
 
@@ -55,18 +57,7 @@ ApiResponse parse_response(const std::string& wire)
 void InProcessApi::call(http::verb method, const std::string& target, const std::string& body, const std::string& cookie,
                         std::function<void(ApiResponse)> done) const
 {
-    web::Request req{method, target, 11};
-    req.set(http::field::host, "simulate.invalid");
-    req.set(http::field::user_agent, "clicker-simulate");
-    if (!cookie.empty()) {
-        req.set(http::field::cookie, cookie);
-    }
-    if (!body.empty()) {
-        req.set(http::field::content_type, "application/json");
-        req.body() = body;
-    }
-    req.keep_alive(true);
-    req.prepare_payload();
+    web::Request req = api_request(method, target, body, cookie, "simulate.invalid", true);
     bool path_known = false;
     const auto* route = routes_.find(method, web::path_of(target), path_known);
     if (!route) {

@@ -4,6 +4,7 @@
 #include "server/simulate/http_exchange.hpp"
 #include "server/simulate/judge_cache.hpp"
 #include "server/simulate/network_transport.hpp"
+#include "server/simulate/simulation.hpp"
 #include "server/study/study.hpp"
 #include "server/study/study_summary.hpp"
 #include "server/training/plan_cache.hpp"
@@ -161,17 +162,10 @@ NetworkSimulationResult run_network_simulation(const SimulationConfig& config, c
                                                const std::function<void(int, int)>& progress)
 {
     const auto wall_start = std::chrono::steady_clock::now();
-    study::StudyLoad loaded = study::load_study(config.study_dir);
-    if (!loaded.study) {
-        throw std::runtime_error("the study in " + config.study_dir.string() + " is not valid:\n" +
-                                 study::format_errors(loaded.errors));
-    }
-    if (config.trainers.strategies.empty()) {
-        throw std::runtime_error("the simulated trainers need at least one strategy");
-    }
+    const study::Study study = load_simulated_study(config);
     // The simulated humans judge with the exact planner on the study's own environments.
     training::PlanCache plans{1};
-    JudgeCache judges(plans, loaded.study->resources);
+    JudgeCache judges(plans, study.resources);
 
     asio::io_context ioc(options.threads);
     net::error_code ec;
@@ -202,8 +196,8 @@ NetworkSimulationResult run_network_simulation(const SimulationConfig& config, c
     const std::string server_study = health_before.contains("study") && health_before["study"].is_string()
                                          ? health_before["study"].get<std::string>()
                                          : std::string();
-    if (server_study != loaded.study->name) {
-        throw std::runtime_error("the server runs the study \"" + server_study + "\", not \"" + loaded.study->name +
+    if (server_study != study.name) {
+        throw std::runtime_error("the server runs the study \"" + server_study + "\", not \"" + study.name +
                                  "\" (" + config.study_dir.string() + "); give --study the server's study folder");
     }
 

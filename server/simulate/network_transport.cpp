@@ -36,18 +36,8 @@ NetworkTransport::NetworkTransport(net::asio::io_context& ioc, WsTarget server,
 void NetworkTransport::call(http::verb method, const std::string& target, const std::string& body,
                             const std::string& cookie, std::function<void(ApiResponse)> done)
 {
-    http::request<http::string_body> req{method, target, 11};
-    req.set(http::field::host, server_.host);
-    req.set(http::field::user_agent, "clicker-simulate");
-    if (!cookie.empty()) {
-        req.set(http::field::cookie, cookie);
-    }
-    if (!body.empty()) {
-        req.set(http::field::content_type, "application/json");
-        req.body() = body;
-    }
-    req.keep_alive(false);
-    req.prepare_payload();
+    // One connection per request (see HttpExchange), so no keep-alive.
+    auto req = api_request(method, target, body, cookie, server_.host, false);
     const auto started = std::chrono::steady_clock::now();
     HttpExchange::run(ioc_, server_.endpoint, std::move(req), request_timeout,
                       [this, started, what = std::string(http::to_string(method)) + " " + target,

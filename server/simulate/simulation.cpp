@@ -29,9 +29,8 @@ constexpr std::size_t write_queue_capacity = 1'000'000;
 
 } // namespace
 
-SimulationResult run_simulation(const SimulationConfig& config, const std::function<void(int, int)>& progress)
+study::Study load_simulated_study(const SimulationConfig& config)
 {
-    const auto wall_start = std::chrono::steady_clock::now();
     study::StudyLoad loaded = study::load_study(config.study_dir);
     if (!loaded.study) {
         throw std::runtime_error("the study in " + config.study_dir.string() + " is not valid:\n" +
@@ -40,9 +39,15 @@ SimulationResult run_simulation(const SimulationConfig& config, const std::funct
     if (config.trainers.strategies.empty()) {
         throw std::runtime_error("the simulated trainers need at least one strategy");
     }
+    return std::move(*loaded.study);
+}
+
+SimulationResult run_simulation(const SimulationConfig& config, const std::function<void(int, int)>& progress)
+{
+    const auto wall_start = std::chrono::steady_clock::now();
     net::ServerContext ctx;
     ctx.db_file = config.db_file;
-    ctx.study = std::move(*loaded.study);
+    ctx.study = load_simulated_study(config);
     // The scheduler runs the writer's jobs itself when idle (storage/writer.hpp).
     storage::Writer writer(config.db_file, write_queue_capacity, 512, storage::Writer::Drive::caller);
     ctx.writer = &writer;

@@ -7,6 +7,7 @@
 
 #include "server/simulate/simulated_participant.hpp"
 #include "server/simulate/simulation_config.hpp"
+#include "server/study/study.hpp"
 
 #include <cstdint>
 #include <functional>
@@ -32,6 +33,11 @@ struct SimulationResult {
     std::string first_protocol_error;
     std::vector<std::string> problems; // "participant N: why" for every participant that could not finish
 };
+
+// The study of config.study_dir, for either mode. Throws std::runtime_error
+// (with clicker check's errors) for a study that does not load, or for
+// trainers without a strategy.
+[[nodiscard]] study::Study load_simulated_study(const SimulationConfig& config);
 
 // Throws std::runtime_error for a study that does not load or a database that cannot be opened.
 // `progress(done, total)` is called on the simulation thread as participants finish.

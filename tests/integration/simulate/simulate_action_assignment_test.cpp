@@ -21,12 +21,7 @@ using clicker::testing::count;
 TEST(ActionAssignmentSimulation, TwoHundredParticipantsLeaveEveryRowAndExportCompletely)
 {
     const auto dir = clicker::testing::fresh_simulation_dir("aa200");
-    simulate::SimulationConfig c;
-    c.study_dir = std::filesystem::path(CLICKER_SOURCE_DIR) / "studies" / "action-assignment";
-    c.db_file = dir / "study.sqlite";
-    c.participants = 200;
-    c.seed = 31;
-    c.trainers = simulate::default_trainers(); // practice error 0.1, SfAA error 0.1, suggests 80% of the time
+    auto c = clicker::testing::shipped_study("action-assignment", dir / "study.sqlite", 200, 31); // practice error 0.1, SfAA error 0.1, suggests 80% of the time
     const auto result = simulate::run_simulation(c);
     ASSERT_TRUE(result.problems.empty()) << result.problems.front();
     EXPECT_EQ(result.protocol_errors, 0) << result.first_protocol_error;

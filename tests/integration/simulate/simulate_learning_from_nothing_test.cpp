@@ -21,12 +21,7 @@ using clicker::testing::count;
 TEST(LearningFromNothingSimulation, TwoHundredParticipantsLeaveEveryRowAndExportCompletely)
 {
     const auto dir = clicker::testing::fresh_simulation_dir("lfn200");
-    simulate::SimulationConfig c;
-    c.study_dir = std::filesystem::path(CLICKER_SOURCE_DIR) / "studies" / "learning-from-nothing";
-    c.db_file = dir / "study.sqlite";
-    c.participants = 200;
-    c.seed = 21;
-    c.trainers = simulate::default_trainers();
+    auto c = clicker::testing::shipped_study("learning-from-nothing", dir / "study.sqlite", 200, 21);
     // Everyone understood the tutorial, so every press should be right but
     // for Loftin's epsilon (0.1 in each default strategy), and the finish
     // rule's run of right actions is a run of optimal steps.

@@ -47,4 +47,16 @@ void expect_complete_export(const std::filesystem::path& db_file, const std::fil
     }
 }
 
+simulate::SimulationConfig shipped_study(const std::string& study, const std::filesystem::path& db_file,
+                                        int participants, std::uint64_t seed)
+{
+    simulate::SimulationConfig c;
+    c.study_dir = std::filesystem::path(CLICKER_SOURCE_DIR) / "studies" / study;
+    c.db_file = db_file;
+    c.participants = participants;
+    c.seed = seed;
+    c.trainers = simulate::default_trainers();
+    return c;
+}
+
 } // namespace clicker::testing

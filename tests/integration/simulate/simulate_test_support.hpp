@@ -3,8 +3,11 @@
 // study's SQLite file, and the check that `clicker export` wrote every row of
 // the tables a study fills.
 
+#include "server/simulate/simulation_config.hpp"
+
 #include <SQLiteCpp/Database.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -16,6 +19,10 @@ namespace clicker::testing {
 [[nodiscard]] std::filesystem::path fresh_simulation_dir(const std::string& name);
 
 [[nodiscard]] int count(SQLite::Database& db, const std::string& sql);
+
+// A run of the shipped study studies/<study> into `db_file` with the default trainers.
+[[nodiscard]] simulate::SimulationConfig shipped_study(const std::string& study, const std::filesystem::path& db_file,
+                                                       int participants, std::uint64_t seed);
 
 // Runs `clicker export` on `db_file` into dir/out and expects, for each of
 // `tables`, a tables/<table>.csv with as many rows as the table holds (the
