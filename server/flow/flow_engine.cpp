@@ -5,7 +5,6 @@
 #include "server/flow/submission.hpp"
 #include "server/participants/completion_target.hpp"
 #include "server/session/id_source.hpp"
-#include "server/session/session_id.hpp"
 #include "server/storage/writer.hpp"
 #include "server/study/rich_text.hpp"
 #include "server/study/seeds.hpp"

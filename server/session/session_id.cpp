@@ -3,9 +3,6 @@
 #include <boost/uuid/random_generator.hpp>
 #include <boost/uuid/uuid_io.hpp>
 
-#include <limits>
-#include <random>
-
 namespace clicker::session {
 
 std::string new_session_id()
@@ -14,14 +11,6 @@ std::string new_session_id()
     // several I/O threads.
     thread_local boost::uuids::random_generator generate;
     return boost::uuids::to_string(generate());
-}
-
-std::uint64_t new_seed()
-{
-    thread_local std::random_device device;
-    // SQLite integers are signed 64-bit: keep seeds in range.
-    std::uniform_int_distribution<std::uint64_t> pick(0, static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()));
-    return pick(device);
 }
 
 } // namespace clicker::session

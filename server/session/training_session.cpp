@@ -996,7 +996,9 @@ void TrainingSession::store(std::function<void(SQLite::Database&)> apply, std::f
             spdlog::error("training session {}: write failed: {}", self->id_, error);
         }
         auto scheduler = self->scheduler_;
-        scheduler->post([self = std::move(self), then, ok] {
+        // `then` may hold the session too: move it as well, so nothing the
+        // writer thread keeps after this post owns the session.
+        scheduler->post([self = std::move(self), then = std::move(then), ok] {
             self->scheduler_->release();
             (*then)(ok);
         });

@@ -164,10 +164,11 @@ void Writer::run_in_savepoints(std::deque<WriteJob>& batch)
         }
     }
     uncommitted_jobs_ += batch.size();
+    // Counted first, so that a failing commit can move these jobs to failed.
+    record(outcomes, 0);
     if (uncommitted_jobs_ >= commit_every_) {
         commit_open_transaction();
     }
-    record(outcomes, 0);
 }
 
 void Writer::record(const std::vector<std::pair<WriteJob*, std::string>>& outcomes, std::size_t transactions)

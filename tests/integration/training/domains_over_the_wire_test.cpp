@@ -137,16 +137,30 @@ TEST(LiveTrainingDomains, AChaseBlockThenASokobanBlockOverTheWire)
     EXPECT_EQ(sessions.getColumn(0).getInt(), 2);
     EXPECT_EQ(sessions.getColumn(1).getString(), "step_limit");
     // Every chase press is scored, and the trainer was always right.
+    // An input that reached a block while it was ending is kept apart,
+    // uncredited (training_inputs_after_end); at most one per block here.
+    const auto late = [&db](const char* kind) {
+        SQLite::Statement q(db, "SELECT count(*) FROM training_inputs_after_end WHERE kind = ?");
+        q.bind(1, kind);
+        q.executeStep();
+        return q.getColumn(0).getInt();
+    };
+    const int late_presses = late("feedback");
+    const int late_suggestions = late("suggestion");
+    EXPECT_LE(late_presses, 1);
+    EXPECT_LE(late_suggestions, 1);
     SQLite::Statement fb(db, "SELECT count(*), sum(correct) FROM training_feedback");
     ASSERT_TRUE(fb.executeStep());
-    EXPECT_EQ(fb.getColumn(0).getInt(), chase_acks);
-    EXPECT_EQ(fb.getColumn(1).getInt(), chase_acks);
-    // Every suggestion is stored, acknowledged, correct, and credited to the next step.
+    EXPECT_EQ(fb.getColumn(0).getInt() + late_presses, chase_acks);
+    EXPECT_EQ(fb.getColumn(1).getInt(), fb.getColumn(0).getInt());
+    // Every suggestion is stored and acknowledged; the credited ones are
+    // correct and credited to the next step.
     SQLite::Statement sg(db, "SELECT count(*), sum(correct), sum(credited_step = shown_step + 1) FROM training_suggestions");
     ASSERT_TRUE(sg.executeStep());
-    EXPECT_EQ(sg.getColumn(0).getInt(), soko_acks);
-    EXPECT_EQ(sg.getColumn(1).getInt(), soko_acks);
-    EXPECT_EQ(sg.getColumn(2).getInt(), soko_acks);
+    const int credited = sg.getColumn(0).getInt();
+    EXPECT_EQ(credited + late_suggestions, soko_acks);
+    EXPECT_EQ(sg.getColumn(1).getInt(), credited);
+    EXPECT_EQ(sg.getColumn(2).getInt(), credited);
     SQLite::Statement opt(db, "SELECT count(*) FROM training_steps WHERE optimal IS NULL AND action <> 'exit'");
     ASSERT_TRUE(opt.executeStep());
     EXPECT_EQ(opt.getColumn(0).getInt(), 0);
