@@ -1,8 +1,8 @@
 // Practice phases in a real browser, keyboard only: chromium passes
 // practice_control with the arrow keys, then practice_feedback by reward
 // assignment (P/N) and by action assignment (arrows), on the real index page
-// with runPracticePhase imported into it (the participant shell that will
-// call it is another helper's; until it lands the test calls it directly).
+// with runPracticePhase imported into it and called directly, so each phase's
+// result is checked on its own (browser_shipped_studies goes through the shell).
 // The map is the tiny one of tests/unit/server/practice/tiny_map.hpp, so
 // every right answer is known by hand; the test reads the state the server
 // holds through GET /api/practice and presses keys, never calls the input
@@ -67,9 +67,11 @@ test('keyboard only: practice_control with arrows, practice_feedback with P/N an
   try {
     const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
     const page = await context.newPage();
-    // The index page first, without a cookie: the thin shell's WebSocket is
-    // refused (no participant) and does not retry.
+    // The index page first: its shell starts a participant and shows consent.
+    // Wait for that, so the POST below resumes the shell's participant rather
+    // than racing it for the cookie (CI once saw the shell's answer land last).
     await page.goto(`${server.url}/`);
+    await waitFor(page, () => document.body.dataset.phase === 'consent');
     const start = await page.request.post(`${server.url}/api/participants`, { data: { query: '' } });
     assert.equal(start.status(), 200, await start.text());
     assert.equal((await page.request.post(`${server.url}/api/phases/0`, { data: { agree: true } })).status(), 200);
