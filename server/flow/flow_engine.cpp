@@ -198,10 +198,10 @@ void FlowEngine::commit(Writes writes, std::function<void(bool)> done)
 
 const study::ResolvedPhase* FlowEngine::current_phase(const Participant& p) const
 {
-    if (p.current < 0 || p.current >= static_cast<int>(p.phases.size())) {
+    if (p.current < 0 || p.current >= static_cast<int>(p.phases().size())) {
         return nullptr;
     }
-    return &p.phases[static_cast<std::size_t>(p.current)];
+    return &p.phases()[static_cast<std::size_t>(p.current)];
 }
 
 json FlowEngine::text(const std::string& file, const Participant&) const
@@ -261,7 +261,7 @@ json FlowEngine::phase_view(const Participant& p, const study::ResolvedPhase& ph
         // "Block k of n" on the trainer's page: this block's place among the flow's training blocks.
         int number = 0;
         int count = 0;
-        for (const auto& other : p.phases) {
+        for (const auto& other : p.phases()) {
             if (other.type == "training") {
                 ++count;
                 number = other.index <= phase.index ? count : number;
@@ -281,7 +281,7 @@ json FlowEngine::view_of(const Participant& p) const
     json v{{"study", {{"title", study_.title}}},
            {"strings", study_.strings},
            {"status", p.status},
-           {"phase_count", p.cell >= 0 ? static_cast<int>(p.phases.size()) : 0}};
+           {"phase_count", p.cell >= 0 ? static_cast<int>(p.phases().size()) : 0}};
     if (p.finished() && p.status != "completed") {
         v["phase"] = {{"index", p.current}, {"type", "outcome"}, {"outcome", outcome_view(p, p.status)}};
         return v;
@@ -338,7 +338,7 @@ json FlowEngine::evaluate_bonuses(const Participant& p) const
     json out = json::array();
     for (const auto& rule : study_.bonuses) {
         std::vector<double> values;
-        for (const auto& phase : p.phases) {
+        for (const auto& phase : p.phases()) {
             const auto r = p.results.find(phase.index);
             if (phase.type != rule.phase_type || r == p.results.end()) {
                 continue;
@@ -489,7 +489,7 @@ void FlowEngine::start(const std::map<std::string, std::string>& query, const st
     p->return_to = id.return_to;
     p->seed = ids_->seed(); // below 2^63: a non-negative SQLite INTEGER
     std::vector<study::StudyError> errors;
-    p->phases = {study::resolve_first_phase(study_, p->seed, errors)};
+    p->flow = std::make_shared<const Participant::Phases>(Participant::Phases{study::resolve_first_phase(study_, p->seed, errors)});
     p->last_active_us = clock_();
     by_token_[p->token] = p;
     by_id_[p->id] = p;
@@ -606,7 +606,7 @@ void FlowEngine::submit(const std::string& token, int index, const json& body, R
         next.cell = choose_cell(fill, study_.design.balanced, p->seed);
         std::vector<study::StudyError> errors;
         const study::ResolvedFlow flow = study::resolve_flow(study_, study_.cells[static_cast<std::size_t>(next.cell)], p->seed, errors);
-        next.phases = flow.phases;
+        next.flow = std::make_shared<const Participant::Phases>(flow.phases);
         next.status = "active";
         writes.push_back([id = p->id, cell = next.cell, label = study::cell_label(study_.design, study_.cells[static_cast<std::size_t>(next.cell)]),
                           orders = flow.orders, cell_json = study_.cells[static_cast<std::size_t>(next.cell)].to_json(), now](SQLite::Database& db) {
@@ -741,12 +741,13 @@ void FlowEngine::restore(SQLite::Database& db)
         p->persisted = true;
         std::vector<study::StudyError> errors;
         if (p->cell >= 0 && p->cell < static_cast<int>(study_.cells.size())) {
-            p->phases = study::resolve_flow(study_, study_.cells[static_cast<std::size_t>(p->cell)], p->seed, errors).phases;
+            p->flow = std::make_shared<const Participant::Phases>(
+                study::resolve_flow(study_, study_.cells[static_cast<std::size_t>(p->cell)], p->seed, errors).phases);
         } else {
             if (p->cell >= 0) {
                 spdlog::warn("participant {} names cell {}, which this study no longer has", p->id, p->cell);
             }
-            p->phases = {study::resolve_first_phase(study_, p->seed, errors)};
+            p->flow = std::make_shared<const Participant::Phases>(Participant::Phases{study::resolve_first_phase(study_, p->seed, errors)});
         }
         by_token_[p->token] = p;
         by_id_[p->id] = p;

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -26,7 +27,11 @@ struct Participant {
     std::uint64_t seed = 0;
     std::string status = "started"; // started, active, completed, screened_out, excluded, declined, abandoned
     int cell = -1;
-    std::vector<study::ResolvedPhase> phases; // the resolved flow (phase 0 only before assignment)
+    using Phases = std::vector<study::ResolvedPhase>;
+    // The resolved flow (phase 0 only before assignment). Replaced whole,
+    // never edited, and shared: every submit copies the participant, and the
+    // flow (each block with its layout) is most of it.
+    std::shared_ptr<const Phases> flow = std::make_shared<const Phases>();
     int current = 0;
     int attempt = 0;
     std::int64_t last_active_us = 0;
@@ -36,6 +41,7 @@ struct Participant {
     std::map<std::pair<int, int>, std::string> accepted; // (phase, attempt) -> outcome
     std::map<int, nlohmann::json> results;                // phase -> stored result (last attempt)
     std::map<int, nlohmann::json> plates;                 // colour_vision phase -> generated plates
+    [[nodiscard]] const Phases& phases() const { return *flow; }
     [[nodiscard]] bool finished() const
     {
         return status == "completed" || status == "screened_out" || status == "excluded" || status == "declined" ||

@@ -12,4 +12,5 @@ target_sources(clicker_server_core PRIVATE
   step_clock.cpp
   training_session.cpp
   virtual_scheduler.cpp
+  virtual_writes.cpp
 )

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <utility>
 
 namespace clicker::session {
 
@@ -37,10 +38,16 @@ public:
     // Runs fn serialised with every other callback; callable from any thread.
     virtual void post(std::function<void()> fn) = 0;
     [[nodiscard]] virtual std::unique_ptr<Timer> make_timer() = 0;
-    // Work outside the scheduler (a database write, planning on the pool) is
-    // in flight: virtual time must not pass it. A real clock ignores this.
-    virtual void hold() {}
-    virtual void release() {}
+    // Work that runs on another thread (a database write, planning on the
+    // pool): take a hold before handing it off, and bring its continuation
+    // back with post_held(hold, fn), from any thread. Virtual time never
+    // passes a hold, and runs held continuations in the order their holds
+    // were taken, whichever thread finished first, so a run is the same every
+    // time. The continuation itself must not wait for another hold's. A real
+    // clock just posts.
+    using Hold = std::uint64_t;
+    [[nodiscard]] virtual Hold hold() { return 0; }
+    virtual void post_held(Hold, std::function<void()> fn) { post(std::move(fn)); }
 
 protected:
     Scheduler() = default;

@@ -197,8 +197,7 @@ void TrainingSession::on_loaded(std::shared_ptr<Stored> stored)
                 s.bind(8, protocol::version);
                 s.bind(9, created);
                 s.exec();
-            },
-            [](bool) {});
+            });
     }
     // What the rebuild replays.
     for (const auto& [credited_step, press] : stored->feedback) {
@@ -262,14 +261,13 @@ void TrainingSession::on_loaded(std::shared_ptr<Stored> stored)
             return fail("no planner is available");
         }
         // Planning runs on the pool; virtual time waits for it.
-        scheduler_->hold();
+        const auto hold = scheduler_->hold();
         services_.plans->get(*environment_, environment_->task_hypotheses,
-                             [self = shared_from_this(), replay](auto plans, std::string error) mutable {
+                             [self = shared_from_this(), replay, hold](auto plans, std::string error) mutable {
                                  // Hand the session over to the scheduler: the pool thread keeps no
                                  // reference, so it never runs the session's destructor.
                                  auto scheduler = self->scheduler_;
-                                 scheduler->post([self = std::move(self), replay, plans, error] {
-                                     self->scheduler_->release();
+                                 scheduler->post_held(hold, [self = std::move(self), replay, plans, error] {
                                      replay(plans, error);
                                  });
                              });
@@ -591,8 +589,7 @@ void TrainingSession::close_step()
                 s->bind(16);
             }
             s->exec();
-        },
-        [](bool) {});
+        });
     actions_.push_back(open_.action);
     credited_.push_back(credited);
     active_us_ += open_.window_us;
@@ -658,8 +655,7 @@ void TrainingSession::resume_window()
             s.bind(5, reason);
             s.bind(6, step);
             s.exec();
-        },
-        [](bool) {});
+        });
     send(protocol::encode("resumed", json::object()));
     step_timer_->wait_until(clock_.deadline(), weakly([](TrainingSession& me) { me.close_step(); }));
 }
@@ -725,14 +721,12 @@ void TrainingSession::end(const std::string& reason, bool passed)
                 return finish(ok);
             }
             // The study engine records the outcome and advances the flow;
-            // the page hears "ended" only after that committed too.
-            self->scheduler_->hold();
+            // the page hears "ended" only after that committed too. Its
+            // answer comes from the writer's completion (storage/writer.hpp),
+            // which virtual time already waits for.
             self->services_.gateway->training_finished(self->assignment_, outcome, [self, finish](bool done_ok) mutable {
                 auto scheduler = self->scheduler_;
-                scheduler->post([self = std::move(self), finish, done_ok] {
-                    self->scheduler_->release();
-                    finish(done_ok);
-                });
+                scheduler->post([self = std::move(self), finish, done_ok] { finish(done_ok); });
             });
         });
 }
@@ -925,8 +919,7 @@ void TrainingSession::on_rendered(const protocol::RenderedMessage& m, std::int64
             s->bind(4, m.drawn_ms);
             s->bind(5, received_us);
             s->exec();
-        },
-        [](bool) {});
+        });
 }
 
 void TrainingSession::send_ping()
@@ -969,8 +962,7 @@ void TrainingSession::on_pong(const protocol::PongMessage& m, std::int64_t recei
             s->bind(6, rtt);
             s->bind(7, offset_ms);
             s->exec();
-        },
-        [](bool) {});
+        });
 }
 
 // ---- plumbing ----------------------------------------------------------------------------
@@ -982,15 +974,31 @@ void TrainingSession::send(const std::string& text)
     }
 }
 
+void TrainingSession::store(std::function<void(SQLite::Database&)> apply)
+{
+    storage::WriteJob job;
+    job.apply = std::move(apply);
+    job.done = [id = id_](bool ok, const std::string& error) {
+        if (!ok) {
+            spdlog::error("training session {}: write failed: {}", id, error);
+        }
+    };
+    job.awaited = false;
+    if (!services_.writer || !services_.writer->submit(std::move(job))) {
+        spdlog::error("training session {}: the write queue is full", id_);
+    }
+}
+
 void TrainingSession::store(std::function<void(SQLite::Database&)> apply, std::function<void(bool ok)> then)
 {
     storage::WriteJob job;
     job.apply = std::move(apply);
-    scheduler_->hold();
     auto shared_then = std::make_shared<std::function<void(bool)>>(std::move(then));
-    // The writer thread calls done after the commit; hop back to the scheduler,
-    // handing it the session so the writer thread never holds the last
-    // reference (a session must be destroyed where its timers live).
+    // done runs after the commit: on the writer thread (clicker serve), or
+    // on the scheduler (virtual time: session/virtual_writes.hpp), which then
+    // waits for it. Either way it hops to the scheduler, handing it the
+    // session, so the writer thread never holds the last reference (a
+    // session must be destroyed where its timers live).
     job.done = [self = shared_from_this(), then = shared_then](bool ok, const std::string& error) mutable {
         if (!ok) {
             spdlog::error("training session {}: write failed: {}", self->id_, error);
@@ -998,17 +1006,11 @@ void TrainingSession::store(std::function<void(SQLite::Database&)> apply, std::f
         auto scheduler = self->scheduler_;
         // `then` may hold the session too: move it as well, so nothing the
         // writer thread keeps after this post owns the session.
-        scheduler->post([self = std::move(self), then = std::move(then), ok] {
-            self->scheduler_->release();
-            (*then)(ok);
-        });
+        scheduler->post([self = std::move(self), then = std::move(then), ok] { (*then)(ok); });
     };
     if (!services_.writer || !services_.writer->submit(std::move(job))) {
         spdlog::error("training session {}: the write queue is full", id_);
-        scheduler_->post([self = shared_from_this(), then = shared_then] {
-            self->scheduler_->release();
-            (*then)(false);
-        });
+        scheduler_->post([then = shared_then] { (*then)(false); });
     }
 }
 

@@ -182,6 +182,9 @@ private:
     void on_pong(const protocol::PongMessage& m, std::int64_t received_us);
     void on_rendered(const protocol::RenderedMessage& m, std::int64_t received_us);
     void send(const std::string& text);
+    // A row of record: nothing waits for it (storage::WriteJob::awaited).
+    void store(std::function<void(SQLite::Database&)> apply);
+    // A write something waits for: `then` runs on the scheduler after it.
     void store(std::function<void(SQLite::Database&)> apply, std::function<void(bool ok)> then);
     [[nodiscard]] std::int64_t now_us() const { return timeline_.to_us(scheduler_->now()); }
     // A timer handler that does not own the session: a pending timer must

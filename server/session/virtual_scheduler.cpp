@@ -38,11 +38,13 @@ VirtualScheduler::~VirtualScheduler()
     // destroyed: take everything out first, destroy it outside the lock.
     std::map<Key, std::function<void()>> timers;
     std::deque<std::function<void()>> posted;
+    std::map<Hold, std::function<void()>> held;
     {
         const std::lock_guard lock(mutex_);
         destroying_ = true;
         timers.swap(timers_);
         posted.swap(posted_);
+        held.swap(held_);
         timer_keys_.clear();
     }
 }
@@ -73,23 +75,35 @@ void VirtualScheduler::post(std::function<void()> fn)
 
 std::unique_ptr<Timer> VirtualScheduler::make_timer() { return std::make_unique<VirtualTimer>(*this); }
 
-void VirtualScheduler::hold()
+VirtualScheduler::Hold VirtualScheduler::hold()
 {
     const std::lock_guard lock(mutex_);
-    ++holds_;
+    const Hold h = next_hold_++;
+    held_.emplace(h, nullptr);
+    return h;
 }
 
-void VirtualScheduler::release()
+void VirtualScheduler::post_held(Hold hold, std::function<void()> fn)
 {
+    // Notified under the lock, as post().
     const std::lock_guard lock(mutex_);
-    --holds_;
+    if (destroying_) {
+        return;
+    }
+    const auto it = held_.find(hold);
+    if (it == held_.end() || it->second) {
+        posted_.push_back(std::move(fn)); // not a hold of ours: an ordinary post
+    } else {
+        it->second = std::move(fn);
+        ++held_back_;
+    }
     changed_.notify_all();
 }
 
-void VirtualScheduler::set_idle_work(std::function<bool()> work)
+void VirtualScheduler::set_drain(std::function<void()> drain)
 {
     const std::lock_guard lock(mutex_);
-    idle_work_ = std::move(work);
+    drain_ = std::move(drain);
 }
 
 std::uint64_t VirtualScheduler::add_timer(SteadyTime deadline, std::function<void()> fn)
@@ -118,6 +132,25 @@ void VirtualScheduler::remove_timer(std::uint64_t id)
     }
 }
 
+bool VirtualScheduler::admit_held(std::unique_lock<std::mutex>& lock)
+{
+    if (held_.empty()) {
+        return false;
+    }
+    // All of them, or none: which ones are back by now depends on the other
+    // threads' timing, the full set does not.
+    changed_.wait(lock, [&] { return held_back_ == held_.size() || !posted_.empty(); });
+    if (held_back_ != held_.size()) {
+        return true; // an ordinary post came first: run it, then wait again
+    }
+    for (auto& [hold, fn] : held_) {
+        posted_.push_back(std::move(fn));
+    }
+    held_.clear();
+    held_back_ = 0;
+    return true;
+}
+
 bool VirtualScheduler::run_one_posted(std::unique_lock<std::mutex>& lock)
 {
     if (posted_.empty()) {
@@ -140,19 +173,18 @@ std::size_t VirtualScheduler::run(SteadyTime until)
             ++count;
             continue;
         }
-        if (idle_work_) {
-            lock.unlock();
-            const bool worked = idle_work_();
-            lock.lock();
-            if (worked) {
-                continue;
-            }
-        }
-        if (holds_ > 0) {
-            changed_.wait(lock, [&] { return !posted_.empty() || holds_ == 0; });
+        if (admit_held(lock)) {
             continue;
         }
         if (timers_.empty() || std::get<0>(timers_.begin()->first) > until) {
+            if (drain_) {
+                lock.unlock();
+                drain_();
+                lock.lock();
+                if (!posted_.empty() || !held_.empty()) {
+                    continue; // the drained work answered something after all
+                }
+            }
             return count;
         }
         auto node = timers_.extract(timers_.begin());

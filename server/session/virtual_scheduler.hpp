@@ -3,9 +3,12 @@
 // order (ties in the order they were set) the moment nothing else is left
 // to run, so a 10-minute block runs in milliseconds and every run is the
 // same. Time never passes work that is on hold (a database write or a plan
-// being computed on another thread): run() waits for it first.
+// being computed on another thread): once nothing is posted, run() waits
+// until every held continuation is back, then runs them in hold order. So
+// the other threads work alongside the scheduler, and their timing never
+// changes what runs when.
 //
-// One thread calls run(); post() may be called from any thread.
+// One thread calls run(); post() and post_held() may be called from any thread.
 
 #include "server/session/scheduler.hpp"
 
@@ -31,13 +34,13 @@ public:
     [[nodiscard]] std::int64_t wall_now_us() const override;
     void post(std::function<void()> fn) override;
     [[nodiscard]] std::unique_ptr<Timer> make_timer() override;
-    void hold() override;
-    void release() override;
+    [[nodiscard]] Hold hold() override;
+    void post_held(Hold hold, std::function<void()> fn) override;
 
-    // Work run() does on its own thread whenever nothing is posted, before it
-    // waits for holds or moves time on (clicker simulate: the writer's queued
-    // jobs). Returns whether it did anything. Set before run().
-    void set_idle_work(std::function<bool()> work);
+    // Called before run() returns, so that work nobody waits for (a
+    // simulation's rows of record, on the writer thread) is done too by then.
+    // Set before run().
+    void set_drain(std::function<void()> drain);
 
     // Runs until nothing is posted, held or waiting, or until virtual time
     // would pass `until`. Returns the number of callbacks run.
@@ -54,6 +57,7 @@ private:
     std::uint64_t add_timer(SteadyTime deadline, std::function<void()> fn);
     void remove_timer(std::uint64_t id);
     bool run_one_posted(std::unique_lock<std::mutex>& lock);
+    bool admit_held(std::unique_lock<std::mutex>& lock);
 
     mutable std::mutex mutex_;
     std::condition_variable changed_;
@@ -63,9 +67,11 @@ private:
     std::deque<std::function<void()>> posted_;
     std::map<Key, std::function<void()>> timers_;
     std::map<std::uint64_t, Key> timer_keys_;
-    std::function<bool()> idle_work_;
+    std::map<Hold, std::function<void()>> held_; // empty function: not back yet
+    std::size_t held_back_ = 0;
+    Hold next_hold_ = 1;
+    std::function<void()> drain_;
     std::uint64_t next_id_ = 1;
-    int holds_ = 0;
     bool destroying_ = false;
 };
 

@@ -61,13 +61,12 @@ void SimulatedParticipant::call(http::verb method, const std::string& target, co
                                 std::function<void(ApiResponse)> then)
 {
     auto scheduler = services_.scheduler;
-    // The answer may come from the writer thread after a commit: virtual
-    // time waits for it, and the rest runs back on the scheduler.
-    scheduler->hold();
+    // The answer may follow a write, whose completion virtual time waits for
+    // (session/virtual_writes.hpp), or come off the network (--connect);
+    // the rest runs back on the scheduler.
     services_.transport->call(method, target, body.is_null() ? std::string() : body.dump(), cookie_,
                         [self = shared_from_this(), scheduler, then = std::move(then)](ApiResponse r) {
                             scheduler->post([self, scheduler, then, r = std::move(r)] {
-                                scheduler->release();
                                 if (!r.cookie.empty()) {
                                     self->cookie_ = r.cookie;
                                 }

@@ -6,6 +6,7 @@
 #include "server/net/server_context.hpp"
 #include "server/practice/practice_routes.hpp"
 #include "server/session/virtual_scheduler.hpp"
+#include "server/session/virtual_writes.hpp"
 #include "server/simulate/in_process_transport.hpp"
 #include "server/storage/database.hpp"
 #include "server/storage/writer.hpp"
@@ -48,13 +49,13 @@ SimulationResult run_simulation(const SimulationConfig& config, const std::funct
     net::ServerContext ctx;
     ctx.db_file = config.db_file;
     ctx.study = load_simulated_study(config);
-    // The scheduler runs the writer's jobs itself when idle (storage/writer.hpp).
-    storage::Writer writer(config.db_file, write_queue_capacity, 512, storage::Writer::Drive::caller);
-    ctx.writer = &writer;
-
     const session::SteadyTime start = session::SteadyTime{} + std::chrono::hours(1);
     auto scheduler = std::make_shared<session::VirtualScheduler>(start, virtual_epoch_us);
-    scheduler->set_idle_work([&writer] { return writer.run_queued() > 0; });
+    // The writer thread works beside the scheduler, in one long transaction;
+    // what the flow waits for comes back in order (session/virtual_writes.hpp).
+    storage::Writer writer(config.db_file, write_queue_capacity, 4096, storage::Writer::Commit::long_transaction);
+    session::route_to_virtual_time(writer, *scheduler);
+    ctx.writer = &writer;
     // The server's own draws (ids, tokens, participant seeds) come from the
     // run's seed too, so one seed writes the same rows every time.
     session::IdSource ids(study::derive_seed(config.seed, "server ids"));

@@ -11,21 +11,26 @@
 
 namespace clicker::storage {
 
-Writer::Writer(const std::filesystem::path& file, std::size_t queue_capacity, std::size_t max_batch, Drive drive,
+Writer::Writer(const std::filesystem::path& file, std::size_t queue_capacity, std::size_t max_batch, Commit commit,
                std::size_t commit_every)
-    : db_(open_database(file, Access::read_write)), capacity_(queue_capacity), max_batch_(max_batch), drive_(drive),
+    : db_(open_database(file, Access::read_write)), capacity_(queue_capacity), max_batch_(max_batch), commit_(commit),
       commit_every_(commit_every == 0 ? 1 : commit_every), statements_(std::make_unique<StatementCache>(*db_))
 {
-    if (drive_ == Drive::own_thread) {
-        thread_ = std::thread([this] { run(); });
-    } else {
+    if (commit_ == Commit::long_transaction) {
         // A long transaction spills dirty pages to the WAL once SQLite's
         // default 2 MiB cache is full; 256 MiB keeps thousands of jobs in memory.
         db_->exec("PRAGMA cache_size = -262144");
     }
+    thread_ = std::thread([this] { run(); });
 }
 
 Writer::~Writer() { stop(); }
+
+void Writer::route_completions(CompletionRoute route)
+{
+    std::lock_guard lock(mutex_);
+    route_ = std::move(route);
+}
 
 bool Writer::submit(WriteJob job)
 {
@@ -34,47 +39,37 @@ bool Writer::submit(WriteJob job)
         if (stopping_ || queue_.size() >= capacity_) {
             return false;
         }
+        if (route_.hold && job.done && job.awaited) {
+            // The hold is taken here, in submission order; the completion
+            // hands its closure on, so the writer thread keeps none of it.
+            auto done = std::make_shared<std::function<void(bool, const std::string&)>>(std::move(job.done));
+            job.done = [post = route_.post_held, hold = route_.hold(), done](bool ok, const std::string& error) mutable {
+                post(hold, [done = std::move(done), ok, error] { (*done)(ok, error); });
+            };
+        }
         queue_.push_back(std::move(job));
     }
     wake_.notify_one();
     return true;
 }
 
+void Writer::wait_idle()
+{
+    std::unique_lock lock(mutex_);
+    idle_.wait(lock, [this] { return queue_.empty() && !running_; });
+}
+
 void Writer::stop()
 {
     {
         std::lock_guard lock(mutex_);
-        if (drive_ == Drive::caller && stopping_) {
-            return;
-        }
         stopping_ = true;
     }
     wake_.notify_one();
     if (thread_.joinable()) {
         thread_.join();
+        commit_open_transaction(); // the thread has drained the queue
     }
-    if (drive_ == Drive::caller) {
-        (void)run_queued(); // what was queued before stop(); later submits are refused
-        commit_open_transaction();
-    }
-}
-
-std::size_t Writer::run_queued()
-{
-    if (drive_ != Drive::caller) {
-        return 0;
-    }
-    std::deque<WriteJob> batch;
-    {
-        std::lock_guard lock(mutex_);
-        batch.swap(queue_);
-    }
-    if (batch.empty()) {
-        return 0;
-    }
-    const std::size_t n = batch.size();
-    run_in_savepoints(batch);
-    return n;
 }
 
 void Writer::commit_open_transaction()
@@ -225,8 +220,19 @@ void Writer::run()
                 batch.push_back(std::move(queue_.front()));
                 queue_.pop_front();
             }
+            running_ = true;
         }
-        run_batch(batch);
+        if (commit_ == Commit::long_transaction) {
+            run_in_savepoints(batch);
+        } else {
+            run_batch(batch);
+        }
+        batch.clear(); // the jobs' closures go before wait_idle() returns
+        {
+            std::lock_guard lock(mutex_);
+            running_ = false;
+        }
+        idle_.notify_all();
     }
 }
 

@@ -5,12 +5,12 @@
 // A job's completion runs (on the writer thread) only after its transaction
 // committed; callers post from there back to their own strand.
 //
-// clicker simulate drives the writer itself instead (Drive::caller): no
-// thread; the virtual-time scheduler runs the queued jobs whenever it is
-// idle, each batch in a savepoint of one long transaction that commits every
-// `commit_every` jobs. A job's completion then follows its savepoint, not a
-// commit: hundreds of thousands of one-row commits and thread hand-offs were
-// most of a simulation's wall time, and nothing else reads the file meanwhile.
+// clicker simulate writes differently (Commit::long_transaction): each batch
+// in a savepoint of one long transaction that commits every `commit_every`
+// jobs, and a job's completion follows its savepoint, not a commit. Its
+// completions go back to the virtual-time scheduler (route_completions).
+// Hundreds of thousands of one-row commits were most of a simulation's wall
+// time, and nothing else reads the file meanwhile.
 
 #include "server/storage/prepared_statement.hpp"
 
@@ -37,6 +37,18 @@ struct WriteJob {
     std::function<void(SQLite::Database&)> apply;
     // Called after commit (ok = true) or failure (ok = false, error says why).
     std::function<void(bool ok, const std::string& error)> done;
+    // Whether anything waits for done (an answer, an ack, the next step of
+    // the flow). A row of record nobody waits for sets false: its done only
+    // logs, always on the writer thread, and a simulation runs on past it.
+    bool awaited = true;
+};
+
+// Where awaited completions run, when not on the writer thread: hold is
+// called on the submitting thread as the job is queued, post_held on the
+// writer thread with the completion (session/virtual_writes.hpp).
+struct CompletionRoute {
+    std::function<std::uint64_t()> hold;
+    std::function<void(std::uint64_t, std::function<void()>)> post_held;
 };
 
 struct WriterStats {
@@ -48,22 +60,25 @@ struct WriterStats {
 
 class Writer {
 public:
-    enum class Drive { own_thread, caller };
+    enum class Commit { per_batch, long_transaction };
 
     // Opens the database read-write (applying migrations); throws on failure.
     Writer(const std::filesystem::path& file, std::size_t queue_capacity, std::size_t max_batch = 512,
-           Drive drive = Drive::own_thread, std::size_t commit_every = 4096);
+           Commit commit = Commit::per_batch, std::size_t commit_every = 4096);
     ~Writer();
     Writer(const Writer&) = delete;
     Writer& operator=(const Writer&) = delete;
+
+    // Sends awaited completions through `route`. Call before the first submit.
+    void route_completions(CompletionRoute route);
 
     // Queues a job. Returns false (and drops nothing already queued) when the
     // queue is full or the writer has stopped: the caller must report it.
     [[nodiscard]] bool submit(WriteJob job);
 
-    // Drive::caller only: runs what is queued now, on the calling thread.
-    // Returns the number of jobs run (0 for Drive::own_thread).
-    std::size_t run_queued();
+    // Blocks until every job queued so far has run and its completion was
+    // called (for long_transaction: run, not yet committed).
+    void wait_idle();
 
     // Runs every queued job (and commits), then stops the thread. Idempotent.
     void stop();
@@ -81,15 +96,19 @@ private:
     std::unique_ptr<SQLite::Database> db_;
     const std::size_t capacity_;
     const std::size_t max_batch_;
-    const Drive drive_;
+    const Commit commit_;
     const std::size_t commit_every_;
     std::unique_ptr<StatementCache> statements_; // declared after db_: finalised before it closes
-    bool in_transaction_ = false;     // Drive::caller: the long transaction is open
-    bool commit_failed_ = false;      // Drive::caller: completed jobs were lost
+    CompletionRoute route_;
+    // long_transaction, on the writer thread (and in stop() once it joined):
+    bool in_transaction_ = false;     // the long transaction is open
+    bool commit_failed_ = false;      // completed jobs were lost
     std::size_t uncommitted_jobs_ = 0;
     mutable std::mutex mutex_;
     std::condition_variable wake_;
+    std::condition_variable idle_;
     std::deque<WriteJob> queue_;
+    bool running_ = false; // a batch is taken and not yet recorded
     bool stopping_ = false;
     bool healthy_ = true;
     WriterStats stats_;

@@ -6,7 +6,14 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cstdint>
+#include <functional>
 #include <future>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <utility>
+#include <vector>
 
 using namespace clicker::storage;
 
@@ -81,9 +88,24 @@ TEST(Writer, AFullQueueRefusesInsteadOfGrowing)
     EXPECT_FALSE(writer.submit(insert_session("late"))); // stopped
 }
 
-// clicker simulate's writer: no thread; the caller runs what is queued, in
-// savepoints of one long transaction that commits every `commit_every` jobs.
-TEST(CallerDrivenWriter, RunsJobsOnlyWhenAskedAndCommitsEveryNJobs)
+// A job that keeps the writer thread busy until released, so that the jobs
+// queued behind it run as one batch.
+struct Gate {
+    std::promise<void> release;
+    std::promise<void> started;
+    WriteJob job()
+    {
+        return WriteJob{[this, gate = release.get_future().share()](SQLite::Database&) {
+                            started.set_value();
+                            gate.wait();
+                        },
+                        {}};
+    }
+};
+
+// clicker simulate's writer: each batch in a savepoint of one long
+// transaction that commits every `commit_every` jobs, and at stop().
+TEST(LongTransactionWriter, CommitsEveryNJobsAndAtStop)
 {
     const auto dir = clicker::testing::fresh_temp_dir("writer");
     const auto file = dir / "w.sqlite";
@@ -91,67 +113,98 @@ TEST(CallerDrivenWriter, RunsJobsOnlyWhenAskedAndCommitsEveryNJobs)
         SQLite::Database reader(file.string(), SQLite::OPEN_READONLY);
         return reader.execAndGet("SELECT count(*) FROM sessions").getInt();
     };
-    Writer writer(file, 1000, 512, Writer::Drive::caller, 3);
-    int done = 0;
+    Writer writer(file, 1000, 512, Writer::Commit::long_transaction, 3);
+    std::atomic<int> done{0};
     const auto count = [&](bool ok, const std::string&) { done += ok ? 1 : 0; };
     ASSERT_TRUE(writer.submit(insert_session("a", count)));
     ASSERT_TRUE(writer.submit(insert_session("b", count)));
-    EXPECT_EQ(done, 0); // nothing runs by itself
-    EXPECT_EQ(writer.run_queued(), 2U);
-    EXPECT_EQ(done, 2);
-    EXPECT_EQ(committed_rows(), 0); // still in the open transaction
+    writer.wait_idle();
+    EXPECT_EQ(done.load(), 2); // completions follow the savepoint...
+    EXPECT_EQ(committed_rows(), 0); // ...not the commit
     ASSERT_TRUE(writer.submit(insert_session("c", count)));
-    EXPECT_EQ(writer.run_queued(), 1U);
+    writer.wait_idle();
     EXPECT_EQ(committed_rows(), 3); // the third job reached commit_every
-    EXPECT_EQ(writer.run_queued(), 0U);
     ASSERT_TRUE(writer.submit(insert_session("d", count)));
     writer.stop(); // runs and commits what is left
-    EXPECT_EQ(done, 4);
+    EXPECT_EQ(done.load(), 4);
     EXPECT_EQ(committed_rows(), 4);
     EXPECT_EQ(writer.stats().committed_jobs, 4U);
     EXPECT_EQ(writer.stats().transactions, 2U);
     EXPECT_TRUE(writer.healthy());
 }
 
-TEST(CallerDrivenWriter, ABadJobFailsAloneAndItsBatchIsKept)
+TEST(LongTransactionWriter, ABadJobFailsAloneAndItsBatchIsKept)
 {
     const auto dir = clicker::testing::fresh_temp_dir("writer");
     const auto file = dir / "w.sqlite";
-    int ok = 0;
-    int failed = 0;
+    std::atomic<int> ok{0};
+    std::atomic<int> failed{0};
     std::string error;
     {
-        Writer writer(file, 1000, 512, Writer::Drive::caller);
+        Writer writer(file, 1000, 512, Writer::Commit::long_transaction);
+        Gate gate;
+        ASSERT_TRUE(writer.submit(gate.job()));
+        gate.started.get_future().wait();
         const auto count = [&](bool success, const std::string& why) {
             ++(success ? ok : failed);
             if (!success) {
                 error = why;
             }
         };
+        // One batch: the savepoint fails, and each job is redone alone.
         ASSERT_TRUE(writer.submit(insert_session("a", count)));
         ASSERT_TRUE(writer.submit(insert_session("b", count)));
         ASSERT_TRUE(writer.submit(insert_session("a", count))); // duplicate primary key
         ASSERT_TRUE(writer.submit(insert_session("c", count)));
-        EXPECT_EQ(writer.run_queued(), 4U);
-        // stop() runs what is queued; a job submitted once it is stopping is
-        // refused, as the threaded writer refuses it, so its caller can say so.
-        bool late_refused = false;
-        ASSERT_TRUE(writer.submit(insert_session("d", [&](bool success, const std::string&) {
-            ++(success ? ok : failed);
-            late_refused = !writer.submit(insert_session("e", count));
-        })));
+        gate.release.set_value();
         writer.stop();
-        EXPECT_TRUE(late_refused);
         EXPECT_TRUE(writer.healthy());
         EXPECT_EQ(writer.stats().failed_jobs, 1U);
     }
-    EXPECT_EQ(ok, 4);
-    EXPECT_EQ(failed, 1);
+    EXPECT_EQ(ok.load(), 3);
+    EXPECT_EQ(failed.load(), 1);
     EXPECT_NE(error.find("UNIQUE"), std::string::npos) << error;
     SQLite::Database db(file.string(), SQLite::OPEN_READONLY);
     EXPECT_EQ(db.execAndGet("SELECT group_concat(session_id, '') FROM (SELECT session_id FROM sessions ORDER BY 1)")
                   .getString(),
-              "abcd");
+              "abc");
+}
+
+// Under virtual time, awaited completions go through the route, each under
+// the hold taken as it was queued; a row nobody waits for completes on the
+// writer thread, as always.
+TEST(Writer, RoutesAwaitedCompletionsUnderHoldsTakenOnSubmit)
+{
+    const auto dir = clicker::testing::fresh_temp_dir("writer");
+    Writer writer(dir / "w.sqlite", 1000);
+    std::mutex mutex;
+    std::vector<std::pair<std::uint64_t, std::function<void()>>> posted;
+    std::uint64_t next_hold = 1;
+    writer.route_completions({[&] { return next_hold++; },
+                              [&](std::uint64_t hold, std::function<void()> fn) {
+                                  const std::lock_guard lock(mutex);
+                                  posted.emplace_back(hold, std::move(fn));
+                              }});
+    std::string order;
+    std::thread::id row_thread;
+    ASSERT_TRUE(writer.submit(insert_session("a", [&](bool ok, const std::string&) { order += ok ? "a" : "!"; })));
+    WriteJob row = insert_session("b", [&](bool, const std::string&) { row_thread = std::this_thread::get_id(); });
+    row.awaited = false;
+    ASSERT_TRUE(writer.submit(std::move(row)));
+    ASSERT_TRUE(writer.submit(insert_session("c", [&](bool ok, const std::string&) { order += ok ? "c" : "!"; })));
+    writer.wait_idle();
+    EXPECT_EQ(next_hold, 3U); // two holds, none for the row
+    EXPECT_NE(row_thread, std::thread::id{});
+    EXPECT_NE(row_thread, std::this_thread::get_id());
+    EXPECT_EQ(order, ""); // nothing awaited ran on the writer thread
+    ASSERT_EQ(posted.size(), 2U);
+    EXPECT_EQ(posted[0].first, 1U);
+    EXPECT_EQ(posted[1].first, 2U);
+    for (auto& [hold, fn] : posted) {
+        fn();
+    }
+    EXPECT_EQ(order, "ac");
+    writer.stop();
 }
 
 // The writer keeps prepared statements between jobs; a job must see a fresh
@@ -166,7 +219,10 @@ TEST(PreparedStatement, TheWriterReusesAStatementResetBetweenJobs)
     int nested = 0;
     int nested_shared = 0;
     {
-        Writer writer(file, 1000, 512, Writer::Drive::caller);
+        Writer writer(file, 1000, 512, Writer::Commit::long_transaction);
+        Gate gate; // the three jobs run as one batch
+        ASSERT_TRUE(writer.submit(gate.job()));
+        gate.started.get_future().wait();
         for (int i = 0; i < 3; ++i) {
             ASSERT_TRUE(writer.submit({[&, i](SQLite::Database& db) {
                                            Prepared s(db, insert);
@@ -184,7 +240,7 @@ TEST(PreparedStatement, TheWriterReusesAStatementResetBetweenJobs)
                                        },
                                        {}}));
         }
-        EXPECT_EQ(writer.run_queued(), 3U);
+        gate.release.set_value();
         writer.stop();
         EXPECT_EQ(writer.stats().failed_jobs, 1U); // job 1: step_interval_ms NOT NULL
     }

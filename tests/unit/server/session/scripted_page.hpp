@@ -7,6 +7,7 @@
 #include "server/session/peer.hpp"
 #include "server/session/training_session.hpp"
 #include "server/session/virtual_scheduler.hpp"
+#include "server/session/virtual_writes.hpp"
 #include "server/storage/writer.hpp"
 #include "server/study/study_resources.hpp"
 #include "server/training/plan_cache.hpp"
@@ -113,6 +114,9 @@ public: // the shared helpers of the test files use these too
                                                            std::uint64_t seed = 42)
     {
         flow::TrainingAssignment a{"participant-1", 3, "training", block, seed, 0};
+        // The session's writes complete under this scheduler's virtual time
+        // (a test's schedulers run one after another, never at once).
+        session::route_to_virtual_time(*writer_, s);
         session::SessionServices services{writer_.get(), nullptr, &plans_, &resources(), nullptr, nullptr};
         auto shared = std::shared_ptr<session::VirtualScheduler>(&s, [](auto*) {});
         return std::make_shared<session::TrainingSession>(services, a, shared);

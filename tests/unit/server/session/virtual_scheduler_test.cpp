@@ -4,36 +4,49 @@
 
 #include <chrono>
 #include <string>
+#include <thread>
+#include <vector>
 
 using namespace clicker::session;
 
-// clicker simulate runs the writer's queued jobs as the scheduler's idle
-// work: it must run before time moves on, so that a held write never lets a
-// later timer fire first, and it must be called again while it finds work.
-TEST(VirtualScheduler, IdleWorkRunsBeforeTimeMovesOn)
+// Work on other threads (writes, plans) comes back under holds: time never
+// passes a hold, and the continuations run in the order the holds were
+// taken, whichever thread finished first.
+TEST(VirtualScheduler, HeldWorkRunsInHoldOrderBeforeTimeMovesOn)
 {
     VirtualScheduler s;
     std::string order;
-    int pending = 0;
-    s.set_idle_work([&] {
-        if (pending == 0) {
-            return false;
-        }
-        --pending;
-        order += 'w';
-        s.release();
-        return true;
-    });
+    std::vector<std::thread> workers;
     auto timer = s.make_timer();
     const auto t0 = s.now();
     s.post([&] {
         order += 'p';
-        s.hold(); // two writes in flight
-        s.hold();
-        pending = 2;
+        const auto first = s.hold();
+        const auto second = s.hold();
+        // The second finishes first.
+        workers.emplace_back([&s, second, first, &order] {
+            s.post_held(second, [&order] { order += '2'; });
+            std::this_thread::sleep_for(std::chrono::milliseconds(20));
+            s.post_held(first, [&order] { order += '1'; });
+        });
     });
     timer->wait_until(t0 + std::chrono::seconds(1), [&] { order += 't'; });
     s.run();
-    EXPECT_EQ(order, "pwwt");
+    for (auto& w : workers) {
+        w.join();
+    }
+    EXPECT_EQ(order, "p12t");
     EXPECT_EQ(s.now(), t0 + std::chrono::seconds(1));
+}
+
+// run() returns only after the drain: a simulation's rows nobody waits for
+// are written by then.
+TEST(VirtualScheduler, RunDrainsBeforeItReturns)
+{
+    VirtualScheduler s;
+    std::string order;
+    s.set_drain([&] { order += 'd'; });
+    s.post([&] { order += 'p'; });
+    s.run();
+    EXPECT_EQ(order, "pd");
 }
