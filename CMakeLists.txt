@@ -11,6 +11,10 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 option(CLICKER_BUILD_TESTS "Build the unit, integration and browser tests" ON)
 option(CLICKER_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(CLICKER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# jemalloc under the clicker binary: glibc's malloc was a quarter of a
+# simulation's time (many short-lived JSON values and closures). The
+# sanitizers bring their own allocator, so it is off with them.
+option(CLICKER_USE_JEMALLOC "Link the clicker binary with jemalloc" ON)
 
 include(cmake/ClickerOptions.cmake)
 
@@ -20,6 +24,10 @@ find_package(nlohmann_json 3.11 REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(Threads REQUIRED)
+if(CLICKER_USE_JEMALLOC AND NOT CLICKER_SANITIZE)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(JEMALLOC REQUIRED IMPORTED_TARGET jemalloc)
+endif()
 
 add_subdirectory(learner)
 add_subdirectory(server)

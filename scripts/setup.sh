@@ -8,8 +8,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 mode=${1:-run}
-packages=(g++ cmake ninja-build libboost1.81-dev nlohmann-json3-dev libsqlite3-dev libsqlitecpp-dev libsodium-dev
-          libeigen3-dev libspdlog-dev sqlite3)
+packages=(g++ cmake ninja-build pkgconf libboost1.81-dev nlohmann-json3-dev libsqlite3-dev libsqlitecpp-dev libsodium-dev
+          libeigen3-dev libspdlog-dev libjemalloc-dev sqlite3)
 if [ "$mode" = test ]; then
   packages+=(libgtest-dev libbenchmark-dev chromium)
 fi

@@ -43,3 +43,6 @@ target_link_libraries(clicker_server_core
 
 add_executable(clicker app/main.cpp)
 target_link_libraries(clicker PRIVATE clicker::server_core clicker::warnings)
+if(TARGET PkgConfig::JEMALLOC)
+  target_link_libraries(clicker PRIVATE PkgConfig::JEMALLOC)
+endif()

@@ -11,6 +11,10 @@
 
 namespace clicker::storage {
 
+namespace {
+constexpr std::size_t lazy_batch = 256;
+} // namespace
+
 Writer::Writer(const std::filesystem::path& file, std::size_t queue_capacity, std::size_t max_batch, Commit commit,
                std::size_t commit_every)
     : db_(open_database(file, Access::read_write)), capacity_(queue_capacity), max_batch_(max_batch), commit_(commit),
@@ -20,6 +24,9 @@ Writer::Writer(const std::filesystem::path& file, std::size_t queue_capacity, st
         // A long transaction spills dirty pages to the WAL once SQLite's
         // default 2 MiB cache is full; 256 MiB keeps thousands of jobs in memory.
         db_->exec("PRAGMA cache_size = -262144");
+        // Each batch runs in a savepoint, whose undo journal would otherwise
+        // spill to a temporary file past 64 KiB.
+        db_->exec("PRAGMA temp_store = MEMORY");
     }
     thread_ = std::thread([this] { run(); });
 }
@@ -34,6 +41,7 @@ void Writer::route_completions(CompletionRoute route)
 
 bool Writer::submit(WriteJob job)
 {
+    bool wake = true;
     {
         std::lock_guard lock(mutex_);
         if (stopping_ || queue_.size() >= capacity_) {
@@ -47,14 +55,20 @@ bool Writer::submit(WriteJob job)
                 post(hold, [done = std::move(done), ok, error] { (*done)(ok, error); });
             };
         }
+        // A simulation wakes the writer only for what someone waits for, or
+        // for a batch's worth: a wake per row cost more than the row.
+        wake = commit_ == Commit::per_batch || job.awaited || queue_.size() + 1 >= lazy_batch;
         queue_.push_back(std::move(job));
     }
-    wake_.notify_one();
+    if (wake) {
+        wake_.notify_one();
+    }
     return true;
 }
 
 void Writer::wait_idle()
 {
+    wake_.notify_one(); // rows nobody waits for may not have woken it
     std::unique_lock lock(mutex_);
     idle_.wait(lock, [this] { return queue_.empty() && !running_; });
 }
