@@ -1,5 +1,7 @@
 #include "server/session/virtual_scheduler.hpp"
 
+#include <thread>
+
 namespace clicker::session {
 
 class VirtualTimer final : public Timer {
@@ -80,6 +82,7 @@ VirtualScheduler::Hold VirtualScheduler::hold()
     const std::lock_guard lock(mutex_);
     const Hold h = next_hold_++;
     held_.emplace(h, nullptr);
+    missing_.fetch_add(1, std::memory_order_relaxed);
     return h;
 }
 
@@ -96,6 +99,7 @@ void VirtualScheduler::post_held(Hold hold, std::function<void()> fn)
     } else {
         it->second = std::move(fn);
         ++held_back_;
+        missing_.fetch_sub(1, std::memory_order_release);
     }
     changed_.notify_all();
 }
@@ -139,6 +143,17 @@ bool VirtualScheduler::admit_held(std::unique_lock<std::mutex>& lock)
     }
     // All of them, or none: which ones are back by now depends on the other
     // threads' timing, the full set does not.
+    if (held_back_ != held_.size() && posted_.empty()) {
+        // The other thread is usually microseconds from done: sleeping on
+        // the condition variable would add two thread wake-ups to every
+        // write the flow waits for, most of a simulation's wall time.
+        lock.unlock();
+        const auto give_up = std::chrono::steady_clock::now() + std::chrono::microseconds(500);
+        while (missing_.load(std::memory_order_acquire) > 0 && std::chrono::steady_clock::now() < give_up) {
+            std::this_thread::yield();
+        }
+        lock.lock();
+    }
     changed_.wait(lock, [&] { return held_back_ == held_.size() || !posted_.empty(); });
     if (held_back_ != held_.size()) {
         return true; // an ordinary post came first: run it, then wait again

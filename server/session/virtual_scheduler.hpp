@@ -12,6 +12,7 @@
 
 #include "server/session/scheduler.hpp"
 
+#include <atomic>
 #include <condition_variable>
 #include <deque>
 #include <map>
@@ -69,6 +70,7 @@ private:
     std::map<std::uint64_t, Key> timer_keys_;
     std::map<Hold, std::function<void()>> held_; // empty function: not back yet
     std::size_t held_back_ = 0;
+    std::atomic<std::size_t> missing_{0}; // held_.size() - held_back_, read while spinning unlocked
     Hold next_hold_ = 1;
     std::function<void()> drain_;
     std::uint64_t next_id_ = 1;

@@ -6,14 +6,12 @@
 #include <SQLiteCpp/Transaction.h>
 
 #include <algorithm>
+#include <chrono>
+#include <thread>
 #include <utility>
 #include <vector>
 
 namespace clicker::storage {
-
-namespace {
-constexpr std::size_t lazy_batch = 256;
-} // namespace
 
 Writer::Writer(const std::filesystem::path& file, std::size_t queue_capacity, std::size_t max_batch, Commit commit,
                std::size_t commit_every)
@@ -41,7 +39,6 @@ void Writer::route_completions(CompletionRoute route)
 
 bool Writer::submit(WriteJob job)
 {
-    bool wake = true;
     {
         std::lock_guard lock(mutex_);
         if (stopping_ || queue_.size() >= capacity_) {
@@ -55,14 +52,10 @@ bool Writer::submit(WriteJob job)
                 post(hold, [done = std::move(done), ok, error] { (*done)(ok, error); });
             };
         }
-        // A simulation wakes the writer only for what someone waits for, or
-        // for a batch's worth: a wake per row cost more than the row.
-        wake = commit_ == Commit::per_batch || job.awaited || queue_.size() + 1 >= lazy_batch;
         queue_.push_back(std::move(job));
+        queued_.store(queue_.size(), std::memory_order_release);
     }
-    if (wake) {
-        wake_.notify_one();
-    }
+    wake_.notify_one();
     return true;
 }
 
@@ -224,6 +217,16 @@ void Writer::run()
         std::deque<WriteJob> batch;
         {
             std::unique_lock lock(mutex_);
+            if (commit_ == Commit::long_transaction && queue_.empty() && !stopping_) {
+                // A simulation's next job is usually microseconds away: waiting
+                // for it briefly saves a thread wake-up per job.
+                lock.unlock();
+                const auto give_up = std::chrono::steady_clock::now() + std::chrono::microseconds(200);
+                while (queued_.load(std::memory_order_acquire) == 0 && std::chrono::steady_clock::now() < give_up) {
+                    std::this_thread::yield();
+                }
+                lock.lock();
+            }
             wake_.wait(lock, [this] { return stopping_ || !queue_.empty(); });
             if (queue_.empty()) {
                 return; // stopping and drained
@@ -234,6 +237,7 @@ void Writer::run()
                 batch.push_back(std::move(queue_.front()));
                 queue_.pop_front();
             }
+            queued_.store(queue_.size(), std::memory_order_release);
             running_ = true;
         }
         if (commit_ == Commit::long_transaction) {

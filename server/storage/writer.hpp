@@ -14,6 +14,7 @@
 
 #include "server/storage/prepared_statement.hpp"
 
+#include <atomic>
 #include <condition_variable>
 #include <cstddef>
 #include <deque>
@@ -108,6 +109,7 @@ private:
     std::condition_variable wake_;
     std::condition_variable idle_;
     std::deque<WriteJob> queue_;
+    std::atomic<std::size_t> queued_{0}; // queue_.size(), read while spinning unlocked
     bool running_ = false; // a batch is taken and not yet recorded
     bool stopping_ = false;
     bool healthy_ = true;
