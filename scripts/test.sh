@@ -17,5 +17,9 @@ ctest --preset release -j "$jobs" --label-exclude bench
 echo "== ASan + UBSan build: unit and integration tests"
 cmake --preset asan-ubsan >/dev/null
 cmake --build --preset asan-ubsan -j "$jobs"
+# The preset leaves out the browser tests and the three 200-participant
+# simulations: they ran on the Release build, and the smaller simulations
+# cover the same code here. It compiles at -O0: the sanitizer build was most
+# of CI's time.
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --preset asan-ubsan -j "$jobs" --label-exclude 'bench|browser'  # the browser tests ran on the Release build
+  ctest --preset asan-ubsan -j "$jobs"
