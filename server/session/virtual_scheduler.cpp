@@ -1,6 +1,6 @@
 #include "server/session/virtual_scheduler.hpp"
 
-#include <thread>
+#include "server/storage/spin_wait.hpp"
 
 namespace clicker::session {
 
@@ -144,14 +144,10 @@ bool VirtualScheduler::admit_held(std::unique_lock<std::mutex>& lock)
     // All of them, or none: which ones are back by now depends on the other
     // threads' timing, the full set does not.
     if (held_back_ != held_.size() && posted_.empty()) {
-        // The other thread is usually microseconds from done: sleeping on
-        // the condition variable would add two thread wake-ups to every
-        // write the flow waits for, most of a simulation's wall time.
+        // The other thread is usually microseconds from done (storage/spin_wait.hpp).
         lock.unlock();
-        const auto give_up = std::chrono::steady_clock::now() + std::chrono::microseconds(500);
-        while (missing_.load(std::memory_order_acquire) > 0 && std::chrono::steady_clock::now() < give_up) {
-            std::this_thread::yield();
-        }
+        storage::spin_until([this] { return missing_.load(std::memory_order_acquire) == 0; },
+                            std::chrono::microseconds(500));
         lock.lock();
     }
     changed_.wait(lock, [&] { return held_back_ == held_.size() || !posted_.empty(); });

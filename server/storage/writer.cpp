@@ -1,13 +1,13 @@
 #include "server/storage/writer.hpp"
 
 #include "server/storage/database.hpp"
+#include "server/storage/spin_wait.hpp"
 
 #include <SQLiteCpp/Database.h>
 #include <SQLiteCpp/Transaction.h>
 
 #include <algorithm>
 #include <chrono>
-#include <thread>
 #include <utility>
 #include <vector>
 
@@ -218,13 +218,10 @@ void Writer::run()
         {
             std::unique_lock lock(mutex_);
             if (commit_ == Commit::long_transaction && queue_.empty() && !stopping_) {
-                // A simulation's next job is usually microseconds away: waiting
-                // for it briefly saves a thread wake-up per job.
+                // A simulation's next job is usually microseconds away (spin_wait.hpp).
                 lock.unlock();
-                const auto give_up = std::chrono::steady_clock::now() + std::chrono::microseconds(200);
-                while (queued_.load(std::memory_order_acquire) == 0 && std::chrono::steady_clock::now() < give_up) {
-                    std::this_thread::yield();
-                }
+                spin_until([this] { return queued_.load(std::memory_order_acquire) > 0; },
+                           std::chrono::microseconds(200));
                 lock.lock();
             }
             wake_.wait(lock, [this] { return stopping_ || !queue_.empty(); });
