@@ -8,6 +8,7 @@
 // `clicker export` writes every row it stores.
 #include "server/simulate/learner_table.hpp"
 #include "server/simulate/simulation.hpp"
+#include "../../unit/server/temp_dir.hpp"
 #include "simulate_test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -20,7 +21,7 @@ using clicker::testing::count;
 
 TEST(ActionAssignmentSimulation, TwoHundredParticipantsLeaveEveryRowAndExportCompletely)
 {
-    const auto dir = clicker::testing::fresh_simulation_dir("aa200");
+    const auto dir = clicker::testing::fresh_temp_dir("aa200");
     auto c = clicker::testing::shipped_study("action-assignment", dir / "study.sqlite", 200, 31); // practice error 0.1, SfAA error 0.1, suggests 80% of the time
     const auto result = simulate::run_simulation(c);
     ASSERT_TRUE(result.problems.empty()) << result.problems.front();

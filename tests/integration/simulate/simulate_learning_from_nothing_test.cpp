@@ -7,6 +7,7 @@
 // stops by its rule, and `clicker export` writes every row it stores.
 #include "server/simulate/learner_table.hpp"
 #include "server/simulate/simulation.hpp"
+#include "../../unit/server/temp_dir.hpp"
 #include "simulate_test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -20,7 +21,7 @@ using clicker::testing::count;
 
 TEST(LearningFromNothingSimulation, TwoHundredParticipantsLeaveEveryRowAndExportCompletely)
 {
-    const auto dir = clicker::testing::fresh_simulation_dir("lfn200");
+    const auto dir = clicker::testing::fresh_temp_dir("lfn200");
     auto c = clicker::testing::shipped_study("learning-from-nothing", dir / "study.sqlite", 200, 21);
     // Everyone understood the tutorial, so every press should be right but
     // for Loftin's epsilon (0.1 in each default strategy), and the finish

@@ -4,20 +4,10 @@
 
 #include <gtest/gtest.h>
 
-#include <unistd.h>
 
 #include <regex>
 
 namespace clicker::testing {
-
-std::filesystem::path fresh_simulation_dir(const std::string& name)
-{
-    const auto dir = std::filesystem::temp_directory_path() /
-                     ("clicker-simulate-" + name + "-" + std::to_string(::getpid()));
-    std::filesystem::remove_all(dir);
-    std::filesystem::create_directories(dir);
-    return dir;
-}
 
 int count(SQLite::Database& db, const std::string& sql) { return db.execAndGet(sql).getInt(); }
 

@@ -15,9 +15,6 @@
 
 namespace clicker::testing {
 
-// An empty folder under the system temp dir, unique to this process.
-[[nodiscard]] std::filesystem::path fresh_simulation_dir(const std::string& name);
-
 [[nodiscard]] int count(SQLite::Database& db, const std::string& sql);
 
 // A run of the shipped study studies/<study> into `db_file` with the default trainers.

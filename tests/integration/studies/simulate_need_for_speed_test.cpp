@@ -2,13 +2,13 @@
 // assignment, every row a participant leaves (consent, screening, survey
 // answers, phase results, training sessions with steps and feedback), and
 // `clicker export` writes every row it stores.
+#include "../../unit/server/temp_dir.hpp"
 #include "server/simulate/simulation.hpp"
 #include "server_process.hpp"
 
 #include <SQLiteCpp/Database.h>
 #include <gtest/gtest.h>
 
-#include <unistd.h>
 
 #include <algorithm>
 #include <map>
@@ -19,15 +19,6 @@
 using namespace clicker;
 
 namespace {
-
-std::filesystem::path fresh_dir(const std::string& name)
-{
-    const auto dir = std::filesystem::temp_directory_path() /
-                     ("clicker-studies-" + name + "-" + std::to_string(::getpid()));
-    std::filesystem::remove_all(dir);
-    std::filesystem::create_directories(dir);
-    return dir;
-}
 
 simulate::SimulationConfig config(const std::filesystem::path& db, int participants, std::uint64_t seed)
 {
@@ -58,7 +49,7 @@ std::map<std::string, int> exported_rows(const std::string& output)
 
 TEST(NeedForSpeedSimulation, TwoHundredParticipantsLeaveEveryRowAndExportCompletely)
 {
-    const auto dir = fresh_dir("nfs200");
+    const auto dir = clicker::testing::fresh_temp_dir("nfs200");
     auto c = config(dir / "study.sqlite", 200, 11);
     // Everyone passes screening and verification here, so no cell is
     // released after assignment and balance must hold within one.
@@ -130,7 +121,7 @@ TEST(NeedForSpeedSimulation, TwoHundredParticipantsLeaveEveryRowAndExportComplet
 
 TEST(NeedForSpeedSimulation, ScreenedOutAndExcludedParticipantsEndWithTheirOutcomes)
 {
-    const auto dir = fresh_dir("nfs-outcomes");
+    const auto dir = clicker::testing::fresh_temp_dir("nfs-outcomes");
     auto c = config(dir / "study.sqlite", 40, 5);
     c.trainers.screening_pass = 0.5;
     c.trainers.verification_pass = 0.5;
@@ -155,7 +146,7 @@ TEST(NeedForSpeedSimulation, ScreenedOutAndExcludedParticipantsEndWithTheirOutco
 // ids and timestamps included; another seed writes other rows.
 TEST(NeedForSpeedSimulation, TheSameSeedWritesTheSameRows)
 {
-    const auto dir = fresh_dir("same-seed");
+    const auto dir = clicker::testing::fresh_temp_dir("same-seed");
     const auto table_text = [](const std::filesystem::path& file) {
         SQLite::Database db(file.string(), SQLite::OPEN_READONLY);
         std::vector<std::string> tables;
