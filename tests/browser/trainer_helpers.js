@@ -11,10 +11,10 @@ export async function enrol(page, url) {
   assert.equal((await consent.json()).view.phase.type, 'training');
 }
 
-export const stepOnScreen = (page) => page.evaluate(() => Number(document.querySelector('#world').dataset.step ?? -1));
+export const stepOnScreen = (page) => page.evaluate(() => Number(document.querySelector('#world')?.dataset.step ?? -1));
 
 export const waitForStepAfter = (page, step) => page.waitForFunction(
-  (s) => Number(document.querySelector('#world').dataset.step ?? -1) > s, step, { timeout: 20000 });
+  (s) => Number(document.querySelector('#world')?.dataset.step ?? -1) > s, step, { timeout: 20000 });
 
 export const waitForAcks = (page, n) => page.waitForFunction(
   (k) => document.body.dataset.acknowledged === String(k), n, { timeout: 10000 });
