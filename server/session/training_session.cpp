@@ -630,10 +630,13 @@ void TrainingSession::pause_window(const std::string& reason)
     if (!stepping_ || clock_.paused()) {
         return;
     }
-    clock_.pause(scheduler_->now());
+    // One reading serves both the step's clock and the pause row, so the
+    // window's paused_us and the pause's duration_us are the same span.
+    const SteadyTime now = scheduler_->now();
+    clock_.pause(now);
     step_timer_->cancel();
     pause_reason_ = reason;
-    pause_started_us_ = now_us();
+    pause_started_us_ = timeline_.to_us(now);
     send(protocol::encode("paused", {{"reason", reason}}));
 }
 
@@ -642,8 +645,9 @@ void TrainingSession::resume_window()
     if (!clock_.paused()) {
         return;
     }
-    clock_.resume(scheduler_->now());
-    const std::int64_t ended = now_us();
+    const SteadyTime now = scheduler_->now();
+    clock_.resume(now);
+    const std::int64_t ended = timeline_.to_us(now);
     store(
         [id = id_, started = pause_started_us_, ended, reason = pause_reason_, step = open_.index](SQLite::Database& db) {
             SQLite::Statement s(db, "INSERT OR IGNORE INTO training_pauses (session_id, started_us, ended_us, "

@@ -113,13 +113,20 @@ public: // the shared helpers of the test files use these too
     std::shared_ptr<session::TrainingSession> make_session(const json& block, session::VirtualScheduler& s,
                                                            std::uint64_t seed = 42)
     {
+        return make_session(block, s, std::shared_ptr<session::VirtualScheduler>(&s, [](auto*) {}), seed);
+    }
+
+    // The session runs on `runs_on` (a test's wrapper around s, say), while
+    // its writes complete under s's virtual time (a test's schedulers run
+    // one after another, never at once).
+    std::shared_ptr<session::TrainingSession> make_session(const json& block, session::VirtualScheduler& s,
+                                                           std::shared_ptr<session::Scheduler> runs_on,
+                                                           std::uint64_t seed = 42)
+    {
         flow::TrainingAssignment a{"participant-1", 3, "training", block, seed, 0};
-        // The session's writes complete under this scheduler's virtual time
-        // (a test's schedulers run one after another, never at once).
         session::route_to_virtual_time(*writer_, s);
         session::SessionServices services{writer_.get(), nullptr, &plans_, &resources(), nullptr, nullptr};
-        auto shared = std::shared_ptr<session::VirtualScheduler>(&s, [](auto*) {});
-        return std::make_shared<session::TrainingSession>(services, a, shared);
+        return std::make_shared<session::TrainingSession>(services, a, std::move(runs_on));
     }
 
     SQLite::Database db() { return SQLite::Database((dir_ / "db.sqlite").string(), SQLite::OPEN_READONLY); }

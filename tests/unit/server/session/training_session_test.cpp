@@ -103,6 +103,53 @@ TEST_F(TrainingSessionTest, DeadlinesAreAbsoluteAndPausesFreezeTheWindow)
     EXPECT_EQ(p.getColumn(1).getString(), "hidden");
 }
 
+// A clock that moves between any two readings, by a little more each time,
+// as a busy real machine's does: a span measured from two separate readings
+// then differs from one measured from two others.
+class CreepingClock final : public session::Scheduler {
+public:
+    explicit CreepingClock(session::VirtualScheduler& inner) : inner_(inner) {}
+    [[nodiscard]] session::SteadyTime now() const override
+    {
+        creep_ += std::chrono::microseconds(++readings_);
+        return inner_.now() + creep_;
+    }
+    [[nodiscard]] std::int64_t wall_now_us() const override { return inner_.wall_now_us(); }
+    void post(std::function<void()> fn) override { inner_.post(std::move(fn)); }
+    [[nodiscard]] std::unique_ptr<session::Timer> make_timer() override { return inner_.make_timer(); }
+    [[nodiscard]] Hold hold() override { return inner_.hold(); }
+    void post_held(Hold h, std::function<void()> fn) override { inner_.post_held(h, std::move(fn)); }
+
+private:
+    session::VirtualScheduler& inner_;
+    mutable std::int64_t readings_ = 0;
+    mutable std::chrono::microseconds creep_{0};
+};
+
+TEST_F(TrainingSessionTest, APauseAndItsWindowRecordTheSameSpan)
+{
+    session::VirtualScheduler s;
+    auto page = std::make_shared<ScriptedPage>(s);
+    auto session = make_session(scripted_block(500, 2), s, std::make_shared<CreepingClock>(s));
+    page->session = session;
+    session->start();
+    session->attach(page);
+    s.advance_to(s.now() + milliseconds(200));
+    page->reply({{"v", 1}, {"type", "pause"}, {"reason", "hidden"}, {"t", 1.0}});
+    s.advance_to(s.now() + std::chrono::seconds(3));
+    page->reply({{"v", 1}, {"type", "resume"}, {"t", 2.0}});
+    s.run();
+    ASSERT_TRUE(session->snapshot().ended);
+    auto d = db();
+    SQLite::Statement p(d, "SELECT p.started_us, p.ended_us, p.duration_us, s.paused_us FROM training_pauses p "
+                           "JOIN training_steps s ON s.session_id = p.session_id AND s.step_index = p.step_index");
+    ASSERT_TRUE(p.executeStep());
+    const std::int64_t duration = p.getColumn(2).getInt64();
+    EXPECT_GE(duration, 3'000'000);
+    EXPECT_EQ(p.getColumn(1).getInt64() - p.getColumn(0).getInt64(), duration);
+    EXPECT_EQ(p.getColumn(3).getInt64(), duration);
+}
+
 // A trainer who rewards actions that are optimal for the true task and
 // punishes the rest, pressing 300 ms after each step.
 void attach_oracle(ScriptedPage& page, const learner::cleanup::Environment& env)
