@@ -80,12 +80,16 @@ async function survey(page, phase) {
   await page.click('#survey-submit');
 }
 
+// Next through the pages ("k / n"; empty for one page); Next on the last
+// page submits, and the caller waits for the next phase. (Clicking again
+// while that submit is in flight would wait on a disabled button.)
 async function instructions(page) {
-  const key = await phaseKey(page);
-  for (let i = 0; i < 20 && (await phaseKey(page)) === key; i += 1) {
+  for (let i = 0; i < 20; i += 1) {
+    const [at, of] = (await page.locator('#page-counter').textContent()).split(' / ');
     await page.click('#instructions-next');
-    await page.waitForTimeout(100);
+    if (!of || at === of) return;
   }
+  assert.fail('the instructions have at most 20 pages');
 }
 
 const stepOnScreen = (page) => page.evaluate(() => Number(document.querySelector('#world')?.dataset.step ?? -1));
@@ -209,7 +213,7 @@ async function walk(page, { frames, practiceViews, log }) {
       case 'consent': await consent(page); break;
       case 'colour_vision': await colourCheck(page, phase); break;
       case 'survey': await survey(page, phase); break;
-      case 'instructions': await instructions(page); continue;
+      case 'instructions': await instructions(page); break;
       case 'tutorial': await tutorial(page, frames); break;
       case 'verification': {
         const end = await verification(page, phase, frames);
@@ -321,9 +325,10 @@ async function practice(page, phase, views) {
     const result = view.last?.result;
     if (!view.ended && (result === 'win' || result === 'loss')) {
       // The page shows the ended game for a moment with the buttons off
-      // (keys pressed then do not count): wait for off, then on again.
-      await page.waitForFunction(() => document.querySelector('.practice-controls button[disabled]'), null, { timeout: 3000 });
-      await page.waitForFunction(() => document.querySelector('.practice-controls button:not([disabled])'));
+      // (keys pressed then do not count); it marks the input's outcome as
+      // shown once they are on again.
+      await page.waitForFunction((q) => document.getElementById('practice-area')?.dataset.seq === String(q) &&
+        document.querySelector('.practice-controls button:not([disabled])'), view.seq);
     }
   }
   if (phase.type === 'practice_control') {

@@ -136,7 +136,6 @@ TEST(LiveTrainingDomains, AChaseBlockThenASokobanBlockOverTheWire)
     ASSERT_TRUE(sessions.executeStep());
     EXPECT_EQ(sessions.getColumn(0).getInt(), 2);
     EXPECT_EQ(sessions.getColumn(1).getString(), "step_limit");
-    // Every chase press is scored, and the trainer was always right.
     // An input that reached a block while it was ending is kept apart,
     // uncredited (training_inputs_after_end); at most one per block here.
     const auto late = [&db](const char* kind) {
@@ -149,18 +148,28 @@ TEST(LiveTrainingDomains, AChaseBlockThenASokobanBlockOverTheWire)
     const int late_suggestions = late("suggestion");
     EXPECT_LE(late_presses, 1);
     EXPECT_LE(late_suggestions, 1);
-    SQLite::Statement fb(db, "SELECT count(*), sum(correct) FROM training_feedback");
-    ASSERT_TRUE(fb.executeStep());
-    EXPECT_EQ(fb.getColumn(0).getInt() + late_presses, chase_acks);
-    EXPECT_EQ(fb.getColumn(1).getInt(), fb.getColumn(0).getInt());
-    // Every suggestion is stored and acknowledged; the credited ones are
-    // correct and credited to the next step.
-    SQLite::Statement sg(db, "SELECT count(*), sum(correct), sum(credited_step = shown_step + 1) FROM training_suggestions");
-    ASSERT_TRUE(sg.executeStep());
-    const int credited = sg.getColumn(0).getInt();
+    // An input counts for the window open when it reaches the server. With
+    // 250 ms windows on a busy machine an answer sometimes arrives after the
+    // next step opened (a loaded 2-core machine made 8 of 74 late at 150 ms): it
+    // is then credited to that step and scored against it. So "the trainer
+    // was always right" holds for the inputs that arrived in time, and the
+    // late ones must stay a minority.
+    const auto late_share_is_small = [&db](const char* table, const char* in_time) {
+        SQLite::Statement q(db, std::string("SELECT count(*), coalesce(sum(") + in_time + "), 0), coalesce(sum((" +
+                                    in_time + ") AND correct = 1), 0) FROM " + table);
+        q.executeStep();
+        const int all = q.getColumn(0).getInt();
+        const int timely = q.getColumn(1).getInt();
+        EXPECT_EQ(q.getColumn(2).getInt(), timely) << table << ": an input that arrived in time was scored wrong";
+        EXPECT_LE((all - timely) * 4, all) << table << ": " << all - timely << " of " << all << " arrived late";
+        return all;
+    };
+    const int presses = late_share_is_small("training_feedback", "credited_step = shown_step");
+    EXPECT_EQ(presses + late_presses, chase_acks);
+    // Every suggestion is stored and acknowledged; one that arrived in time
+    // is credited to the step after the one it names, and is correct.
+    const int credited = late_share_is_small("training_suggestions", "credited_step = shown_step + 1");
     EXPECT_EQ(credited + late_suggestions, soko_acks);
-    EXPECT_EQ(sg.getColumn(1).getInt(), credited);
-    EXPECT_EQ(sg.getColumn(2).getInt(), credited);
     SQLite::Statement opt(db, "SELECT count(*) FROM training_steps WHERE optimal IS NULL AND action <> 'exit'");
     ASSERT_TRUE(opt.executeStep());
     EXPECT_EQ(opt.getColumn(0).getInt(), 0);
