@@ -15,6 +15,7 @@ import assert from 'node:assert/strict';
 import { join, resolve } from 'node:path';
 import { randomUUID } from 'node:crypto';
 import { freshDir, startServer, launchBrowser, exportTable } from './harness.js';
+import { recordPressSteps, stepAtPress } from './trainer_helpers.js';
 
 const source = process.env.CLICKER_SOURCE_DIR ?? '.';
 const studyPath = (name) => resolve(join(source, 'studies', name));
@@ -346,6 +347,7 @@ async function participant(browser, server, dir, known, firstTraining) {
   const context = await browser.newContext({ viewport: { width: 1280, height: 900 } });
   await context.route('https://app.prolific.com/**', (route) => route.fulfill({ status: 200, body: 'prolific' }));
   const page = await context.newPage();
+  await recordPressSteps(page);
   page.setDefaultTimeout(10000);
   const errors = [];
   page.on('pageerror', (e) => errors.push(e.message));
@@ -357,6 +359,7 @@ async function participant(browser, server, dir, known, firstTraining) {
   const phase = await walk(page, { frames, practiceViews, log });
   const press = await firstTraining(page, phase, frames);
   assert.deepEqual(errors, []);
+  const pressSteps = await page.evaluate(() => window.pressSteps);
   await context.close();
 
   const participants = exportTable(server.db, dir, 'tables/participants').filter((x) => !known.has(x.participant_id));
@@ -383,7 +386,9 @@ async function participant(browser, server, dir, known, firstTraining) {
   const rows = exportTable(server.db, dir, press.table).filter((x) => x.session_id === sessions[0].session_id);
   assert.equal(rows.length, 1, `${press.table}: ${JSON.stringify(rows)}`);
   for (const [k, v] of Object.entries(press.row)) assert.equal(rows[0][k], v, `${press.table}.${k}: ${JSON.stringify(rows[0])}`);
-  assert.ok(Number(rows[0].shown_step) >= press.step && Number(rows[0].shown_step) <= press.step + 1, JSON.stringify(rows[0]));
+  // It names the step on screen at the press (at least the one read before).
+  assert.equal(Number(rows[0].shown_step), await stepAtPress(null, rows[0], pressSteps), JSON.stringify(rows[0]));
+  assert.ok(Number(rows[0].shown_step) >= press.step, JSON.stringify(rows[0]));
   return { log, me, phase, press, checks: checks.length, cell: participants[0].cell_label ?? participants[0].condition };
 }
 

@@ -7,6 +7,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { freshDir, startServer, launchBrowser, exportTable } from './harness.js';
+import { recordPressSteps, stepAtPress } from './trainer_helpers.js';
 
 const background = {
   age: 30, gender: 'woman', dog_ownership: 'never', training_experience: 'none',
@@ -20,6 +21,7 @@ test('reward click and punish key land in the exported CSV with their step index
   try {
     const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
     const page = await context.newPage();
+    await recordPressSteps(page);
     // page.request shares the context's cookies, so the participant cookie
     // set here is the one the page's WebSocket presents.
     const start = await page.request.post(`${server.url}/api/participants`, { data: { query: '' } });
@@ -45,16 +47,18 @@ test('reward click and punish key land in the exported CSV with their step index
     await page.keyboard.press('n'); // the default study's punish key; the trainer area has focus
     await page.waitForFunction(() => document.body.dataset.acknowledged === '2', null, { timeout: 10000 });
 
-    // A press names the step on screen at the press: the one read just
-    // before, or the next if the agent moved between reading and pressing.
+    // A press names the step on screen at the press (at least the one the
+    // test read before pressing).
     const rows = exportTable(server.db, dir, 'tables/training_feedback');
     assert.equal(rows.length, 2);
     const reward = rows.find((r) => r.value === '1');
     const punish = rows.find((r) => r.value === '-1');
     assert.equal(reward.input, 'button');
-    assert.ok(Number(reward.shown_step) >= rewardStep && Number(reward.shown_step) <= rewardStep + 1);
+    assert.equal(Number(reward.shown_step), await stepAtPress(page, reward), JSON.stringify(reward));
+    assert.ok(Number(reward.shown_step) >= rewardStep, JSON.stringify(reward));
     assert.equal(punish.input, 'key');
-    assert.ok(Number(punish.shown_step) >= punishStep && Number(punish.shown_step) <= punishStep + 1);
+    assert.equal(Number(punish.shown_step), await stepAtPress(page, punish), JSON.stringify(punish));
+    assert.ok(Number(punish.shown_step) >= punishStep, JSON.stringify(punish));
   } finally {
     await browser.close();
     await server.stop();

@@ -7,7 +7,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { join } from 'node:path';
 import { freshDir, startServer, launchBrowser, exportTable } from './harness.js';
-import { enrol, stepOnScreen, waitForStepAfter } from './trainer_helpers.js';
+import { enrol, recordPressSteps, stepAtPress, stepOnScreen, waitForStepAfter } from './trainer_helpers.js';
 
 const study = join(process.env.CLICKER_SOURCE_DIR, 'tests/browser/studies/training-chase');
 const EDGES = new Set(['north', 'south', 'east', 'west']);
@@ -20,6 +20,7 @@ test('chase block: the field is drawn, a click and a key are stored, the block e
   try {
     const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
     const page = await context.newPage();
+    await recordPressSteps(page);
     const errors = [];
     page.on('pageerror', (e) => errors.push(e.message));
     await enrol(page, server.url);
@@ -80,13 +81,13 @@ test('chase block: the field is drawn, a click and a key are stored, the block e
     const feedback = exportTable(server.db, dir, 'tables/training_feedback')
       .sort((a, b) => Number(a.client_seq) - Number(b.client_seq));
     assert.equal(feedback.length, 2);
-    const near = (shown, read) => shown >= read && shown <= read + 1;
-    assert.equal(feedback[0].value, '1');
-    assert.equal(feedback[0].input, 'button');
-    assert.ok(near(Number(feedback[0].shown_step), clickStep), JSON.stringify(feedback[0]));
-    assert.equal(feedback[1].value, '-1');
-    assert.equal(feedback[1].input, 'key');
-    assert.ok(near(Number(feedback[1].shown_step), keyStep), JSON.stringify(feedback[1]));
+    assert.deepEqual(feedback.map((r) => [r.value, r.input]), [['1', 'button'], ['-1', 'key']]);
+    // A press names the step on screen at the press.
+    for (const [i, read] of [clickStep, keyStep].entries()) {
+      const shown = Number(feedback[i].shown_step);
+      assert.equal(shown, await stepAtPress(page, feedback[i]), JSON.stringify(feedback[i]));
+      assert.ok(shown >= read, JSON.stringify(feedback[i]));
+    }
   } finally {
     await browser.close();
     await server.stop();

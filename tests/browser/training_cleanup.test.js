@@ -8,7 +8,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { join } from 'node:path';
 import { freshDir, startServer, launchBrowser, exportTable } from './harness.js';
-import { enrol, stepOnScreen, waitForAcks, waitForStepAfter } from './trainer_helpers.js';
+import { enrol, recordPressSteps, stepAtPress, stepOnScreen, waitForAcks, waitForStepAfter } from './trainer_helpers.js';
 
 const study = join(process.env.CLICKER_SOURCE_DIR, 'tests/browser/studies/training-cleanup');
 
@@ -20,6 +20,7 @@ test('Cleanup block: clicks and keys are stored with their steps, held keys coun
   try {
     const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
     const page = await context.newPage();
+    await recordPressSteps(page);
     const errors = [];
     page.on('pageerror', (e) => errors.push(e.message));
     await enrol(page, server.url);
@@ -83,22 +84,17 @@ test('Cleanup block: clicks and keys are stored with their steps, held keys coun
     assert.deepEqual(confirmations, ['\u2714 Reward sent', '\u2716 Punish sent', '\u2714 Reward sent', '\u25A0 Finishing…']);
     assert.deepEqual(errors, []);
 
-    const feedback = exportTable(server.db, dir, 'tables/training_feedback');
-    const rows = feedback.map((r) => ({ value: r.value, input: r.input, shown: Number(r.shown_step) }));
-    rows.sort((a, b) => a.shown - b.shown);
+    const rows = exportTable(server.db, dir, 'tables/training_feedback')
+      .sort((a, b) => Number(a.client_seq) - Number(b.client_seq));
     assert.equal(rows.length, 3, JSON.stringify(rows));
-    // A press names the step on screen: the one read just before, or the
-    // next if the agent moved between reading and pressing.
-    const near = (shown, read) => shown >= read && shown <= read + 1;
-    assert.equal(rows[0].value, '1');
-    assert.equal(rows[0].input, 'button');
-    assert.ok(near(rows[0].shown, clickStep), JSON.stringify(rows));
-    assert.equal(rows[1].value, '-1');
-    assert.equal(rows[1].input, 'key');
-    assert.ok(near(rows[1].shown, keyStep), JSON.stringify(rows));
-    assert.equal(rows[2].value, '1');
-    assert.equal(rows[2].input, 'key');
-    assert.ok(near(rows[2].shown, heldStep), JSON.stringify(rows));
+    assert.deepEqual(rows.map((r) => [r.value, r.input]), [['1', 'button'], ['-1', 'key'], ['1', 'key']]);
+    // A press names the step on screen at the press (at least the one the
+    // test read before pressing).
+    for (const [i, read] of [clickStep, keyStep, heldStep].entries()) {
+      const shown = Number(rows[i].shown_step);
+      assert.equal(shown, await stepAtPress(page, rows[i]), JSON.stringify(rows[i]));
+      assert.ok(shown >= read, JSON.stringify(rows[i]));
+    }
 
     const sessions = exportTable(server.db, dir, 'tables/training_sessions');
     assert.equal(sessions.length, 1);

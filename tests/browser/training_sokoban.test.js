@@ -8,7 +8,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { join } from 'node:path';
 import { freshDir, startServer, launchBrowser, exportTable } from './harness.js';
-import { enrol, stepOnScreen, waitForAcks, waitForStepAfter } from './trainer_helpers.js';
+import { enrol, recordPressSteps, stepAtPress, stepOnScreen, waitForAcks, waitForStepAfter } from './trainer_helpers.js';
 
 const study = join(process.env.CLICKER_SOURCE_DIR, 'tests/browser/studies/training-sokoban');
 
@@ -20,6 +20,7 @@ test('Sokoban block: arrow keys and arrow buttons suggest actions, stored with t
   try {
     const context = await browser.newContext({ viewport: { width: 1024, height: 640 } });
     const page = await context.newPage();
+    await recordPressSteps(page);
     const errors = [];
     page.on('pageerror', (e) => errors.push(e.message));
     await enrol(page, server.url);
@@ -69,15 +70,16 @@ test('Sokoban block: arrow keys and arrow buttons suggest actions, stored with t
     const rows = exportTable(server.db, dir, 'tables/training_suggestions')
       .sort((a, b) => Number(a.client_seq) - Number(b.client_seq));
     assert.deepEqual(rows.map((r) => [r.action, r.input]), [['north', 'key'], ['east', 'button'], ['west', 'key']]);
-    const near = (shown, read) => shown >= read && shown <= read + 1;
-    [keyStep, buttonStep, heldStep].forEach((read, i) => {
-      assert.ok(near(Number(rows[i].shown_step), read), JSON.stringify(rows[i]));
+    for (const [i, read] of [keyStep, buttonStep, heldStep].entries()) {
+      // A suggestion names the step on screen at the press.
+      assert.equal(Number(rows[i].shown_step), await stepAtPress(page, rows[i]), JSON.stringify(rows[i]));
+      assert.ok(Number(rows[i].shown_step) >= read, JSON.stringify(rows[i]));
       // Raza's Algorithm 2: compared with the agent's next action, or with
       // the one after it when the server had already taken the next action
       // before the suggestion arrived (the page had not drawn it yet).
       const ahead = Number(rows[i].credited_step) - Number(rows[i].shown_step);
       assert.ok(ahead === 1 || ahead === 2, JSON.stringify(rows[i]));
-    });
+    }
     const steps = exportTable(server.db, dir, 'tables/training_steps');
     const byIndex = new Map(steps.map((s) => [Number(s.step_index), s]));
     for (const r of rows) {
