@@ -21,14 +21,20 @@ function prolificLink(url, pid) {
   return `${url}/?PROLIFIC_PID=${pid}&STUDY_ID=study-1&SESSION_ID=session-${pid}`;
 }
 
-// Intercepts every navigation to Prolific and records its URL.
+// Intercepts every navigation to Prolific and records its URL. The answer
+// waits for release(): Chromium keeps the redirecting page until the new
+// one answers, so the test can read the outcome page however long it takes
+// (the page redirects after 3 s).
 async function catchProlific(context) {
   const seen = [];
-  await context.route('https://app.prolific.com/**', (route) => {
+  let release;
+  const released = new Promise((r) => { release = r; });
+  await context.route('https://app.prolific.com/**', async (route) => {
     seen.push(route.request().url());
+    await released;
     return route.fulfill({ status: 200, contentType: 'text/html', body: '<p>prolific</p>' });
   });
-  return seen;
+  return { seen, release };
 }
 
 async function phaseShown(page, type) {
@@ -154,7 +160,7 @@ test('a Prolific participant walks the whole flow with the keyboard and the rows
   const browser = await launchBrowser();
   try {
     const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
-    const prolific = await catchProlific(context);
+    const { seen: prolific, release: releaseProlific } = await catchProlific(context);
     const page = await context.newPage();
     const errors = [];
     page.on('pageerror', (e) => errors.push(e.message));
@@ -241,6 +247,7 @@ test('a Prolific participant walks the whole flow with the keyboard and the rows
     await phaseShown(page, 'completion');
     await assertContrast(page);
     assert.equal(await page.locator('#completion-code').textContent(), 'CFLOWDONE');
+    releaseProlific();
     await page.waitForURL('https://app.prolific.com/**', { timeout: 10000 });
     assert.deepEqual(prolific, ['https://app.prolific.com/submissions/complete?cc=CFLOWDONE']);
     assert.deepEqual(errors, []);
@@ -303,7 +310,7 @@ test('declining, failing the colour check, and the study files a page may not re
   try {
     // Declining: the declined page, no code, no redirect.
     const declineContext = await browser.newContext({ viewport: { width: 390, height: 800 } });
-    const declinePrompts = await catchProlific(declineContext);
+    const { seen: declinePrompts } = await catchProlific(declineContext);
     const decline = await declineContext.newPage();
     await decline.goto(prolificLink(server.url, 'pid-decline'));
     await consent(decline, false);
@@ -317,7 +324,7 @@ test('declining, failing the colour check, and the study files a page may not re
 
     // Failing the colour check: screened out, with the screening code and redirect.
     const failContext = await browser.newContext({ viewport: { width: 1280, height: 720 } });
-    const failPrompts = await catchProlific(failContext);
+    const { seen: failPrompts, release: releaseFail } = await catchProlific(failContext);
     const fail = await failContext.newPage();
     await fail.goto(prolificLink(server.url, 'pid-screen'));
     await consent(fail, true);
@@ -325,6 +332,7 @@ test('declining, failing the colour check, and the study files a page may not re
     await phaseShown(fail, 'outcome');
     assert.equal(await fail.evaluate(() => document.body.dataset.outcome), 'screened_out');
     assert.equal(await fail.locator('#completion-code').textContent(), 'CFLOWSCREEN');
+    releaseFail();
     await fail.waitForURL('https://app.prolific.com/**', { timeout: 10000 });
     assert.deepEqual(failPrompts, ['https://app.prolific.com/submissions/complete?cc=CFLOWSCREEN']);
     await failContext.close();

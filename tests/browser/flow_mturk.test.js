@@ -19,9 +19,14 @@ test('MTurk: preview creates nobody, the end is a form POST to externalSubmit', 
   try {
     const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
     const posts = [];
-    await context.route('https://workersandbox.mturk.com/**', (route) => {
+    // The answer waits until the completion page has been read: the page
+    // posts the form 3 s after it shows, and stays up until MTurk answers.
+    let release;
+    const released = new Promise((r) => { release = r; });
+    await context.route('https://workersandbox.mturk.com/**', async (route) => {
       const request = route.request();
       posts.push({ url: request.url(), method: request.method(), body: request.postData() ?? '' });
+      await released;
       return route.fulfill({ status: 200, contentType: 'text/html', body: '<p>mturk</p>' });
     });
     const page = await context.newPage();
@@ -42,6 +47,7 @@ test('MTurk: preview creates nobody, the end is a form POST to externalSubmit', 
     await page.waitForFunction(() => document.body.dataset.phase === 'completion');
     assert.equal(await page.locator('#completion-code').textContent(), 'CMTURKDONE');
     assert.equal(await page.locator('#mturk-submit').textContent(), 'Submit the HIT');
+    release();
     await page.waitForURL('https://workersandbox.mturk.com/**', { timeout: 10000 });
 
     assert.equal(posts.length, 1);

@@ -46,3 +46,14 @@ export async function stepAtPress(page, row, events = null) {
   assert.ok(Math.abs(nearest.t - t) < 50, `no click or key near the press at ${t} ms: ${JSON.stringify(row)}`);
   return nearest.step;
 }
+
+// Every step has its render row (the frame that drew it), except perhaps the
+// last few: a step drawn after the page received `ended` sends no render,
+// and under load the last steps can arrive together with `ended`.
+export function assertRendered(steps, renders, tail = 2) {
+  const rendered = new Set(renders.map((r) => Number(r.step_index)));
+  const indexes = new Set(steps.map((s) => Number(s.step_index)));
+  for (const r of rendered) assert.ok(indexes.has(r), `a render row for step ${r}, which has no step row`);
+  for (let i = 0; i < steps.length - tail; i += 1) assert.ok(rendered.has(i), `step ${i} has no render row`);
+  for (const r of renders) assert.ok(Number(r.drawn_ms) >= Number(r.frame_time_ms), JSON.stringify(r));
+}

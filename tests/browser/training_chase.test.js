@@ -7,7 +7,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { join } from 'node:path';
 import { freshDir, startServer, launchBrowser, exportTable } from './harness.js';
-import { enrol, recordPressSteps, stepAtPress, stepOnScreen, waitForStepAfter } from './trainer_helpers.js';
+import { assertRendered, enrol, recordPressSteps, stepAtPress, stepOnScreen, waitForStepAfter } from './trainer_helpers.js';
 
 const study = join(process.env.CLICKER_SOURCE_DIR, 'tests/browser/studies/training-chase');
 const EDGES = new Set(['north', 'south', 'east', 'west']);
@@ -75,8 +75,7 @@ test('chase block: the field is drawn, a click and a key are stored, the block e
     const steps = exportTable(server.db, dir, 'tables/training_steps');
     assert.deepEqual(steps.map((s) => Number(s.step_index)).sort((a, b) => a - b), [...Array(20).keys()]);
     for (const s of steps) assert.ok(EDGES.has(s.action), `action ${s.action}`);
-    const renders = exportTable(server.db, dir, 'tables/training_renders');
-    assert.equal(renders.length, 20);
+    assertRendered(steps, exportTable(server.db, dir, 'tables/training_renders'));
 
     const feedback = exportTable(server.db, dir, 'tables/training_feedback')
       .sort((a, b) => Number(a.client_seq) - Number(b.client_seq));

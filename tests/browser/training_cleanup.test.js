@@ -8,7 +8,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { join } from 'node:path';
 import { freshDir, startServer, launchBrowser, exportTable } from './harness.js';
-import { enrol, recordPressSteps, stepAtPress, stepOnScreen, waitForAcks, waitForStepAfter } from './trainer_helpers.js';
+import { assertRendered, enrol, recordPressSteps, stepAtPress, stepOnScreen, waitForAcks, waitForStepAfter } from './trainer_helpers.js';
 
 const study = join(process.env.CLICKER_SOURCE_DIR, 'tests/browser/studies/training-cleanup');
 
@@ -99,13 +99,11 @@ test('Cleanup block: clicks and keys are stored with their steps, held keys coun
     const sessions = exportTable(server.db, dir, 'tables/training_sessions');
     assert.equal(sessions.length, 1);
     assert.equal(sessions[0].stop_reason, 'finish_button');
-    // Every step the page drew was acknowledged with its frame time.
+    // Every step the page drew was acknowledged with its frame time (the
+    // step F closed may not have been drawn yet).
     const steps = exportTable(server.db, dir, 'tables/training_steps');
-    const renders = exportTable(server.db, dir, 'tables/training_renders');
     assert.ok(steps.length >= 3, `${steps.length} steps`);
-    const rendered = new Set(renders.map((r) => Number(r.step_index)));
-    for (let i = 0; i < steps.length; i += 1) assert.ok(rendered.has(i), `step ${i} has no render row`);
-    for (const r of renders) assert.ok(Number(r.drawn_ms) >= Number(r.frame_time_ms), JSON.stringify(r));
+    assertRendered(steps, exportTable(server.db, dir, 'tables/training_renders'), 1);
   } finally {
     await browser.close();
     await server.stop();
