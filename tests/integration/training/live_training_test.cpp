@@ -327,17 +327,22 @@ TEST(LiveTraining, ADroppedConnectionResumesTheSameSessionWithoutLosingOrDoublin
     EXPECT_TRUE(rest.welcome["resumed"].get<bool>());
     EXPECT_EQ(rest.welcome["session_id"], first_welcome["session_id"]);
     // The open window was frozen while the page was away and continues: the
-    // step on screen is the one the first connection saw last, or the next
-    // one if its window had already closed.
+    // step on screen is the one open when the server saw the connection go
+    // (the one the first connection saw last, or a later one if the server
+    // noticed late), and that window keeps the time away as paused.
     const auto shown = rest.welcome["step"].get<std::int64_t>();
     EXPECT_GE(shown, 4);
-    EXPECT_LE(shown, 5);
     server.stop();
     const auto run = read_run(dir / "db.sqlite");
     SQLite::Database db((dir / "db.sqlite").string(), SQLite::OPEN_READONLY);
-    SQLite::Statement pauses(db, "SELECT count(*) FROM training_pauses WHERE reason = 'disconnected'");
+    SQLite::Statement pauses(db, "SELECT p.step_index, p.duration_us, s.paused_us FROM training_pauses p "
+                                 "JOIN training_steps s ON s.session_id = p.session_id AND s.step_index = p.step_index "
+                                 "WHERE p.reason = 'disconnected'");
     ASSERT_TRUE(pauses.executeStep());
-    EXPECT_EQ(pauses.getColumn(0).getInt(), 1);
+    EXPECT_EQ(pauses.getColumn(0).getInt64(), shown);
+    EXPECT_GT(pauses.getColumn(1).getInt64(), 0); // up to the second away (less the server's noticing)
+    EXPECT_NEAR(pauses.getColumn(2).getInt64(), pauses.getColumn(1).getInt64(), 1);
+    EXPECT_FALSE(pauses.executeStep()) << "one disconnection, one pause";
     expect_replays_uninterrupted(run);
     expect_every_press_once(run, trainer);
 }
