@@ -22,12 +22,25 @@ test('the shell runs the training block and moves on to the completion when it e
     page.on('pageerror', (e) => errors.push(e.message));
     let sockets = 0;
     page.on('websocket', () => { sockets += 1; });
+    // The block is four quick steps: record what the page showed as it
+    // happens, rather than hoping to poll while the trainer is up.
+    await page.addInitScript(() => {
+      window.seen = { phases: [], steps: [] };
+      new MutationObserver((records) => {
+        for (const r of records) {
+          const value = r.target.getAttribute(r.attributeName);
+          if (r.attributeName === 'data-phase') window.seen.phases.push(value);
+          else if (r.target.matches('canvas.world')) window.seen.steps.push(Number(value));
+        }
+      }).observe(document, { subtree: true, attributes: true, attributeFilter: ['data-phase', 'data-step'] });
+    });
     await page.goto(`${server.url}/`);
     await page.getByRole('button', { name: 'I agree' }).click();
-    await page.waitForFunction(() => document.body.dataset.phase === 'training');
-    await page.waitForFunction(() => Number(document.querySelector('canvas.world')?.dataset.step) >= 1, null,
-                               { timeout: 20000 });
     await page.waitForFunction(() => document.body.dataset.phase === 'completion', null, { timeout: 20000 });
+    const seen = await page.evaluate(() => window.seen);
+    assert.ok(seen.phases.includes('training'), JSON.stringify(seen));
+    // (the last step may come together with the block's end under load)
+    assert.ok(Math.max(...seen.steps) >= 1, `the agent stepped on the page: ${JSON.stringify(seen)}`);
     assert.equal(await page.evaluate(() => document.body.dataset.blockEnded), 'true');
     assert.equal(await page.locator('#completion-code').textContent(), 'CTRAINDONE');
     assert.equal(await page.locator('#continue-link').count(), 0, 'a direct link has nowhere to go');
