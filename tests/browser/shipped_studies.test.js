@@ -188,9 +188,16 @@ async function verification(page, phase, frames) {
     if (f.type === 'ended') return { ...f, presses, reached: distance(before) === 0 };
     if (f.type !== 'step' || !f.state) continue;
     const after = f.state.agent;
-    // Press while this step is on screen (the press names the step shown).
+    // Press while this step is on screen (the press names the step shown,
+    // and counts for the window it arrives in). A step already followed by
+    // another, or by the end, is judged no more: the oracle never lags.
     await waitForStep(page, f.index, 5000).catch(() => {});
-    if (frames.slice(seen).some((x) => x.type === 'ended')) continue;
+    const overtaken = () => frames.slice(seen).some((x) => x.type === 'step' || x.type === 'ended');
+    if (overtaken() || (await stepOnScreen(page)) !== f.index || overtaken()) {
+      presses.steps = f.index;
+      before = after;
+      continue;
+    }
     const closer = distance(after) < distance(before);
     const button = page.getByRole('button', { name: closer ? /^Reward/ : /^Punish/ });
     // The block may end (goal reached) between the step and the click.
