@@ -42,23 +42,37 @@ test('chase block: the field is drawn, a click and a key are stored, the block e
     assert.equal(probe.width, probe.shown);
 
     // Each step is animated (the run, the outcome, the next arrival): the
-    // frames between two steps are not all the same picture.
+    // frames drawn while one step is on screen are not all the same picture
+    // (a renderer that only draws each state would give one per step). A
+    // step counts once at least 6 of its frames were sampled; a starved
+    // renderer gets up to 8 steps to show one.
     const pictures = await page.evaluate(() => new Promise((resolve) => {
       const canvas = document.querySelector('#world');
       const ctx = canvas.getContext('2d');
-      const first = canvas.dataset.step;
-      const seen = new Set();
+      let step = canvas.dataset.step;
+      let frames = 0;
+      let seen = new Set();
+      let changes = 0;
+      let best = 0;
       const frame = () => {
+        if (canvas.dataset.step !== step) {
+          if (frames >= 6) best = Math.max(best, seen.size);
+          changes += 1;
+          if (best > 0 || changes > 8) { resolve(best); return; }
+          step = canvas.dataset.step;
+          frames = 0;
+          seen = new Set();
+        }
         const data = ctx.getImageData(0, 0, canvas.width, canvas.height).data;
         let hash = 0;
         for (let i = 0; i < data.length; i += 61) hash = (hash * 31 + data[i]) | 0;
         seen.add(hash);
-        if (canvas.dataset.step !== first && canvas.dataset.step !== String(Number(first) + 1)) resolve(seen.size);
-        else requestAnimationFrame(frame);
+        frames += 1;
+        requestAnimationFrame(frame);
       };
       requestAnimationFrame(frame);
     }));
-    assert.ok(pictures >= 4, `${pictures} distinct pictures over a step`);
+    assert.ok(pictures >= 3, `${pictures} distinct pictures while one step was on screen`);
 
     const clickStep = await stepOnScreen(page);
     await page.getByRole('button', { name: 'Reward' }).click();

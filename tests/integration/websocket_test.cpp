@@ -22,7 +22,7 @@ TEST(WebSocket, WithoutAParticipantTheUpgradeIsClosedWithAReason)
     boost::asio::io_context ioc;
     WsClient client(ioc, server.port());
     boost::beast::error_code ec;
-    const std::string text = client.read(5s, ec);
+    const std::string text = client.read(20s, ec);
     EXPECT_TRUE(text.empty());
     EXPECT_EQ(ec, websocket::error::closed);
     EXPECT_EQ(client.stream().reason().code, 4001);

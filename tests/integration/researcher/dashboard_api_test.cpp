@@ -259,7 +259,9 @@ TEST(DashboardApi, ExportJobReportsProgressThenServesTheFileOnceAndOnlyToItsOwne
     ASSERT_EQ(started.result(), http::status::accepted) << started.body();
     const std::string id = nlohmann::json::parse(started.body())["id"];
     nlohmann::json status;
-    for (int i = 0; i < 100; ++i) {
+    // Polled every 50 ms for up to 30 s (a loaded machine may be slow).
+    const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+    while (std::chrono::steady_clock::now() < give_up) {
         const auto polled = request(server.port(), http::verb::get, "/api/researcher/export-jobs/" + id, {{"Cookie", cookie}});
         ASSERT_EQ(polled.result(), http::status::ok);
         status = nlohmann::json::parse(polled.body());

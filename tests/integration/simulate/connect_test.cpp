@@ -110,11 +110,13 @@ TEST(SimulateConnect, RefusesOptionsThatBelongToTheServer)
 
 TEST(SimulateConnect, ANoServerAtTheAddressIsReportedNotWaitedFor)
 {
-    // A port that was just free: nothing listens there.
+    // A port bound but not listening: connecting is refused, and no other
+    // test can take the port meanwhile.
     boost::asio::io_context ioc;
-    boost::asio::ip::tcp::acceptor probe(ioc, {boost::asio::ip::make_address("127.0.0.1"), 0});
-    const auto port = probe.local_endpoint().port();
-    probe.close();
+    boost::asio::ip::tcp::socket held(ioc);
+    held.open(boost::asio::ip::tcp::v4());
+    held.bind({boost::asio::ip::make_address("127.0.0.1"), 0});
+    const auto port = held.local_endpoint().port();
     const auto run = run_clicker({"simulate", "--study", std::string(CLICKER_SOURCE_DIR) + "/tests/fixtures/one-block-study",
                                   "--connect", "ws://127.0.0.1:" + std::to_string(port), "--participants", "1", "--quiet"});
     EXPECT_EQ(run.exit_code, 1);
