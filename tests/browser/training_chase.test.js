@@ -44,21 +44,24 @@ test('chase block: the field is drawn, a click and a key are stored, the block e
     // Each step is animated (the run, the outcome, the next arrival): the
     // frames drawn while one step is on screen are not all the same picture
     // (a renderer that only draws each state would give one per step). A
-    // step counts once at least 6 of its frames were sampled; a starved
-    // renderer gets up to 8 steps to show one.
+    // step counts if it was sampled from its first frame (not the one
+    // already on screen) and for at least 6 frames; the best of up to 8
+    // steps is taken (a starved renderer, or a step with little to show).
     const pictures = await page.evaluate(() => new Promise((resolve) => {
       const canvas = document.querySelector('#world');
       const ctx = canvas.getContext('2d');
       let step = canvas.dataset.step;
+      let whole = false; // sampled since the step appeared
       let frames = 0;
       let seen = new Set();
       let changes = 0;
       let best = 0;
       const frame = () => {
         if (canvas.dataset.step !== step) {
-          if (frames >= 6) best = Math.max(best, seen.size);
+          if (whole && frames >= 6) best = Math.max(best, seen.size);
           changes += 1;
-          if (best > 0 || changes > 8) { resolve(best); return; }
+          if (best >= 3 || changes > 8) { resolve(best); return; }
+          whole = true;
           step = canvas.dataset.step;
           frames = 0;
           seen = new Set();
