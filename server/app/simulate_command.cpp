@@ -133,7 +133,8 @@ int run_connected(const cli::ParsedArgs& args, simulate::SimulationConfig& confi
     print_outcomes(run);
     print_training(run);
     std::cout << "load: " << load.requests << " HTTP requests (" << ms(static_cast<double>(load.requests) / seconds)
-              << "/s), " << load.ws_connections << " WebSockets, " << load.ws_received << " messages received ("
+              << "/s), " << load.ws_connections << " WebSockets (" << load.ws_reconnects
+              << " reconnection attempts), " << load.ws_received << " messages received ("
               << ms(static_cast<double>(load.ws_received) / seconds) << "/s) and " << load.ws_sent << " sent ("
               << ms(static_cast<double>(load.ws_sent) / seconds) << "/s) over " << ms(seconds) << " s\n";
     const auto& h = load.http_latency_ms;

@@ -76,9 +76,9 @@ TrainingOpening InProcessTransport::open_training(const std::string& cookie, con
     const std::string token = web::cookie_value(cookie, web::participant_cookie).value_or("");
     const auto assignment = ctx.training_gateway->current_training(token);
     if (!assignment) {
-        return {{}, nullptr, "no training block is open for phase " + std::to_string(phase.value("index", -1))};
+        return {{}, nullptr, "no training block is open for phase " + std::to_string(phase.value("index", -1)), {}};
     }
-    return {assignment->block, std::make_shared<SessionLink>(ctx, *assignment, scheduler_), {}};
+    return {assignment->block, std::make_shared<SessionLink>(ctx, *assignment, scheduler_), {}, {}};
 }
 
 } // namespace clicker::simulate

@@ -67,6 +67,7 @@ LoadReport LoadStats::report() const
     r.ws_received = ws_received_.load();
     r.ws_sent = ws_sent_.load();
     r.ws_connections = ws_connections_.load();
+    r.ws_reconnects = ws_reconnects_.load();
     return r;
 }
 

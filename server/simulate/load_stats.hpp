@@ -29,6 +29,7 @@ struct LoadReport {
     std::int64_t ws_received = 0;        // WebSocket messages, server to pages
     std::int64_t ws_sent = 0;            // and pages to server
     std::int64_t ws_connections = 0;     // training sockets opened (handshake done)
+    std::int64_t ws_reconnects = 0;      // pages that reconnected after a dropped socket (attempts)
     Percentiles http_latency_ms;         // connect + request + full answer
     Percentiles step_lateness_ms;        // see LoadStats::add_block_steps
     std::map<std::string, int> failures; // kind -> count
@@ -40,6 +41,7 @@ public:
     void add_ws_received() { ws_received_.fetch_add(1, std::memory_order_relaxed); }
     void add_ws_sent() { ws_sent_.fetch_add(1, std::memory_order_relaxed); }
     void add_ws_connection() { ws_connections_.fetch_add(1, std::memory_order_relaxed); }
+    void add_ws_reconnect() { ws_reconnects_.fetch_add(1, std::memory_order_relaxed); }
     // One fixed-speed block's step arrivals: `offsets_ms[k]` is step k's
     // arrival minus k * T (T the block's interval). The protocol carries no
     // deadline, so each block's earliest offset stands for "on time" and a
@@ -58,6 +60,7 @@ private:
     std::atomic<std::int64_t> ws_received_{0};
     std::atomic<std::int64_t> ws_sent_{0};
     std::atomic<std::int64_t> ws_connections_{0};
+    std::atomic<std::int64_t> ws_reconnects_{0};
 };
 
 } // namespace clicker::simulate

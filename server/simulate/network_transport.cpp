@@ -62,7 +62,7 @@ TrainingOpening NetworkTransport::open_training(const std::string& cookie, const
     const nlohmann::json* params = member(phase, "params");
     const nlohmann::json* block = params ? member(*params, "block") : nullptr;
     if (!block || !block->is_object()) {
-        return {{}, nullptr, "the flow's view of the training phase has no block"};
+        return {{}, nullptr, "the flow's view of the training phase has no block", {}};
     }
     std::optional<double> fixed_ms;
     const nlohmann::json* speed = member(*block, "speed");
@@ -71,7 +71,13 @@ TrainingOpening NetworkTransport::open_training(const std::string& cookie, const
     if (model && *model == "fixed" && interval && interval->is_number() && interval->get<double>() > 0) {
         fixed_ms = interval->get<double>();
     }
-    return {*block, std::make_shared<WsTrainingLink>(ioc_, server_, cookie, scheduler_, fixed_ms, stats_), {}};
+    auto link = [this, cookie, fixed_ms] {
+        return std::make_shared<WsTrainingLink>(ioc_, server_, cookie, scheduler_, fixed_ms, stats_);
+    };
+    return {*block, link(), {}, [this, link] {
+                stats_.add_ws_reconnect();
+                return link();
+            }};
 }
 
 } // namespace clicker::simulate

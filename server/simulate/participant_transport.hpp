@@ -41,6 +41,9 @@ struct TrainingOpening {
     nlohmann::json block;                // the resolved block, for the simulated human's judge
     std::shared_ptr<TrainingLink> link;  // null if the block cannot be opened; `problem` says why
     std::string problem;
+    // A new link to the same session, for the page to reconnect after a
+    // dropped connection; empty where connections do not drop (in process).
+    std::function<std::shared_ptr<TrainingLink>()> reconnect;
 };
 
 class ParticipantTransport {

@@ -2,9 +2,27 @@
 
 #include "server/protocol/server_message.hpp"
 
+#include <algorithm>
+#include <array>
+
 namespace clicker::simulate {
 
 using nlohmann::json;
+
+namespace {
+
+// web/js/training/connection.js's delays; a simulated page gives up after
+// the last (the real one keeps trying while the tab is open).
+constexpr std::array<double, 5> reconnect_delays_s{0.25, 0.5, 1.0, 2.0, 4.0};
+
+// The codes after which the real page reconnects: not the block's end, not
+// a refusal for good (4xxx), not a policy violation.
+bool reconnects_after(int code)
+{
+    return code != session::close_code::ended && code < 4000 && code != 1008;
+}
+
+} // namespace
 
 SimulatedPage::SimulatedPage(std::shared_ptr<session::Scheduler> scheduler, PageBehaviour behaviour, std::uint64_t seed,
                              std::function<void(PageResult)> done)
@@ -21,9 +39,10 @@ SimulatedPage::SimulatedPage(std::shared_ptr<session::Scheduler> scheduler, Page
         behaviour_.strategy, behaviour_.delay, learner::Rng(rng_()));
 }
 
-void SimulatedPage::connect(std::shared_ptr<TrainingLink> link)
+void SimulatedPage::connect(std::shared_ptr<TrainingLink> link, std::function<std::shared_ptr<TrainingLink>()> reconnect)
 {
     link_ = std::move(link);
+    reconnect_ = std::move(reconnect);
     link_->open(shared_from_this());
 }
 
@@ -39,6 +58,17 @@ void SimulatedPage::reply(const std::string& type, json body)
         return;
     }
     link_->send(protocol::encode(type, std::move(body)));
+}
+
+void SimulatedPage::reply_reliable(const std::string& type, json body)
+{
+    const std::int64_t seq = next_seq_++;
+    body["seq"] = seq;
+    std::string text = protocol::encode(type, std::move(body));
+    unacked_[seq] = text;
+    if (!closed_ && link_) {
+        link_->send(std::move(text));
+    }
 }
 
 void SimulatedPage::after(double seconds, std::function<void()> fn)
@@ -72,8 +102,11 @@ void SimulatedPage::send(std::string text)
     } else if (type == "ping") {
         reply("pong", {{"id", m.value("id", std::int64_t{0})}, {"t", page_ms()}});
     } else if (type == "ack") {
-        ++result_.acks;
+        if (unacked_.erase(m.value("seq", std::int64_t{-1})) > 0) {
+            ++result_.acks;
+        }
     } else if (type == "ended") {
+        ended_ = true;
         result_.stop_reason = m.value("stop_reason", "");
         result_.passed = m.value("passed", false);
     } else if (type == "error") {
@@ -85,7 +118,13 @@ void SimulatedPage::send(std::string text)
 
 void SimulatedPage::on_welcome(const json& m)
 {
-    next_seq_ = m.value("next_seq", std::int64_t{0});
+    // After a reload the server's next seq may be ahead; never reuse a stored one.
+    next_seq_ = std::max(next_seq_, m.value("next_seq", std::int64_t{0}));
+    connected_ = true;
+    attempt_ = 0;
+    for (const auto& [seq, text] : unacked_) {
+        link_->send(text);
+    }
     const json block = m.value("block", json::object());
     finish_allowed_ = block.value("finish_allowed", false);
     action_input_ = block.value("input", std::string("feedback")) == "action";
@@ -138,32 +177,63 @@ void SimulatedPage::on_step(const json& m)
     }
 }
 
+// While the page reconnects its controls are off: a press then is not made.
 void SimulatedPage::press(std::int64_t step, int value)
 {
+    if (!connected_) {
+        return;
+    }
     std::bernoulli_distribution key(behaviour_.key_share);
     ++result_.presses;
-    reply("feedback", {{"seq", next_seq_++}, {"step", step}, {"value", value}, {"input", key(rng_) ? "key" : "button"},
-                       {"t", page_ms()}});
+    reply_reliable("feedback", {{"step", step}, {"value", value},
+                                {"input", key(rng_) ? "key" : "button"}, {"t", page_ms()}});
 }
 
 void SimulatedPage::suggest(std::int64_t step, learner::ActionId action)
 {
+    if (!connected_) {
+        return;
+    }
     std::bernoulli_distribution key(behaviour_.key_share);
     ++result_.suggestions;
-    reply("suggest", {{"seq", next_seq_++}, {"step", step}, {"action", behaviour_.judge->action_name(action)},
-                      {"input", key(rng_) ? "key" : "button"}, {"t", page_ms()}});
+    reply_reliable("suggest", {{"step", step}, {"action", behaviour_.judge->action_name(action)},
+                               {"input", key(rng_) ? "key" : "button"}, {"t", page_ms()}});
 }
 
-void SimulatedPage::finish(std::int64_t step) { reply("finish", {{"seq", next_seq_++}, {"step", step}, {"t", page_ms()}}); }
+void SimulatedPage::finish(std::int64_t step)
+{
+    if (!connected_) {
+        finishing_ = false; // pressed again at a later step
+        return;
+    }
+    reply_reliable("finish", {{"step", step}, {"t", page_ms()}});
+}
+
+bool SimulatedPage::try_reconnect(int code)
+{
+    if (ended_ || !reconnect_ || !reconnects_after(code) || attempt_ >= static_cast<int>(reconnect_delays_s.size())) {
+        return false;
+    }
+    const double delay = reconnect_delays_s[static_cast<std::size_t>(attempt_++)];
+    after(delay, [this] {
+        link_ = reconnect_();
+        link_->open(shared_from_this());
+    });
+    return true;
+}
 
 void SimulatedPage::close(int code, std::string)
 {
     if (closed_) {
         return;
     }
+    connected_ = false;
+    link_.reset();
+    if (try_reconnect(code)) {
+        return;
+    }
     closed_ = true;
     result_.close_code = code;
-    link_.reset();
     // Cancelling inside a timer callback is safe: each timer is erased before its own callback runs.
     for (auto& [id, timer] : timers_) {
         timer->cancel();

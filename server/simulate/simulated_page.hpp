@@ -9,7 +9,10 @@
 // action input (SfAA) by suggesting a move for the state on screen (Raza et
 // al.'s ActionAssignmentTrainer). An input later than its step's window is
 // received in a later window, exactly as a late human one would be.
-// It presses "Finish training" when its stopping rule says so.
+// It presses "Finish training" when its stopping rule says so. Like the real
+// page (web/js/training/connection.js), after a dropped connection it
+// reconnects with a growing delay and sends again what the server has not
+// acknowledged; its controls are off meanwhile.
 
 #include "learner/trainers/action_assignment_trainer.hpp"
 #include "learner/trainers/loftin_trainer.hpp"
@@ -63,8 +66,9 @@ public:
     SimulatedPage(std::shared_ptr<session::Scheduler> scheduler, PageBehaviour behaviour, std::uint64_t seed,
                   std::function<void(PageResult)> done);
 
-    // Opens the block's connection (as the trainer's page does).
-    void connect(std::shared_ptr<TrainingLink> link);
+    // Opens the block's connection (as the trainer's page does). `reconnect`
+    // makes a new link to the same session after a drop (empty: never).
+    void connect(std::shared_ptr<TrainingLink> link, std::function<std::shared_ptr<TrainingLink>()> reconnect = {});
 
     // session::Peer: called on the scheduler's thread.
     void send(std::string text) override;
@@ -77,6 +81,9 @@ private:
     void suggest(std::int64_t step, learner::ActionId action);
     void finish(std::int64_t step);
     void reply(const std::string& type, nlohmann::json body);
+    // An input the server must store: kept until acknowledged.
+    void reply_reliable(const std::string& type, nlohmann::json body);
+    [[nodiscard]] bool try_reconnect(int code);
     void after(double seconds, std::function<void()> fn);
     [[nodiscard]] double page_ms() const;
 
@@ -87,6 +94,11 @@ private:
     std::optional<learner::trainers::ActionAssignmentTrainer> suggester_; // action-input blocks only
     std::function<void(PageResult)> done_;
     std::shared_ptr<TrainingLink> link_;
+    std::function<std::shared_ptr<TrainingLink>()> reconnect_;
+    std::map<std::int64_t, std::string> unacked_; // seq -> the message, sent again after a reconnect
+    bool connected_ = false;                      // welcomed on the current link
+    bool ended_ = false;
+    int attempt_ = 0;                             // reconnections since the last welcome
     session::SteadyTime opened_;
     PageResult result_;
     std::optional<learner::StateId> state_;

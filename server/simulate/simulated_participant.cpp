@@ -192,7 +192,7 @@ void SimulatedParticipant::run_block(const json& phase)
                                                     }
                                                     self->refresh();
                                                 });
-    page->connect(std::move(opening.link));
+    page->connect(std::move(opening.link), std::move(opening.reconnect));
 }
 
 void SimulatedParticipant::run_practice(const json& phase)

@@ -58,10 +58,10 @@ std::filesystem::path temp_dir(const std::string& tag)
     return dir;
 }
 
-ServerProcess::ServerProcess(std::filesystem::path db_file, std::vector<std::string> extra_args)
+ServerProcess::ServerProcess(std::filesystem::path db_file, std::vector<std::string> extra_args, const std::string& listen)
     : db_file_(std::move(db_file))
 {
-    std::vector<std::string> args{CLICKER_BINARY, "serve", "--listen", "127.0.0.1:0", "--db", db_file_.string()};
+    std::vector<std::string> args{CLICKER_BINARY, "serve", "--listen", listen, "--db", db_file_.string()};
     args.insert(args.end(), extra_args.begin(), extra_args.end());
     auto [pid, fd] = spawn(args);
     pid_ = pid;

@@ -17,8 +17,10 @@ namespace clicker::testing {
 
 class ServerProcess {
 public:
-    // Starts the server and waits until it prints its address.
-    explicit ServerProcess(std::filesystem::path db_file, std::vector<std::string> extra_args = {});
+    // Starts the server and waits until it prints its address. `listen`: a
+    // fixed address, to restart a server where its clients expect it.
+    explicit ServerProcess(std::filesystem::path db_file, std::vector<std::string> extra_args = {},
+                           const std::string& listen = "127.0.0.1:0");
     ~ServerProcess();
     ServerProcess(const ServerProcess&) = delete;
     ServerProcess& operator=(const ServerProcess&) = delete;

@@ -10,8 +10,12 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <chrono>
 #include <fstream>
+#include <future>
+#include <memory>
 #include <regex>
+#include <thread>
 
 using clicker::testing::run_clicker;
 using clicker::testing::ServerProcess;
@@ -93,6 +97,59 @@ TEST(SimulateConnect, FiveParticipantsCompleteInRealTimeAgainstARunningServer)
     const int stored = count(db, "SELECT COUNT(*) FROM training_feedback");
     EXPECT_GT(stored, 0);
     EXPECT_LE(stored, presses);
+}
+
+// A server killed mid-block (as a crash or `kill -9`) and started again on
+// the same address: the page reconnects as the real page does, the server
+// rebuilds the session from its committed rows, the presses the page had
+// not seen acknowledged are sent again (and stored once), and the
+// participant completes.
+TEST(SimulateConnect, APageReconnectsAfterTheServerRestartsAndTheBlockCompletes)
+{
+    const auto dir = temp_dir("simulate-reconnect");
+    const auto study = fast_study(dir);
+    const auto db_file = dir / "server.sqlite";
+    auto server = std::make_unique<ServerProcess>(db_file, std::vector<std::string>{"--study", study.string()});
+    const std::string address = "127.0.0.1:" + std::to_string(server->port());
+
+    auto simulation = std::async(std::launch::async, [&] {
+        return run_clicker({"simulate", "--study", study.string(), "--connect", "ws://" + address, "--participants",
+                            "1", "--seed", "3", "--trainers", fast_trainers(dir).string(), "--quiet"});
+    });
+    // Wait until the block has a few committed steps, then kill the server.
+    const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+    int steps_before = 0;
+    while (steps_before < 3 && std::chrono::steady_clock::now() < give_up) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        try {
+            SQLite::Database db(db_file.string(), SQLite::OPEN_READONLY);
+            steps_before = count(db, "SELECT COUNT(*) FROM training_steps");
+        } catch (const SQLite::Exception&) {
+            // not created yet
+        }
+    }
+    ASSERT_GE(steps_before, 3) << "the block did not start";
+    server->kill_hard();
+    server.reset();
+    server = std::make_unique<ServerProcess>(db_file, std::vector<std::string>{"--study", study.string()}, address);
+
+    const auto run = simulation.get();
+    // The dropped socket is a failure the load generator reports (exit 1),
+    // but the participant has no problem and completes.
+    EXPECT_EQ(run.exit_code, 1) << run.output;
+    EXPECT_NE(run.output.find("outcomes: completed=1\n"), std::string::npos) << run.output;
+    EXPECT_EQ(run.output.find("problem:"), std::string::npos) << run.output;
+    EXPECT_GE(number_after(run.output, R"(WebSockets \()"), 1) << run.output; // reconnection attempts
+    EXPECT_GE(number_after(run.output, R"(load: \d+ HTTP requests \([0-9.]+/s\), )"), 2) << run.output;
+    EXPECT_EQ(server->stop(), 0);
+
+    SQLite::Database db(db_file.string(), SQLite::OPEN_READONLY);
+    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM participants WHERE status = 'completed'"), 1);
+    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_sessions WHERE stop_reason = 'finish_button'"), 1);
+    EXPECT_GT(count(db, "SELECT COUNT(*) FROM training_steps"), steps_before);
+    // Steps are numbered without a gap across the restart.
+    EXPECT_EQ(count(db, "SELECT MAX(step_index) + 1 - COUNT(*) FROM training_steps"), 0);
+    EXPECT_GT(count(db, "SELECT COUNT(*) FROM training_feedback"), 0);
 }
 
 TEST(SimulateConnect, RefusesOptionsThatBelongToTheServer)
