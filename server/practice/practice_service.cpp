@@ -402,38 +402,14 @@ void PracticeService::do_move(const std::shared_ptr<Entry>& entry, std::unique_l
               {"episode", out.episode},
               {"before", state_json(w, out.before)},
               {"after", state_json(w, out.after)}};
-    entry->busy = true;
-    lock.unlock();
-    storage::WriteJob job;
-    job.apply = [key = entry->key, row](SQLite::Database& db) { insert_move(db, key, row); };
-    job.done = [this, entry, next = std::move(next), seq = fields->seq, last, reply](bool ok, const std::string& why) mutable {
-        std::unique_lock l(mutex_);
-        entry->busy = false;
-        if (!ok) {
-            l.unlock();
-            spdlog::warn("practice move not stored: {}", why);
-            reply(error(503, "could not save; try again", true));
-            return;
-        }
-        entry->control = std::move(next);
-        entry->last_seq = seq;
-        entry->last = last;
-        json v = view_of(*entry);
-        v["last"] = last;
-        v["duplicate"] = false;
-        if (entry->control->passed()) {
-            finish(entry, l, std::move(v), std::move(reply));
-            return;
-        }
-        l.unlock();
-        reply({200, std::move(v)});
-    };
-    if (!writer_.submit(std::move(job))) {
-        lock.lock();
-        entry->busy = false;
-        lock.unlock();
-        reply(error(503, "the server is busy; try again", true));
-    }
+    store_input(
+        entry, lock, [key = entry->key, row](SQLite::Database& db) { insert_move(db, key, row); }, fields->seq,
+        std::move(last), "move",
+        [next = std::move(next)](Entry& e) {
+            e.control = next;
+            return e.control->passed();
+        },
+        std::move(reply));
 }
 
 void PracticeService::do_answer(const std::shared_ptr<Entry>& entry, std::unique_lock<std::mutex>& lock,
@@ -508,26 +484,43 @@ void PracticeService::do_answer(const std::shared_ptr<Entry>& entry, std::unique
               {"answer", answer_name},
               {"correct", out.correct},
               {"streak", out.streak}};
+    store_input(
+        entry, lock, [key = entry->key, row](SQLite::Database& db) { insert_answer(db, key, row); }, fields->seq,
+        std::move(last), "answer",
+        [next = std::move(next)](Entry& e) {
+            e.feedback = next;
+            return e.feedback->passed();
+        },
+        std::move(reply));
+}
+
+void PracticeService::store_input(const std::shared_ptr<Entry>& entry, std::unique_lock<std::mutex>& lock,
+                                  std::function<void(SQLite::Database&)> apply, std::int64_t seq, json last,
+                                  const char* what, std::function<bool(Entry&)> adopt, PracticeReplyFn reply)
+{
+    // The entry stays busy (further inputs wait) until the row is stored;
+    // only then does the game move on, so a failed write changes nothing.
     entry->busy = true;
     lock.unlock();
     storage::WriteJob job;
-    job.apply = [key = entry->key, row](SQLite::Database& db) { insert_answer(db, key, row); };
-    job.done = [this, entry, next = std::move(next), seq = fields->seq, last, reply](bool ok, const std::string& why) mutable {
+    job.apply = std::move(apply);
+    job.done = [this, entry, seq, last = std::move(last), what, adopt = std::move(adopt),
+                reply](bool ok, const std::string& why) mutable {
         std::unique_lock l(mutex_);
         entry->busy = false;
         if (!ok) {
             l.unlock();
-            spdlog::warn("practice answer not stored: {}", why);
+            spdlog::warn("practice {} not stored: {}", what, why);
             reply(error(503, "could not save; try again", true));
             return;
         }
-        entry->feedback = std::move(next);
+        const bool passed = adopt(*entry);
         entry->last_seq = seq;
         entry->last = last;
         json v = view_of(*entry);
         v["last"] = last;
         v["duplicate"] = false;
-        if (entry->feedback->passed()) {
+        if (passed) {
             finish(entry, l, std::move(v), std::move(reply));
             return;
         }

@@ -22,6 +22,10 @@
 #include <mutex>
 #include <string>
 
+namespace SQLite {
+class Database;
+}
+
 namespace clicker::storage {
 class Writer;
 }
@@ -66,6 +70,11 @@ private:
                  PracticeReplyFn reply);
     void do_answer(const std::shared_ptr<Entry>& entry, std::unique_lock<std::mutex>& lock, const nlohmann::json& body,
                    PracticeReplyFn reply);
+    // Stores an input's row; once stored, `adopt` moves the game on (and
+    // says whether the phase is passed) and the view is the reply.
+    void store_input(const std::shared_ptr<Entry>& entry, std::unique_lock<std::mutex>& lock,
+                     std::function<void(SQLite::Database&)> apply, std::int64_t seq, nlohmann::json last,
+                     const char* what, std::function<bool(Entry&)> adopt, PracticeReplyFn reply);
     void finish(const std::shared_ptr<Entry>& entry, std::unique_lock<std::mutex>& lock, nlohmann::json body,
                 PracticeReplyFn reply);
     void load(const std::shared_ptr<Entry>& entry, std::unique_lock<std::mutex>& lock, Request request,
