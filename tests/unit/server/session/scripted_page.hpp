@@ -129,6 +129,20 @@ public: // the shared helpers of the test files use these too
         return std::make_shared<session::TrainingSession>(services, a, std::move(runs_on));
     }
 
+    // A session on `block`, started, with a scripted page attached.
+    struct Attached {
+        std::shared_ptr<ScriptedPage> page;
+        std::shared_ptr<session::TrainingSession> session;
+    };
+    Attached start_attached(const json& block, session::VirtualScheduler& s, std::uint64_t seed = 42)
+    {
+        Attached a{std::make_shared<ScriptedPage>(s), make_session(block, s, seed)};
+        a.page->session = a.session;
+        a.session->start();
+        a.session->attach(a.page);
+        return a;
+    }
+
     SQLite::Database db() { return SQLite::Database((dir_ / "db.sqlite").string(), SQLite::OPEN_READONLY); }
 
     std::filesystem::path dir_;

@@ -73,11 +73,7 @@ TEST_F(TrainingSessionTest, CreditsTheLastPressInEachWindow)
 TEST_F(TrainingSessionTest, DeadlinesAreAbsoluteAndPausesFreezeTheWindow)
 {
     session::VirtualScheduler s;
-    auto page = std::make_shared<ScriptedPage>(s);
-    auto session = make_session(scripted_block(500, 3), s);
-    page->session = session;
-    session->start();
-    session->attach(page);
+    auto [page, session] = start_attached(scripted_block(500, 3), s);
     s.advance_to(s.now() + milliseconds(200)); // inside step 0's window
     page->reply({{"v", 1}, {"type", "pause"}, {"reason", "hidden"}, {"t", 1.0}});
     s.advance_to(s.now() + std::chrono::seconds(30));
@@ -255,11 +251,7 @@ TEST_F(TrainingSessionTest, ARebuiltSessionHasTheSamePosteriorAndContinues)
 TEST_F(TrainingSessionTest, AReconnectWithinTheGracePeriodContinuesTheSameSession)
 {
     session::VirtualScheduler s;
-    auto first = std::make_shared<ScriptedPage>(s);
-    auto session = make_session(scripted_block(1000, 6), s);
-    first->session = session;
-    session->start();
-    session->attach(first);
+    auto [first, session] = start_attached(scripted_block(1000, 6), s);
     s.run(s.now() + milliseconds(2500));
     first->press_after(milliseconds(0), 2, 1);
     s.run(s.now() + milliseconds(1));
@@ -286,11 +278,7 @@ TEST_F(TrainingSessionTest, AReconnectWithinTheGracePeriodContinuesTheSameSessio
 TEST_F(TrainingSessionTest, PastTheGracePeriodTheBlockIsAbandoned)
 {
     session::VirtualScheduler s;
-    auto page = std::make_shared<ScriptedPage>(s);
-    auto session = make_session(scripted_block(1000, 50), s);
-    page->session = session;
-    session->start();
-    session->attach(page);
+    auto [page, session] = start_attached(scripted_block(1000, 50), s);
     s.run(s.now() + milliseconds(1500));
     session->detach(page.get());
     s.run();
@@ -310,11 +298,7 @@ std::string stored_stop_reason(SQLite::Database d)
 TEST_F(TrainingSessionTest, TheFinishButtonEndsTheBlockAndClosesTheOpenWindow)
 {
     session::VirtualScheduler s;
-    auto page = std::make_shared<ScriptedPage>(s);
-    auto session = make_session(scripted_block(1000, 50), s);
-    page->session = session;
-    session->start();
-    session->attach(page);
+    auto [page, session] = start_attached(scripted_block(1000, 50), s);
     s.run(s.now() + milliseconds(1500)); // step 1's window is open
     page->press_after(milliseconds(0), 1, -1);
     page->send_after(milliseconds(100), {{"v", 1}, {"type", "finish"}, {"seq", 1}, {"step", 1}, {"t", 9.0}});
@@ -332,11 +316,7 @@ TEST_F(TrainingSessionTest, TheFinishButtonEndsTheBlockAndClosesTheOpenWindow)
 TEST_F(TrainingSessionTest, AnInputAfterFinishIsKeptUncredited)
 {
     session::VirtualScheduler s;
-    auto page = std::make_shared<ScriptedPage>(s);
-    auto session = make_session(scripted_block(1000, 50), s);
-    page->session = session;
-    session->start();
-    session->attach(page);
+    auto [page, session] = start_attached(scripted_block(1000, 50), s);
     s.run(s.now() + milliseconds(1500)); // step 1's window is open
     // Both arrive before the finish is stored: the press lands while the block is ending.
     page->reply({{"v", 1}, {"type", "finish"}, {"seq", 0}, {"step", 1}, {"t", 9.0}});
@@ -357,11 +337,7 @@ TEST_F(TrainingSessionTest, AnInputAfterFinishIsKeptUncredited)
 TEST_F(TrainingSessionTest, TheStepLimitIsStored)
 {
     session::VirtualScheduler s;
-    auto page = std::make_shared<ScriptedPage>(s);
-    auto session = make_session(scripted_block(700, 5), s);
-    page->session = session;
-    session->start();
-    session->attach(page);
+    auto [page, session] = start_attached(scripted_block(700, 5), s);
     s.run();
     EXPECT_EQ(session->snapshot().completed_steps, 5);
     EXPECT_EQ(stored_stop_reason(db()), "step_limit");
@@ -412,22 +388,14 @@ TEST_F(TrainingSessionTest, ATimeLimitedSessionRebuildsWithTheSameTimeLeft)
     // rebuild: the rebuilt session still ends at 3 s of stepping.
     {
         session::VirtualScheduler s;
-        auto page = std::make_shared<ScriptedPage>(s);
-        auto session = make_session(timed_block(800, 3.0), s);
-        page->session = session;
-        session->start();
-        session->attach(page);
+        auto [page, session] = start_attached(timed_block(800, 3.0), s);
         s.run(s.now() + milliseconds(1700));
         ASSERT_EQ(session->snapshot().completed_steps, 2);
         session->detach(page.get());
         s.run(s.now());
     }
     session::VirtualScheduler s2;
-    auto page = std::make_shared<ScriptedPage>(s2);
-    auto rebuilt = make_session(timed_block(800, 3.0), s2);
-    page->session = rebuilt;
-    rebuilt->start();
-    rebuilt->attach(page);
+    auto [page, rebuilt] = start_attached(timed_block(800, 3.0), s2);
     const auto started = s2.now();
     s2.run();
     EXPECT_EQ(rebuilt->snapshot().stop_reason, "time_limit");
