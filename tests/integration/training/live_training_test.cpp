@@ -21,6 +21,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <chrono>
 #include <cmath>
 #include <map>
 #include <optional>
@@ -347,6 +348,12 @@ TEST(LiveTraining, ADroppedConnectionResumesTheSameSessionWithoutLosingOrDoublin
     expect_every_press_once(run, trainer);
 }
 
+std::int64_t committed_steps(const std::filesystem::path& db_file)
+{
+    SQLite::Database db(db_file.string(), SQLite::OPEN_READONLY);
+    return db.execAndGet("SELECT count(*) FROM training_steps").getInt64();
+}
+
 TEST(LiveTraining, AKilledServerIsRestartedAndTheBlockContinuesFromItsLastCommittedStep)
 {
     const auto dir = temp_dir("live");
@@ -361,15 +368,17 @@ TEST(LiveTraining, AKilledServerIsRestartedAndTheBlockContinuesFromItsLastCommit
         const auto part = trainer.run(client, 6);
         ASSERT_FALSE(part.ended);
         session_id = part.welcome["session_id"];
-        server.kill_hard(); // mid-window: step 5 is on screen, its row not written
+        // Mid-block, with step 5 shown: killed once rows 0-3 are committed
+        // (on a loaded machine the writer may lag a window behind the steps
+        // sent, and a page more than two steps ahead of the rebuilt session
+        // is a different scenario).
+        const auto give_up = std::chrono::steady_clock::now() + 10s;
+        while (committed_steps(dir / "db.sqlite") < 4 && std::chrono::steady_clock::now() < give_up) {
+            std::this_thread::sleep_for(10ms);
+        }
+        server.kill_hard();
     }
-    std::int64_t committed = 0;
-    {
-        SQLite::Database db((dir / "db.sqlite").string(), SQLite::OPEN_READONLY);
-        SQLite::Statement q(db, "SELECT count(*) FROM training_steps");
-        ASSERT_TRUE(q.executeStep());
-        committed = q.getColumn(0).getInt64();
-    }
+    const std::int64_t committed = committed_steps(dir / "db.sqlite");
     ASSERT_GE(committed, 4);
     ServerProcess server(dir / "db.sqlite", serve_args());
     boost::asio::io_context ioc;
