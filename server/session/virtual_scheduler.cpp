@@ -98,7 +98,6 @@ void VirtualScheduler::post_held(Hold hold, std::function<void()> fn)
         posted_.push_back(std::move(fn)); // not a hold of ours: an ordinary post
     } else {
         it->second = std::move(fn);
-        ++held_back_;
         missing_.fetch_sub(1, std::memory_order_release);
     }
     changed_.notify_all();
@@ -143,22 +142,21 @@ bool VirtualScheduler::admit_held(std::unique_lock<std::mutex>& lock)
     }
     // All of them, or none: which ones are back by now depends on the other
     // threads' timing, the full set does not.
-    if (held_back_ != held_.size() && posted_.empty()) {
+    const auto all_back = [this] { return missing_.load(std::memory_order_acquire) == 0; };
+    if (!all_back() && posted_.empty()) {
         // The other thread is usually microseconds from done (storage/spin_wait.hpp).
         lock.unlock();
-        storage::spin_until([this] { return missing_.load(std::memory_order_acquire) == 0; },
-                            std::chrono::microseconds(500));
+        storage::spin_until(all_back, std::chrono::microseconds(500));
         lock.lock();
     }
-    changed_.wait(lock, [&] { return held_back_ == held_.size() || !posted_.empty(); });
-    if (held_back_ != held_.size()) {
+    changed_.wait(lock, [&] { return all_back() || !posted_.empty(); });
+    if (!all_back()) {
         return true; // an ordinary post came first: run it, then wait again
     }
     for (auto& [hold, fn] : held_) {
         posted_.push_back(std::move(fn));
     }
     held_.clear();
-    held_back_ = 0;
     return true;
 }
 

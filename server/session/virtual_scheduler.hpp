@@ -69,8 +69,8 @@ private:
     std::map<Key, std::function<void()>> timers_;
     std::map<std::uint64_t, Key> timer_keys_;
     std::map<Hold, std::function<void()>> held_; // empty function: not back yet
-    std::size_t held_back_ = 0;
-    std::atomic<std::size_t> missing_{0}; // held_.size() - held_back_, read while spinning unlocked
+    // Holds not back yet; changed under mutex_, also read while spinning unlocked.
+    std::atomic<std::size_t> missing_{0};
     Hold next_hold_ = 1;
     std::function<void()> drain_;
     std::uint64_t next_id_ = 1;
