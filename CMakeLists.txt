@@ -18,6 +18,13 @@ option(CLICKER_USE_JEMALLOC "Link the clicker binary with jemalloc" ON)
 
 include(cmake/ClickerOptions.cmake)
 
+# ccache, when the machine has it, for rebuilds (a clean CI clone gains nothing
+# from it and pays little). CMAKE_CXX_COMPILER_LAUNCHER on the command line wins.
+find_program(CLICKER_CCACHE ccache)
+if(CLICKER_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CLICKER_CCACHE})
+endif()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.81 REQUIRED CONFIG)
 find_package(nlohmann_json 3.11 REQUIRED)

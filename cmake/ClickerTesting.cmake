@@ -5,9 +5,11 @@ function(clicker_add_test)
   cmake_parse_arguments(T "" "NAME" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${T_NAME} ${T_SOURCES})
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest_main clicker::warnings)
+  target_include_directories(${T_NAME} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${T_NAME} PRIVATE
     CLICKER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     CLICKER_FIXTURES_DIR="${CLICKER_FIXTURES_DIR}"
+    CLICKER_SHARED_FIXTURES_DIR="${CLICKER_SHARED_FIXTURES_DIR}"
     CLICKER_BINARY="$<TARGET_FILE:clicker>")
   set(labels unit)
   if(T_LABELS)

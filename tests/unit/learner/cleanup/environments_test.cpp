@@ -1,4 +1,4 @@
-// The four 2015 environments (shared/fixtures/lambdas-2015/environments.json)
+// The four 2015 environments (tests/fixtures/lambdas-2015/environments.json)
 // and every logged transition of the fixture sessions.
 
 #include "episode_reader.hpp"

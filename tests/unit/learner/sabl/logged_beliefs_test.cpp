@@ -1,4 +1,4 @@
-// GoalSabl against the July-2015 AMT logs (shared/fixtures/lambdas-2015).
+// GoalSabl against the July-2015 AMT logs (tests/fixtures/lambdas-2015).
 // Which actions the 2015 planner counted as right is H2's replay's business;
 // here every combination of right/wrong labels is tried at every step, and
 // the test asks that the logged beliefs be reachable by GoalSabl::update
