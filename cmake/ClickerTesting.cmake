@@ -1,9 +1,14 @@
-# clicker_add_test(NAME name SOURCES a.cpp ... LIBS lib ... [LABELS l ...])
-# One GoogleTest executable; gtest_discover_tests makes every TEST a CTest case.
+# clicker_test_executable(NAME name LIBS lib ... LABELS label ...)
+# One GoogleTest executable per part of the tree: learner_tests (learner
+# units), server_tests (server units), integration_tests (real processes).
+# Each test folder adds its files with target_sources(<name> PRIVATE ...);
+# gtest_discover_tests makes every TEST its own CTest case. Three links
+# instead of one per folder, and one precompiled header each, keep the
+# build short (CONTRIBUTING.md, "Build and test time").
 include(GoogleTest)
-function(clicker_add_test)
-  cmake_parse_arguments(T "" "NAME" "SOURCES;LIBS;LABELS" ${ARGN})
-  add_executable(${T_NAME} ${T_SOURCES})
+function(clicker_test_executable)
+  cmake_parse_arguments(T "" "NAME" "LIBS;LABELS" ${ARGN})
+  add_executable(${T_NAME})
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest_main clicker::warnings)
   target_include_directories(${T_NAME} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${T_NAME} PRIVATE
@@ -11,11 +16,10 @@ function(clicker_add_test)
     CLICKER_FIXTURES_DIR="${CLICKER_FIXTURES_DIR}"
     CLICKER_SHARED_FIXTURES_DIR="${CLICKER_SHARED_FIXTURES_DIR}"
     CLICKER_BINARY="$<TARGET_FILE:clicker>")
-  set(labels unit)
-  if(T_LABELS)
-    set(labels ${T_LABELS})
-  endif()
-  gtest_discover_tests(${T_NAME} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
+  target_precompile_headers(${T_NAME} PRIVATE
+    <gtest/gtest.h> <nlohmann/json.hpp> <Eigen/Dense>
+    <algorithm> <filesystem> <functional> <map> <memory> <optional> <string> <vector>)
+  gtest_discover_tests(${T_NAME} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 120)
 endfunction()
 
 # clicker_add_benchmark(NAME name SOURCES a.cpp ... LIBS lib ...)

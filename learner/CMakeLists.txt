@@ -14,6 +14,10 @@ target_link_libraries(clicker_learner
   PUBLIC Eigen3::Eigen
   PRIVATE clicker::warnings)
 
+# Eigen and the standard headers, compiled once (learner/ stays pure: nothing else).
+target_precompile_headers(clicker_learner PRIVATE
+  <Eigen/Dense> <algorithm> <cmath> <map> <memory> <optional> <string> <vector>)
+
 # Each area adds its own sources; one folder, one concept.
 foreach(area cleanup planning sabl speed burlap2015 replay language
              chase sokoban bandit shaping baselines trainers)

@@ -28,7 +28,7 @@ add_library(clicker::server_core ALIAS clicker_server_core)
 target_sources(clicker_server_core PRIVATE ${embedded_migrations})
 
 # Each folder adds its own sources; one folder, one concept.
-foreach(part cli api app auth export flow http language metrics net participants practice protocol researcher session simulate storage study training)
+foreach(part cli api app auth clock export flow http language metrics net participants phases practice protocol researcher session simulate storage study training)
   add_subdirectory(${part})
 endforeach()
 
@@ -40,6 +40,13 @@ target_link_libraries(clicker_server_core
   PUBLIC clicker::learner Boost::headers nlohmann_json::nlohmann_json SQLiteCpp SQLite::SQLite3
          spdlog::spdlog Threads::Threads
   PRIVATE clicker::warnings)
+
+# The heavy third-party headers most files include (Beast/Asio alone take
+# seconds to parse), compiled once per build instead of once per file.
+target_precompile_headers(clicker_server_core PRIVATE
+  <boost/asio.hpp> <boost/beast/core.hpp> <boost/beast/http.hpp> <boost/beast/websocket.hpp>
+  <nlohmann/json.hpp> <spdlog/spdlog.h> <SQLiteCpp/Database.h> <SQLiteCpp/Statement.h> <Eigen/Dense>
+  <algorithm> <chrono> <filesystem> <functional> <map> <memory> <mutex> <optional> <string> <string_view> <vector>)
 
 add_executable(clicker app/main.cpp)
 target_link_libraries(clicker PRIVATE clicker::server_core clicker::warnings)

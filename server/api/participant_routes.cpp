@@ -3,7 +3,6 @@
 #include "server/flow/flow_engine.hpp"
 #include "server/http/cookies.hpp"
 #include "server/http/responses.hpp"
-#include "server/net/server_context.hpp"
 #include "server/participants/query_string.hpp"
 
 #include <charconv>
@@ -56,15 +55,15 @@ http::message_generator answer(const web::Request& req, flow::Reply reply, bool 
     return res;
 }
 
-flow::ReplyFn replier(const net::ServerContext& ctx, const web::Request& req, web::Respond respond)
+flow::ReplyFn replier(const study::Study& served, const web::Request& req, web::Respond respond)
 {
     // Keep what the answer needs; the request itself is moved away.
     auto shell = std::make_shared<web::Request>();
     shell->version(req.version());
     shell->keep_alive(req.keep_alive());
     const bool secure = secure_request(req);
-    // The context (and its study) outlives every request.
-    const study::Study* study = &ctx.study;
+    // The study outlives every request.
+    const study::Study* study = &served;
     return [shell, secure, study, respond = std::move(respond)](flow::Reply reply) {
         respond(answer(*shell, std::move(reply), secure, *study));
     };
@@ -72,13 +71,20 @@ flow::ReplyFn replier(const net::ServerContext& ctx, const web::Request& req, we
 
 flow::Reply bad(std::string message) { return {400, {{"error", std::move(message)}}, ""}; }
 
+// The client's address, as the connection set it (never the client itself).
+std::string client_of(const web::Request& req)
+{
+    const auto peer = req.find("X-Clicker-Peer");
+    return peer == req.end() ? std::string() : std::string(peer->value());
+}
+
 } // namespace
 
-void add_participant_routes(web::RouteTable& routes, flow::FlowEngine& engine)
+void add_participant_routes(web::RouteTable& routes, flow::FlowEngine& engine, const study::Study& study)
 {
     routes.add(web::Route{http::verb::post, "/api/participants", false,
-                          [&engine](net::ServerContext& ctx, web::Request&& req, web::Respond respond) {
-                              auto reply = replier(ctx, req, std::move(respond));
+                          [&engine, &study](web::Request&& req, web::Respond respond) {
+                              auto reply = replier(study, req, std::move(respond));
                               if (req.body().size() > max_body) {
                                   reply(bad("request too large"));
                                   return;
@@ -93,16 +99,17 @@ void add_participant_routes(web::RouteTable& routes, flow::FlowEngine& engine)
                               if (!query.empty() && query.front() == '?') {
                                   query.erase(0, 1);
                               }
-                              engine.start(participants::parse_query(query), token_of(req), std::move(reply));
+                              engine.start(participants::parse_query(query), token_of(req), client_of(req),
+                                           std::move(reply));
                           }});
     routes.add(web::Route{http::verb::get, "/api/flow", false,
-                          [&engine](net::ServerContext& ctx, web::Request&& req, web::Respond respond) {
-                              auto reply = replier(ctx, req, std::move(respond));
-                              reply(engine.view(token_of(req)));
+                          [&engine, &study](web::Request&& req, web::Respond respond) {
+                              auto reply = replier(study, req, std::move(respond));
+                              engine.view(token_of(req), std::move(reply));
                           }});
     routes.add(web::Route{http::verb::post, "/api/phases/", true,
-                          [&engine](net::ServerContext& ctx, web::Request&& req, web::Respond respond) {
-                              auto reply = replier(ctx, req, std::move(respond));
+                          [&engine, &study](web::Request&& req, web::Respond respond) {
+                              auto reply = replier(study, req, std::move(respond));
                               const std::string_view path = web::path_of(req.target());
                               const std::string_view tail = path.substr(std::string_view("/api/phases/").size());
                               int index = -1;

@@ -9,10 +9,13 @@
 namespace clicker::flow {
 class FlowEngine;
 }
+namespace clicker::study {
+struct Study;
+}
 
 namespace clicker::api {
 
-// `engine` must outlive the routes.
-void add_participant_routes(web::RouteTable& routes, flow::FlowEngine& engine);
+// `engine` and `study` (the served study) must outlive the routes.
+void add_participant_routes(web::RouteTable& routes, flow::FlowEngine& engine, const study::Study& study);
 
 } // namespace clicker::api

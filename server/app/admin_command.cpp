@@ -4,6 +4,7 @@
 #include "server/app/commands.hpp"
 #include "server/auth/password_hash.hpp"
 #include "server/auth/researcher_accounts.hpp"
+#include "server/clock/wall_clock.hpp"
 #include "server/storage/database.hpp"
 
 #include <SQLiteCpp/Database.h>
@@ -94,10 +95,7 @@ int run_admin(const cli::ParsedArgs& args)
             return 1;
         }
         SQLite::Transaction tx(*db);
-        const auto now = std::chrono::duration_cast<std::chrono::microseconds>(
-                             std::chrono::system_clock::now().time_since_epoch())
-                             .count();
-        auth::add_researcher(*db, name, hash, now);
+        auth::add_researcher(*db, name, hash, clock::wall_now_us());
         tx.commit();
     } catch (const std::exception& e) {
         std::cerr << "clicker admin: " << e.what() << "\n";

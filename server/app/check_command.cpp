@@ -1,6 +1,7 @@
 // clicker check: validate a study folder; print its summary or every error
 // with the JSON path of the bad field.
 #include "server/app/commands.hpp"
+#include "server/phases/kinds.hpp"
 #include "server/study/study.hpp"
 #include "server/study/study_summary.hpp"
 
@@ -17,7 +18,7 @@ int run_check(const cli::ParsedArgs& args)
         return 2;
     }
     const std::filesystem::path folder = args.positionals().front();
-    const study::StudyLoad loaded = study::load_study(folder);
+    const study::StudyLoad loaded = study::load_study(folder, phases::standard_catalog());
     if (!loaded.study) {
         std::cout << "the study in " << folder.string() << " is not valid (" << loaded.errors.size()
                   << (loaded.errors.size() == 1 ? " error" : " errors") << "):\n"

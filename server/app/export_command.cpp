@@ -6,6 +6,7 @@
 #include "server/export/study_export.hpp"
 #include "server/export/study_targets.hpp"
 #include "server/export/table_export.hpp"
+#include "server/phases/kinds.hpp"
 #include "server/study/study.hpp"
 
 #include <unistd.h>
@@ -26,7 +27,7 @@ void add_study_targets(const std::filesystem::path& studies, exporting::ExportOp
         if (!std::filesystem::is_regular_file(entry.path() / "study.json")) {
             continue;
         }
-        const study::StudyLoad loaded = study::load_study(entry.path());
+        const study::StudyLoad loaded = study::load_study(entry.path(), phases::standard_catalog());
         if (loaded.study) {
             exporting::add_target_tasks(*loaded.study, options);
         } else {

@@ -5,11 +5,16 @@
 #include "server/flow/flow_engine.hpp"
 #include "server/language/language_gateway.hpp"
 #include "server/http/router.hpp"
+#include "server/http/study_files.hpp"
+#include "server/net/health.hpp"
 #include "server/net/listener.hpp"
 #include "server/net/server_context.hpp"
+#include "server/phases/kinds.hpp"
 #include "server/practice/practice_routes.hpp"
 #include "server/researcher/researcher_area.hpp"
 #include "server/researcher/researcher_routes.hpp"
+#include "server/session/asio_scheduler.hpp"
+#include "server/session/session_host.hpp"
 #include "server/storage/database.hpp"
 #include "server/storage/writer.hpp"
 #include "server/study/study.hpp"
@@ -86,7 +91,7 @@ int serve(const cli::ParsedArgs& args)
         args.has("study") ? std::filesystem::path(*args.get("study")) : *root / "studies" / "need-for-speed";
     const std::filesystem::path db_file = args.get_or("db", "data/clicker.sqlite");
 
-    study::StudyLoad loaded = study::load_study(study_dir);
+    study::StudyLoad loaded = study::load_study(study_dir, phases::standard_catalog());
     if (!loaded.study) {
         std::cerr << "clicker serve: the study in " << study_dir.string() << " is not valid:\n";
         for (const auto& e : loaded.errors) {
@@ -119,6 +124,18 @@ int serve(const cli::ParsedArgs& args)
         return 1;
     }
     context.writer = writer.get();
+    if (const auto fault_file = args.get("test-write-fault")) {
+        // The fault tests' stand-in for a full disk where no small file
+        // system can be mounted: while the file exists, every write fails.
+        writer->inject_faults([file = std::filesystem::path(*fault_file)]() -> std::optional<std::string> {
+            std::error_code ec;
+            if (std::filesystem::exists(file, ec)) {
+                return "database or disk is full (test fault: " + file.string() + " exists)";
+            }
+            return std::nullopt;
+        });
+        spdlog::warn("testing only: writes fail while {} exists", *fault_file);
+    }
     // The participants' flow state, rebuilt from the database before serving.
     auto flow_engine = std::make_unique<flow::FlowEngine>(context.study, *writer);
     // Blocks whose task prior is a dog's language model are resolved on their way to the session.
@@ -133,12 +150,18 @@ int serve(const cli::ParsedArgs& args)
         return 1;
     }
     context.training_gateway = language_gateway.get();
-    api::add_participant_routes(context.routes, *flow_engine);
+    api::add_participant_routes(context.routes, *flow_engine, context.study);
     practice::add_practice_routes(context.routes, *flow_engine, *writer, context.study);
-    web::add_core_routes(context.routes);
-    const auto researcher_area = researcher::add_researcher_routes(context);
+    net::add_health_route(context.routes, context);
+    web::add_study_file_routes(context.routes, context.study.folder);
+    const auto researcher_area = researcher::add_researcher_routes(
+        context.routes, {context.db_file, context.web_root, &context.study, context.writer});
+    context.routes.set_fallback(web::static_site(context.web_root, context.study.recruitment.mturk));
 
-    context.session_executor = ioc.get_executor(); // training sessions make their strands on it
+    // Each training session runs on its own strand of the io_context.
+    context.sessions = std::make_unique<session::SessionHost>(
+        session::SessionHost::Services{writer.get(), language_gateway.get(), &context.study.resources, nullptr},
+        [executor = ioc.get_executor()] { return std::make_shared<session::AsioScheduler>(executor); });
     std::shared_ptr<net::Listener> listener;
     try {
         const auto address = net::asio::ip::make_address(listen->host);
@@ -195,6 +218,7 @@ Command serve_command()
                 {"listen", "HOST:PORT", "the address to listen on; port 0 picks a free port (default: 127.0.0.1:8080)"},
                 {"web", "DIR", "the static front end (default: the shipped web/)"},
                 {"threads", "N", "I/O threads (default: 2)"},
+                {"test-write-fault", "FILE", "testing only: every write fails while FILE exists, as on a full disk"},
             },
             {},
             {}},

@@ -3,6 +3,7 @@
 // database a real study writes; or, with --connect, in real time against a
 // running clicker serve (the load generator).
 #include "server/app/commands.hpp"
+#include "server/phases/kinds.hpp"
 #include "server/simulate/learner_table.hpp"
 #include "server/simulate/metrics_table.hpp"
 #include "server/simulate/network_simulation.hpp"
@@ -238,7 +239,7 @@ int run_simulate(const cli::ParsedArgs& args)
         std::cout << "problem: " << p << "\n";
     }
     if (args.has("table")) {
-        const study::StudyLoad loaded = study::load_study(config.study_dir);
+        const study::StudyLoad loaded = study::load_study(config.study_dir, phases::standard_catalog());
         try {
             // Need-for-speed's metrics for Cleanup blocks, a per-learner table for chase and Sokoban blocks.
             const auto cleanup = simulate::metrics_table(config.db_file, loaded.study->resources.environments);

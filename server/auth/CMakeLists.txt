@@ -5,6 +5,7 @@ find_path(SODIUM_INCLUDE_DIR sodium.h REQUIRED)
 target_include_directories(clicker_server_core PRIVATE ${SODIUM_INCLUDE_DIR})
 target_link_libraries(clicker_server_core PUBLIC ${SODIUM_LIBRARY})
 target_sources(clicker_server_core PRIVATE
+  id_source.cpp
   password_hash.cpp
   random_token.cpp
   researcher_accounts.cpp

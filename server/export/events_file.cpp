@@ -21,9 +21,11 @@ std::vector<ColumnSpec> event_columns()
         {"at_us", T::integer, "us since the Unix epoch", "", "When the event happened (a pause: when it began)."},
         {"source", T::text, "", "flow, training", "flow: the study flow; training: a training block."},
         {"event", T::text, "",
-         "started, resumed, assigned, phase, abandoned, finished (flow); pause_hidden, pause_blur, "
-         "pause_disconnected (training)",
-         "What happened. pause_disconnected is a lost connection the page came back from (a reconnect)."},
+         "started, resumed, start_refused, assigned, phase, abandoned, finished (flow); pause_hidden, "
+         "pause_blur, pause_disconnected, pause_saving (training)",
+         "What happened. start_refused: someone opened the study with this participant's panel id but another "
+         "submission, and was shown the started_elsewhere page. pause_disconnected is a lost connection the page "
+         "came back from (a reconnect); pause_saving the block waiting for the database."},
         {"phase_index", T::integer, "", ">= 0 or empty", "The flow position the event belongs to."},
         {"session_id", T::text, "", "UUID or empty", "The training session of a pause."},
         {"step_index", T::integer, "", ">= 0 or empty", "The step whose window was open during a pause."},

@@ -7,11 +7,14 @@
 //
 // Views (what GET /api/flow answers) are JSON; docs/PARTICIPANT_API.md.
 
+#include "server/auth/id_source.hpp"
+#include "server/flow/participant_registry.hpp"
+#include "server/flow/participant_rows.hpp"
+#include "server/flow/start_limiter.hpp"
 #include "server/flow/training_gateway.hpp"
 #include "server/participants/identity.hpp"
-#include "server/participants/participant.hpp"
-#include "server/session/id_source.hpp"
 #include "server/study/flow_resolver.hpp"
+#include "server/study/phase_kind.hpp"
 #include "server/study/study.hpp"
 
 #include <nlohmann/json.hpp>
@@ -43,59 +46,84 @@ struct Reply {
 };
 using ReplyFn = std::function<void(Reply)>;
 
-
+// What the engine allows from outside (clicker serve options).
+struct FlowLimits {
+    StartLimits starts;                 // new participants per address
+    std::size_t max_unconsented = 20'000; // held at once before consent (each is a row and memory)
+};
 
 class FlowEngine final : public TrainingGateway {
 public:
     using Clock = std::function<std::int64_t()>; // microseconds since the Unix epoch
 
-    FlowEngine(const study::Study& study, storage::Writer& writer, Clock clock = {});
+    FlowEngine(const study::Study& study, storage::Writer& writer, Clock clock = {}, FlowLimits limits = {});
     // clicker simulate --seed: new participants' ids, tokens and seeds from
     // `ids` (which must outlive the engine) instead of the system's source.
-    void use_ids(session::IdSource& ids) { ids_ = &ids; }
+    void use_ids(auth::IdSource& ids) { ids_ = &ids; }
     ~FlowEngine() override;
     FlowEngine(const FlowEngine&) = delete;
     FlowEngine& operator=(const FlowEngine&) = delete;
 
-    // Reads every participant of this study (before serving; blocking is fine then).
+    // Before serving (blocking is fine then): reads the participants in
+    // progress and the cells' fill; the rest is read when a request names
+    // them, so start-up does not grow with finished or abandoned participants.
+    // Cookies an older database stored as such are replaced by their digests.
     void restore(SQLite::Database& db);
 
-    // Start or resume from the landing query; `cookie_token` is the page's cookie, if any.
-    void start(const std::map<std::string, std::string>& query, const std::string& cookie_token, ReplyFn reply);
+    // Start or resume from the landing query; `cookie_token` is the page's
+    // cookie, if any; `client` the address new participants are counted against.
+    void start(const std::map<std::string, std::string>& query, const std::string& cookie_token,
+               const std::string& client, ReplyFn reply);
     // The participant's current view (401 for an unknown token).
-    [[nodiscard]] Reply view(const std::string& token);
+    void view(const std::string& token, ReplyFn reply);
     // Submit the result of phase `index` (idempotent per phase and attempt).
     void submit(const std::string& token, int index, const nlohmann::json& body, ReplyFn reply);
 
-    // TrainingGateway.
+    // TrainingGateway. A participant in training is always in memory.
     std::optional<TrainingAssignment> current_training(std::string_view participant_token) override;
     void training_finished(const TrainingAssignment& assignment, const TrainingOutcome& outcome,
                            std::function<void(bool ok)> done) override;
 
     // Participants counted per cell (completed + active, after releasing timed-out ones).
     [[nodiscard]] std::vector<int> cell_fill();
-    [[nodiscard]] std::size_t participant_count();
+    // Participants held in memory now (the rest are only in the database).
+    [[nodiscard]] std::size_t participants_in_memory();
 
 private:
+    using Lock = std::unique_lock<std::mutex>;
     nlohmann::json view_of(const Participant& p) const;
     nlohmann::json phase_view(const Participant& p, const study::ResolvedPhase& phase) const;
     nlohmann::json outcome_view(const Participant& p, const std::string& outcome) const;
-    nlohmann::json text(const std::string& file, const Participant& p) const;
+    nlohmann::json refusal_view(const Participant& p, const std::string& outcome) const;
+    const study::PhaseKind& kind_of(const study::ResolvedPhase& phase) const;
     const study::ResolvedPhase* current_phase(const Participant& p) const;
-    void release_timed_out(std::vector<std::function<void(SQLite::Database&)>>& writes);
-    void advance(Participant& p, const std::string& outcome, std::vector<std::function<void(SQLite::Database&)>>& writes);
-    nlohmann::json evaluate_bonuses(const Participant& p) const;
-    std::vector<int> fill_locked() const;
-    void commit(std::vector<std::function<void(SQLite::Database&)>> writes, std::function<void(bool)> done);
+    void release_timed_out(rows::Writes& writes);
+    void evict_idle_unconsented();
+    void advance(Participant& p, study::PhaseOutcome outcome, rows::Writes& writes);
+    // Replaces *p with `next` and updates the indices and the cells' fill.
+    void replace(Participant& p, Participant next);
+    void count_in_fill(const Participant& p, int delta);
+    void commit(rows::Writes writes, std::function<void(bool)> done);
+    void resolve(Participant& p) const;
+    // Reads the participants `lookup` names into memory (on the writer
+    // thread, in order with the writes), then calls `then` without the lock.
+    void load(rows::Lookup lookup, std::function<void()> then);
+    void start_loaded(const std::map<std::string, std::string>& query, const std::string& cookie_token,
+                      const std::string& client, ReplyFn reply, Lock lock);
+    void resume(const std::shared_ptr<Participant>& p, bool new_browser, ReplyFn reply);
+    void create(const participants::Identity& id, const std::string& client, ReplyFn reply, Lock lock);
+    void submit_loaded(const std::shared_ptr<Participant>& p, int index, const nlohmann::json& body, ReplyFn reply,
+                       Lock lock);
 
     const study::Study& study_;
     storage::Writer& writer_;
     Clock clock_;
-    session::IdSource* ids_ = &session::IdSource::system();
+    FlowLimits limits_;
+    auth::IdSource* ids_ = &auth::IdSource::system();
     std::mutex mutex_;
-    std::map<std::string, std::shared_ptr<Participant>> by_token_;
-    std::map<std::string, std::shared_ptr<Participant>> by_id_;
-    std::map<std::string, std::shared_ptr<Participant>> by_external_;     // "source\nexternal id"
+    ParticipantRegistry registry_;
+    StartLimiter starts_;
+    std::vector<int> fill_; // per cell: completed + active participants, in memory or not
 };
 
 } // namespace clicker::flow

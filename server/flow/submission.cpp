@@ -1,29 +1,12 @@
 #include "server/flow/submission.hpp"
 
-#include <cmath>
-#include <set>
+#include "server/study/phase_kind.hpp"
 
 namespace clicker::flow {
 
 namespace {
 
 using nlohmann::json;
-
-std::string text_of(const study::Study& s, const std::string& key) { return s.strings.value(key, key); }
-
-std::string fill(std::string t, const std::string& key, const std::string& value)
-{
-    const auto at = t.find("{" + key + "}");
-    if (at != std::string::npos) {
-        t.replace(at, key.size() + 2, value);
-    }
-    return t;
-}
-
-std::string number_text(double v)
-{
-    return v == std::floor(v) ? std::to_string(static_cast<long long>(v)) : std::to_string(v);
-}
 
 // Time on page and paste events ride along with text answers (disclosed in the consent).
 void common_fields(const json& body, json& result)
@@ -51,223 +34,24 @@ void common_fields(const json& body, json& result)
     result["paste_events"] = pastes;
 }
 
-void check_survey(const json& items, const study::Study& s, const json& body, SubmissionCheck& out)
-{
-    const json answers = body.value("answers", json::object());
-    const json others = body.value("other", json::object());
-    if (!answers.is_object() || !others.is_object()) {
-        out.errors.push_back({{"item", ""}, {"message", text_of(s, "required")}});
-        return;
-    }
-    json stored = json::array();
-    for (const auto& item : items) {
-        const std::string id = item.value("id", "");
-        const std::string type = item.value("type", "");
-        const bool required = item.value("required", true);
-        const json* v = answers.contains(id) ? &answers[id] : nullptr;
-        if (v && v->is_null()) {
-            v = nullptr;
-        }
-        std::string other;
-        if (others.contains(id) && others[id].is_string()) {
-            other = others[id].get<std::string>();
-        }
-        auto error = [&](const std::string& message) { out.errors.push_back({{"item", id}, {"message", message}}); };
-        std::set<std::string> values;
-        for (const auto& o : item.value("options", json::array())) {
-            values.insert(o.value("value", ""));
-        }
-        const bool has_other = item.contains("other");
-        json clean;
-        if (type == "likert") {
-            const json& points = item.contains("scale") ? s.scales[item["scale"].get<std::string>()] : item["points"];
-            if (v && v->is_string()) {
-                const std::string a = v->get<std::string>();
-                for (std::size_t k = 1; k <= points.size(); ++k) {
-                    if (a == std::to_string(k)) {
-                        clean = a;
-                    }
-                }
-            }
-            if (v && clean.is_null()) {
-                error(text_of(s, "choose_one"));
-                continue;
-            }
-        } else if (type == "single") {
-            if (v && v->is_string() && (values.count(v->get<std::string>()) || (has_other && v->get<std::string>() == "other"))) {
-                clean = *v;
-            } else if (v) {
-                error(text_of(s, "choose_one"));
-                continue;
-            }
-            if (clean == "other" && other.empty()) {
-                error(text_of(s, "required"));
-                continue;
-            }
-        } else if (type == "multiple") {
-            if (v && v->is_array()) {
-                clean = json::array();
-                for (const auto& x : *v) {
-                    if (x.is_string() && (values.count(x.get<std::string>()) || (has_other && x == "other"))) {
-                        clean.push_back(x);
-                    } else {
-                        clean = json();
-                        break;
-                    }
-                }
-                if (clean.is_array() && clean.empty()) {
-                    clean = json();
-                }
-            }
-            if (v && !v->is_array()) {
-                error(text_of(s, "choose_one"));
-                continue;
-            }
-            if (clean.is_array() && std::find(clean.begin(), clean.end(), json("other")) != clean.end() && other.empty()) {
-                error(text_of(s, "required"));
-                continue;
-            }
-        } else if (type == "number") {
-            const double min = item.value("min", 0.0);
-            const double max = item.value("max", 0.0);
-            const std::string range =
-                fill(fill(text_of(s, "number_range"), "min", number_text(min)), "max", number_text(max));
-            if (v) {
-                if (!v->is_number_integer() || v->get<double>() < min || v->get<double>() > max) {
-                    error(range);
-                    continue;
-                }
-                clean = *v;
-            }
-        } else { // short_text, long_text
-            const auto max_length = static_cast<std::size_t>(item.value("max_length", type == "short_text" ? 200 : 5000));
-            if (v && !v->is_string()) {
-                error(text_of(s, "required"));
-                continue;
-            }
-            if (v && v->get<std::string>().size() > max_length) {
-                error(fill(text_of(s, "too_long"), "max", std::to_string(max_length)));
-                continue;
-            }
-            if (v && !v->get<std::string>().empty()) {
-                clean = *v;
-            }
-        }
-        if (required && clean.is_null()) {
-            error(text_of(s, "required"));
-            continue;
-        }
-        json row{{"item", id}, {"type", type}, {"value", clean}, {"wording", item.value("label", "")}};
-        if (!other.empty() && other.size() <= 500) {
-            row["other"] = other;
-        }
-        if (item.contains("attention_check")) {
-            row["attention_check"] = true;
-            row["attention_pass"] = clean.is_string() && clean.get<std::string>() == item["attention_check"].value("expect", "");
-        }
-        stored.push_back(row);
-    }
-    out.result["items"] = stored;
-}
-
-void check_colour(const json& phase, const json& plates, const json& body, SubmissionCheck& out, const study::Study& s)
-{
-    const json answers = body.value("answers", json::object());
-    if (!answers.is_object()) {
-        out.errors.push_back({{"item", ""}, {"message", text_of(s, "choose_one")}});
-        return;
-    }
-    bool control_ok = true;
-    int red_green_ok = 0;
-    bool colours_ok = true;
-    json given = json::object();
-    auto answer_of = [&](const json& p) -> std::optional<std::string> {
-        const std::string id = p.value("id", "");
-        if (!answers.contains(id) || !answers[id].is_string()) {
-            out.errors.push_back({{"item", id}, {"message", text_of(s, "choose_one")}});
-            return std::nullopt;
-        }
-        const std::string a = answers[id].get<std::string>();
-        const auto& choices = p["choices"];
-        if (std::find(choices.begin(), choices.end(), json(a)) == choices.end()) {
-            out.errors.push_back({{"item", id}, {"message", text_of(s, "choose_one")}});
-            return std::nullopt;
-        }
-        given[id] = a;
-        return a;
-    };
-    for (const auto& p : plates.value("plates", json::array())) {
-        const auto a = answer_of(p);
-        const bool right = a && *a == p.value("answer", "");
-        if (p.value("kind", "") == "control") {
-            control_ok = right;
-        } else if (right) {
-            ++red_green_ok;
-        }
-    }
-    for (const auto& sw : plates.value("swatches", json::array())) {
-        const auto a = answer_of(sw);
-        colours_ok = colours_ok && a && *a == sw.value("answer", "");
-    }
-    if (!out.errors.empty()) {
-        return;
-    }
-    const json pass = phase.value("pass", json::object());
-    const bool passed = (!pass.value("control", true) || control_ok) &&
-                        red_green_ok >= pass.value("red_green_correct", 0) &&
-                        (!pass.value("task_colours", true) || colours_ok);
-    out.result = {{"answers", given},
-                  {"passed", passed},
-                  {"control_correct", control_ok},
-                  {"red_green_correct", red_green_ok},
-                  {"task_colours_correct", colours_ok}};
-    out.outcome = passed ? "next" : "screened_out";
-}
-
 } // namespace
 
-SubmissionCheck check_submission(const study::ResolvedPhase& phase, const study::Study& study, const json& body,
-                                 const json& plates)
+study::Submission check_submission(const study::ResolvedPhase& phase, const study::Study& study, const json& body)
 {
-    SubmissionCheck out;
-    const json& p = phase.params;
     if (!body.is_object()) {
-        out.errors.push_back({{"item", ""}, {"message", text_of(study, "required")}});
+        study::Submission out;
+        out.errors.push_back({{"item", ""}, {"message", study.strings.value("required", "required")}});
         return out;
     }
-    if (phase.type == "consent") {
-        if (!body.contains("agree") || !body["agree"].is_boolean()) {
-            out.errors.push_back({{"item", "agree"}, {"message", text_of(study, "choose_one")}});
-            return out;
-        }
-        out.result = {{"agree", body["agree"]}, {"version", p.value("version", "")}};
-        out.outcome = body["agree"].get<bool>() ? "next" : "declined";
-    } else if (phase.type == "instructions") {
-        out.result = json::object();
-    } else if (phase.type == "survey") {
-        check_survey(p.value("items", json::array()), study, body, out);
-    } else if (phase.type == "prompt") {
-        const json text = body.value("text", json());
-        const bool required = p.value("required", true);
-        const auto max_length = static_cast<std::size_t>(p.value("max_length", 5000));
-        if (!text.is_string() && !text.is_null()) {
-            out.errors.push_back({{"item", "text"}, {"message", text_of(study, "required")}});
-        } else if (required && (text.is_null() || text.get<std::string>().empty())) {
-            out.errors.push_back({{"item", "text"}, {"message", text_of(study, "required")}});
-        } else if (text.is_string() && text.get<std::string>().size() > max_length) {
-            out.errors.push_back({{"item", "text"}, {"message", fill(text_of(study, "too_long"), "max", std::to_string(max_length))}});
-        } else {
-            out.result = {{"text", text}, {"question", p.value("question", "")}};
-        }
-    } else if (phase.type == "colour_vision") {
-        check_colour(p, plates, body, out, study);
-    } else {
+    const study::PhaseKind* kind = study.phase_kinds ? study.phase_kinds->find(phase.type) : nullptr;
+    if (!kind || kind->ends() != study::PhaseEnd::page) {
+        study::Submission out;
         out.errors.push_back({{"item", ""}, {"message", "this phase is not submitted from the page"}});
         return out;
     }
-    if (out.errors.empty()) {
+    study::Submission out = kind->validate(phase, study, body);
+    if (out.ok) {
         common_fields(body, out.result);
-        out.ok = true;
     }
     return out;
 }

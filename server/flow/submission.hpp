@@ -1,27 +1,19 @@
 #pragma once
-// Server-side validation of a phase's submission from the page (consent,
-// instructions, survey, prompt, colour_vision). The page validates too, for
-// the participant's sake; this is the check that counts. Error messages come
+// Server-side validation of a page's submission (POST /api/phases/<i>): the
+// phase's kind checks its own fields (server/phases/), and every page's
+// time on page and paste events ride along. The page validates too, for the
+// participant's sake; this is the check that counts. Error messages come
 // from the study's "strings", so their wording lives in the study folder.
 
 #include "server/study/flow_resolver.hpp"
+#include "server/study/phase_kind.hpp"
 #include "server/study/study.hpp"
 
 #include <nlohmann/json.hpp>
 
-#include <string>
-
 namespace clicker::flow {
 
-struct SubmissionCheck {
-    bool ok = false;
-    nlohmann::json errors = nlohmann::json::array(); // [{"item": id, "message": text}]
-    nlohmann::json result = nlohmann::json::object(); // what is stored
-    std::string outcome = "next";                     // "next", "declined", "screened_out"
-};
-
-// `plates`: the phase's generated colour plates (with answers) for colour_vision.
-[[nodiscard]] SubmissionCheck check_submission(const study::ResolvedPhase& phase, const study::Study& study,
-                                               const nlohmann::json& body, const nlohmann::json& plates);
+[[nodiscard]] study::Submission check_submission(const study::ResolvedPhase& phase, const study::Study& study,
+                                                 const nlohmann::json& body);
 
 } // namespace clicker::flow

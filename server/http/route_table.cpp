@@ -7,9 +7,7 @@ void RouteTable::add(Route route) { routes_.push_back(std::move(route)); }
 void RouteTable::add_sync(boost::beast::http::verb method, std::string path, SyncHandler handler, bool prefix)
 {
     add(Route{method, std::move(path), prefix,
-              [handler = std::move(handler)](net::ServerContext& ctx, Request&& req, Respond respond) {
-                  respond(handler(ctx, std::move(req)));
-              }});
+              [handler = std::move(handler)](Request&& req, Respond respond) { respond(handler(std::move(req))); }});
 }
 
 const Route* RouteTable::find(boost::beast::http::verb method, std::string_view path, bool& path_known) const

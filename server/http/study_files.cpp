@@ -2,7 +2,6 @@
 
 #include "server/http/file_response.hpp"
 #include "server/http/responses.hpp"
-#include "server/net/server_context.hpp"
 
 #include <algorithm>
 #include <array>
@@ -19,10 +18,10 @@ namespace {
 // Images need no script, style or plugins: nothing at all but themselves.
 constexpr std::string_view image_csp = "default-src 'none'; img-src 'self'; frame-ancestors 'none'; sandbox";
 
-http::message_generator study_image(net::ServerContext& ctx, Request&& req)
+http::message_generator study_image(const std::filesystem::path& study_folder, Request&& req)
 {
     std::error_code ec;
-    const std::filesystem::path folder = std::filesystem::canonical(ctx.study.folder, ec);
+    const std::filesystem::path folder = std::filesystem::canonical(study_folder, ec);
     if (ec) {
         return text_response(http::status::not_found, req.version(), req.keep_alive(), "not found\n");
     }
@@ -63,10 +62,12 @@ ResolvedFile resolve_study_image(const std::filesystem::path& canonical_study_fo
     return file;
 }
 
-void add_study_file_routes(RouteTable& table)
+void add_study_file_routes(RouteTable& table, const std::filesystem::path& study_folder)
 {
-    table.add_sync(http::verb::get, std::string(study_files_prefix), study_image, true);
-    table.add_sync(http::verb::head, std::string(study_files_prefix), study_image, true);
+    for (const auto verb : {http::verb::get, http::verb::head}) {
+        table.add_sync(verb, std::string(study_files_prefix),
+                       [study_folder](Request&& req) { return study_image(study_folder, std::move(req)); }, true);
+    }
 }
 
 } // namespace clicker::web

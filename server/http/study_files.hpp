@@ -24,7 +24,7 @@ inline constexpr std::string_view study_files_prefix = "/study/";
 [[nodiscard]] ResolvedFile resolve_study_image(const std::filesystem::path& canonical_study_folder,
                                                std::string_view target);
 
-// Registers GET and HEAD /study/ (the folder is ServerContext::study.folder).
-void add_study_file_routes(RouteTable& table);
+// Registers GET and HEAD /study/ for the images of `study_folder`.
+void add_study_file_routes(RouteTable& table, const std::filesystem::path& study_folder);
 
 } // namespace clicker::web

@@ -1,6 +1,7 @@
 #include "server/language/language_gateway.hpp"
 
 #include "learner/language/task_model.hpp"
+#include "server/clock/wall_clock.hpp"
 #include "server/storage/writer.hpp"
 
 #include <SQLiteCpp/SQLiteCpp.h>
@@ -16,12 +17,6 @@ using nlohmann::json;
 using learner::language::TaskProbability;
 
 namespace {
-
-std::int64_t system_now_us()
-{
-    return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch())
-        .count();
-}
 
 // The block's learner.task_prior object, or null.
 const json* task_prior_of(const json& block)
@@ -51,7 +46,7 @@ std::string command_of(const json& block, const learner::cleanup::Environment& e
 LanguageGateway::LanguageGateway(flow::TrainingGateway& study_engine, const study::StudyResources& resources,
                                  storage::Writer& writer, Clock clock)
     : study_engine_(study_engine), resources_(resources), writer_(writer),
-      clock_(clock ? std::move(clock) : Clock(system_now_us)), dogs_(resources.data_files)
+      clock_(clock ? std::move(clock) : Clock(clock::wall_now_us)), dogs_(resources.data_files)
 {
 }
 

@@ -83,7 +83,7 @@ void HttpSession::on_read(error_code ec, std::size_t)
     // The handler may answer from another thread (after a commit): hop back
     // to this connection's strand to write.
     auto self = shared_from_this();
-    web::handle_request(context_, std::move(request), [self, keep_alive](http::message_generator response) {
+    web::handle_request(context_.routes, std::move(request), [self, keep_alive](http::message_generator response) {
         auto message = std::make_shared<http::message_generator>(std::move(response));
         asio::dispatch(self->stream_.get_executor(), [self, keep_alive, message] {
             beast::async_write(self->stream_, std::move(*message),

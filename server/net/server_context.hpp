@@ -5,16 +5,14 @@
 
 #include "server/http/route_table.hpp"
 #include "server/net/beast.hpp"
-#include "server/session/id_source.hpp"
-#include "server/session/lateness_histogram.hpp"
-#include "server/session/session_registry.hpp"
-#include "server/training/plan_cache.hpp"
+#include "server/session/session_host.hpp"
 #include "server/study/study.hpp"
 
 #include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <string>
 
 namespace clicker::storage {
@@ -29,7 +27,6 @@ namespace clicker::net {
 
 struct ServerCounters {
     std::atomic<std::int64_t> open_connections{0};
-    std::atomic<std::int64_t> sessions_started{0};
     std::atomic<std::int64_t> messages_rejected{0};
     std::atomic<std::int64_t> write_failures{0};
 };
@@ -43,16 +40,9 @@ struct ServerContext {
     web::RouteTable routes; // filled before the listener starts, read-only after
     std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
     ServerCounters counters;
-    // Live training (server/session): the sessions by participant block, the
-    // shared planning precompute with its pool, the step-lateness histogram
-    // for /healthz, and the executor whose strands the sessions run on.
-    session::SessionRegistry training_sessions;
-    training::PlanCache plans{1};
-    session::LatenessHistogram step_lateness;
-    asio::any_io_executor session_executor;
-    // New sessions' ids; null: the system's random source (clicker simulate
-    // --seed sets a seeded one, so a seed writes the same rows).
-    session::IdSource* ids = nullptr;
+    // Live training (server/session): set up by clicker serve or simulate
+    // once the writer and the study engine exist.
+    std::unique_ptr<session::SessionHost> sessions;
 };
 
 } // namespace clicker::net

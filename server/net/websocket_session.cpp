@@ -5,9 +5,8 @@
 #include "server/net/limits.hpp"
 #include "server/net/server_context.hpp"
 #include "server/protocol/server_message.hpp"
-#include "server/session/asio_scheduler.hpp"
 #include "server/session/peer.hpp"
-#include "server/session/session_registry.hpp"
+#include "server/session/session_host.hpp"
 #include "server/session/training_session.hpp"
 
 #include <spdlog/spdlog.h>
@@ -97,22 +96,8 @@ void WebSocketSession::on_accept(error_code ec)
                              : "no training block is open for you now; reload the study page");
         return;
     }
-    session::SessionServices services{context_.writer,          context_.training_gateway, &context_.plans,
-                                      &context_.study.resources, &context_.training_sessions,
-                                      &context_.step_lateness};
-    bool created = false;
-    const auto executor = context_.session_executor ? context_.session_executor : ws_.get_executor();
-    training_ = context_.training_sessions.find_or_create(session::TrainingSession::key_of(*assignment), [&] {
-        created = true;
-        ++context_.counters.sessions_started;
-        return std::make_shared<session::TrainingSession>(services, *assignment,
-                                                          std::make_shared<session::AsioScheduler>(executor));
-    });
-    if (created) {
-        training_->start();
-    }
     peer_ = std::make_shared<WsPeer>(weak_from_this(), ws_.get_executor());
-    training_->attach(peer_);
+    training_ = context_.sessions->open(*assignment, peer_);
     do_read();
 }
 

@@ -4,7 +4,6 @@ target_sources(clicker_server_core PRIVATE
   control_practice.cpp
   feedback_practice.cpp
   practice_block.cpp
-  practice_check.cpp
   practice_routes.cpp
   practice_service.cpp
   practice_store.cpp

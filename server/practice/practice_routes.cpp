@@ -41,7 +41,7 @@ using Input = void (PracticeService::*)(const std::string&, const json&, Practic
 
 web::RouteHandler input_route(std::shared_ptr<PracticeService> service, Input input)
 {
-    return [service = std::move(service), input](net::ServerContext&, web::Request&& req, web::Respond respond) {
+    return [service = std::move(service), input](web::Request&& req, web::Respond respond) {
         auto reply = replier(req, std::move(respond));
         if (req.body().size() > max_body) {
             reply({413, {{"error", "request too large"}}});
@@ -63,7 +63,7 @@ void add_practice_routes(web::RouteTable& routes, flow::TrainingGateway& gateway
 {
     auto service = std::make_shared<PracticeService>(gateway, writer, study, std::move(clock));
     routes.add(web::Route{http::verb::get, "/api/practice", false,
-                          [service](net::ServerContext&, web::Request&& req, web::Respond respond) {
+                          [service](web::Request&& req, web::Respond respond) {
                               service->view(token_of(req), replier(req, std::move(respond)));
                           }});
     routes.add(web::Route{http::verb::post, "/api/practice/move", false, input_route(service, &PracticeService::move)});

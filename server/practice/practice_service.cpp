@@ -1,15 +1,15 @@
 #include "server/practice/practice_service.hpp"
 
 #include "learner/sokoban/world.hpp"
-#include "server/net/limits.hpp"
+#include "server/clock/wall_clock.hpp"
 #include "server/practice/control_practice.hpp"
 #include "server/practice/feedback_practice.hpp"
 #include "server/practice/practice_block.hpp"
 #include "server/practice/practice_store.hpp"
 #include "server/practice/request_budget.hpp"
 #include "server/practice/sokoban_json.hpp"
+#include "server/protocol/input_rate.hpp"
 #include "server/storage/writer.hpp"
-#include "server/study/rich_text.hpp"
 #include "server/study/study.hpp"
 
 #include <SQLiteCpp/Database.h>
@@ -39,7 +39,7 @@ struct PracticeService::Entry {
     bool loaded = false; // the stored rows were replayed
     bool busy = false;   // a write (or the load) is in flight
     bool ended = false;  // training_finished committed
-    RequestBudget budget{net::limits::ws_messages_per_second, net::limits::ws_message_burst};
+    RequestBudget budget{protocol::inputs_per_second, protocol::input_burst};
 };
 
 namespace {
@@ -128,11 +128,7 @@ PracticeService::PracticeService(flow::TrainingGateway& gateway, storage::Writer
     : gateway_(gateway), writer_(writer), study_(study), clock_(std::move(clock))
 {
     if (!clock_) {
-        clock_ = [] {
-            return std::chrono::duration_cast<std::chrono::microseconds>(
-                       std::chrono::system_clock::now().time_since_epoch())
-                .count();
-        };
+        clock_ = clock::wall_now_us;
     }
 }
 
@@ -151,12 +147,6 @@ void PracticeService::move(const std::string& token, const json& body, PracticeR
 void PracticeService::answer(const std::string& token, const json& body, PracticeReplyFn reply)
 {
     handle(Request::answer, token, body, std::move(reply), 1);
-}
-
-json PracticeService::text(const std::string& file) const
-{
-    const auto it = study_.texts.find(file);
-    return file.empty() || it == study_.texts.end() ? json::array() : study::parse_rich_text(it->second);
 }
 
 void PracticeService::handle(Request request, const std::string& token, const json& body, PracticeReplyFn reply,
@@ -207,7 +197,8 @@ void PracticeService::handle(Request request, const std::string& token, const js
                                 e->block.sequence_seed.value_or(assignment->seed));
         }
         e->environment = environment_json(*e->world);
-        e->texts = {{"passed", text(e->block.passed_text)}, {"retry", text(e->block.retry_text)}};
+        e->texts = {{"passed", study::rendered_text(study_, e->block.passed_text)},
+                    {"retry", study::rendered_text(study_, e->block.retry_text)}};
         slot = std::move(e);
     }
     const auto entry = slot;

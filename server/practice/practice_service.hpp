@@ -80,7 +80,6 @@ private:
     void load(const std::shared_ptr<Entry>& entry, std::unique_lock<std::mutex>& lock, Request request,
               const std::string& token, const nlohmann::json& body, PracticeReplyFn reply, int loads_left);
     [[nodiscard]] nlohmann::json view_of(const Entry& entry) const;
-    [[nodiscard]] nlohmann::json text(const std::string& file) const;
 
     flow::TrainingGateway& gateway_;
     storage::Writer& writer_;

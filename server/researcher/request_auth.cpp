@@ -1,6 +1,7 @@
 #include "server/researcher/request_auth.hpp"
 
 #include "server/auth/random_token.hpp"
+#include "server/clock/wall_clock.hpp"
 #include "server/http/cookies.hpp"
 
 #include <chrono>
@@ -9,11 +10,7 @@ namespace clicker::researcher {
 
 namespace http = boost::beast::http;
 
-std::int64_t now_us()
-{
-    return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch())
-        .count();
-}
+std::int64_t now_us() { return clock::wall_now_us(); }
 
 std::string session_token(const web::Request& request)
 {

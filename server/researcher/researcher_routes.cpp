@@ -6,7 +6,6 @@
 #include "server/export/study_export.hpp"
 #include "server/http/responses.hpp"
 #include "server/http/static_files.hpp"
-#include "server/net/server_context.hpp"
 #include "server/researcher/dashboard_routes.hpp"
 #include "server/researcher/export_download.hpp"
 #include "server/researcher/protected_files.hpp"
@@ -187,7 +186,7 @@ void download(const Area& area, RequestPtr req, const auth::SignInSession& sessi
 // The area's pages: the sign-in page for everyone, the rest for signed-in
 // researchers. Without a session a page request gets the sign-in page with
 // status 401, so the address bar keeps the page to return to.
-void pages(const Area& area, net::ServerContext&, Request&& request, Respond respond)
+void pages(const Area& area, Request&& request, Respond respond)
 {
     const std::string path(web::path_of(request.target()));
     std::string relative = path.substr(std::string_view("/researcher/").size());
@@ -216,7 +215,7 @@ void pages(const Area& area, net::ServerContext&, Request&& request, Respond res
 
 // /vendor/<name> -> web/node_modules/uplot/dist/<name>: the plotting
 // library, installed by scripts/setup.sh (npm ci in web/), never a CDN.
-void vendor(const Area& area, net::ServerContext&, Request&& request, Respond respond)
+void vendor(const Area& area, Request&& request, Respond respond)
 {
     const std::string path(web::path_of(request.target()));
     const std::string relative = path.substr(std::string_view("/vendor/").size());
@@ -245,18 +244,17 @@ void load_sessions(ResearcherArea& area)
 
 } // namespace
 
-std::shared_ptr<ResearcherArea> add_researcher_routes(net::ServerContext& context)
+std::shared_ptr<ResearcherArea> add_researcher_routes(web::RouteTable& routes, const ResearcherSetup& setup)
 {
     auto area = std::make_shared<ResearcherArea>();
-    area->db_file = context.db_file;
-    area->web_root = context.web_root;
-    area->study = &context.study;
-    area->writer = context.writer;
+    area->db_file = setup.db_file;
+    area->web_root = setup.web_root;
+    area->study = setup.study;
+    area->writer = setup.writer;
     load_sessions(*area);
 
-    auto& routes = context.routes;
     routes.add(web::Route{http::verb::post, "/api/researcher/sign-in", false,
-                          [area](net::ServerContext&, Request&& request, Respond respond) {
+                          [area](Request&& request, Respond respond) {
                               auto req = std::make_shared<Request>(std::move(request));
                               if (!same_origin(*req)) {
                                   respond(error_answer(*req, http::status::forbidden, "cross-site sign-in refused"));
@@ -284,12 +282,9 @@ std::shared_ptr<ResearcherArea> add_researcher_routes(net::ServerContext& contex
                               })});
     }
     routes.add(web::Route{http::verb::get, "/researcher/", true,
-                          [area](net::ServerContext& c, Request&& r, Respond respond) {
-                              pages(area, c, std::move(r), std::move(respond));
-                          }});
-    routes.add(web::Route{http::verb::get, "/vendor/", true, [area](net::ServerContext& c, Request&& r, Respond respond) {
-                              vendor(area, c, std::move(r), std::move(respond));
-                          }});
+                          [area](Request&& r, Respond respond) { pages(area, std::move(r), std::move(respond)); }});
+    routes.add(web::Route{http::verb::get, "/vendor/", true,
+                          [area](Request&& r, Respond respond) { vendor(area, std::move(r), std::move(respond)); }});
     return area;
 }
 

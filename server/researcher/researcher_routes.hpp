@@ -10,13 +10,27 @@
 // Every route but sign-in, the sign-in page and /vendor/ answers 401 without
 // a valid session; state-changing routes answer 403 without the CSRF token.
 
+#include "server/http/route_table.hpp"
+
+#include <filesystem>
 #include <memory>
 
-namespace clicker::net {
-struct ServerContext;
+namespace clicker::storage {
+class Writer;
+}
+namespace clicker::study {
+struct Study;
 }
 
 namespace clicker::researcher {
+
+// What the area works with; everything must outlive the routes.
+struct ResearcherSetup {
+    std::filesystem::path db_file;
+    std::filesystem::path web_root; // canonical
+    const study::Study* study = nullptr;
+    storage::Writer* writer = nullptr;
+};
 
 struct ResearcherArea;
 
@@ -25,7 +39,7 @@ struct ResearcherArea;
 // Returns the area the routes share, so the server can stop its pool at
 // shutdown: work on the pool holds the area too, and the pool must not be
 // destroyed by its own last task.
-std::shared_ptr<ResearcherArea> add_researcher_routes(net::ServerContext& context);
+std::shared_ptr<ResearcherArea> add_researcher_routes(web::RouteTable& routes, const ResearcherSetup& setup);
 
 // Waits for the area's pool to finish its work (call after the I/O threads stopped).
 void stop_researcher_area(ResearcherArea& area);

@@ -23,7 +23,7 @@ http::response<http::string_body> error_answer(const web::Request& req, http::st
 
 web::RouteHandler guarded(const Area& area, AuthedHandler handler)
 {
-    return [area, handler = std::move(handler)](net::ServerContext&, web::Request&& request, web::Respond respond) {
+    return [area, handler = std::move(handler)](web::Request&& request, web::Respond respond) {
         auto req = std::make_shared<web::Request>(std::move(request));
         const auto session = signed_in(area->sessions, *req);
         if (!session) {

@@ -1,22 +1,19 @@
 #include "server/session/training_session.hpp"
 
+#include "server/auth/id_source.hpp"
 #include "server/protocol/server_message.hpp"
-#include "server/session/id_source.hpp"
 #include "server/session/lateness_histogram.hpp"
-#include "server/session/session_id.hpp"
 #include "server/session/session_registry.hpp"
-#include "server/session/state_json.hpp"
-#include "server/storage/prepared_statement.hpp"
+#include "server/session/session_rows.hpp"
 #include "server/storage/writer.hpp"
 #include "server/study/study_resources.hpp"
 #include "server/training/make_agent.hpp"
 #include "server/training/plan_cache.hpp"
 
-#include <SQLiteCpp/Database.h>
-#include <SQLiteCpp/Statement.h>
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <array>
 #include <numeric>
 
 namespace clicker::session {
@@ -28,8 +25,11 @@ using nlohmann::json;
 constexpr auto ping_every = std::chrono::seconds(2);
 constexpr std::size_t top_actions = 3;
 constexpr std::size_t pings_kept = 16;
-// How many steps a page may be ahead of a rebuilt session (see on_feedback).
-constexpr std::int64_t rebuilt_lead = 2;
+// How many closed steps may wait for their rows to be stored before the
+// block waits too ("saving"): so a server killed at any moment loses at most
+// this many steps, and a page is at most this many ahead of the session
+// rebuilt from what was stored (see on_feedback).
+constexpr std::int64_t max_unstored_steps = 2;
 
 ClockSource clock_of(const std::shared_ptr<Scheduler>& s)
 {
@@ -53,13 +53,56 @@ json top_probabilities(const Eigen::VectorXd& p, const training::Agent& agent)
     return out;
 }
 
+// Which moves of the step loop are allowed (rows: from, columns: to; the
+// order of TrainingSession::State).
+constexpr std::array<std::array<bool, 6>, 6> allowed{{
+    //            loading idle   stepping ending ended  failed
+    /* loading  */ {false, true,  false,   false, true,  true},
+    /* idle     */ {false, false, true,    true,  false, true},
+    /* stepping */ {false, true,  false,   true,  false, true},
+    /* ending   */ {false, false, false,   false, true,  true},
+    /* ended    */ {false, false, false,   false, false, false},
+    /* failed   */ {false, false, false,   false, false, false},
+}};
+
 } // namespace
+
+std::string_view TrainingSession::state_name(State state)
+{
+    switch (state) {
+    case State::loading: return "loading";
+    case State::idle: return "idle";
+    case State::stepping: return "stepping";
+    case State::ending: return "ending";
+    case State::ended: return "ended";
+    case State::failed: return "failed";
+    }
+    return "?";
+}
+
+bool TrainingSession::can_move(State from, State to)
+{
+    return allowed[static_cast<std::size_t>(from)][static_cast<std::size_t>(to)];
+}
+
+void TrainingSession::enter(State next)
+{
+    if (!can_move(state_, next)) {
+        // A bug, never input: say so loudly, and move anyway so the session
+        // cannot hang in a state it should have left.
+        spdlog::critical("training session {}: {} -> {} is not an allowed move", id_, state_name(state_),
+                         state_name(next));
+    }
+    state_ = next;
+}
 
 TrainingSession::TrainingSession(SessionServices services, flow::TrainingAssignment assignment,
                                  std::shared_ptr<Scheduler> scheduler)
     : services_(services), assignment_(std::move(assignment)), scheduler_(std::move(scheduler)),
       timeline_(clock_of(scheduler_)), key_(key_of(assignment_)), step_timer_(scheduler_->make_timer()),
-      grace_timer_(scheduler_->make_timer()), ping_timer_(scheduler_->make_timer())
+      grace_timer_(scheduler_->make_timer()), ping_timer_(scheduler_->make_timer()),
+      store_(std::make_shared<SessionStore>(services_.writer, scheduler_, services_.write_mode, key_,
+                                            services_.rows_waiting))
 {
 }
 
@@ -73,7 +116,7 @@ SessionSnapshot TrainingSession::snapshot() const
     SessionSnapshot s;
     s.session_id = id_;
     s.completed_steps = completed_;
-    s.ended = ended_;
+    s.ended = over();
     s.stop_reason = stop_reason_;
     s.passed = passed_;
     s.beliefs = agent_ ? agent_->beliefs() : json(nullptr);
@@ -87,65 +130,23 @@ SessionSnapshot TrainingSession::snapshot() const
 
 void TrainingSession::start()
 {
-    auto stored = std::make_shared<Stored>();
+    store_->on_trouble([weak = weak_from_this()](bool failing) {
+        if (const auto self = weak.lock()) {
+            self->on_storage(failing);
+        }
+    });
+    auto stored = std::make_shared<rows::StoredSession>();
     next_ping_id_ = timeline_.to_us(scheduler_->now());
-    store(
-        [stored, a = assignment_](SQLite::Database& db) {
-            SQLite::Statement s(db, "SELECT session_id, seed, block, ended_us IS NOT NULL, coalesce(stop_reason, ''), "
-                                    "coalesce(passed, 0) FROM training_sessions WHERE participant_id = ? AND "
-                                    "phase_index = ? AND attempt = ?");
-            s.bind(1, a.participant_id);
-            s.bind(2, a.phase_index);
-            s.bind(3, a.attempt);
-            if (!s.executeStep()) {
-                return;
-            }
-            stored->found = true;
-            stored->session_id = s.getColumn(0).getString();
-            stored->seed = static_cast<std::uint64_t>(s.getColumn(1).getInt64());
-            stored->block = s.getColumn(2).getString();
-            stored->ended = s.getColumn(3).getInt() != 0;
-            stored->stop_reason = s.getColumn(4).getString();
-            stored->passed = s.getColumn(5).getInt() != 0;
-            SQLite::Statement steps(db, "SELECT step_index, action, credited_value, interval_ms FROM training_steps "
-                                        "WHERE session_id = ? ORDER BY step_index");
-            steps.bind(1, stored->session_id);
-            while (steps.executeStep()) {
-                stored->steps.push_back({steps.getColumn(0).getInt64(), steps.getColumn(1).getString(),
-                                         steps.getColumn(2).getInt(), steps.getColumn(3).getDouble()});
-            }
-            SQLite::Statement fb(db, "SELECT client_seq, shown_step, credited_step, value, input, client_time_ms, "
-                                     "received_us FROM training_feedback WHERE session_id = ? ORDER BY received_us, "
-                                     "client_seq");
-            fb.bind(1, stored->session_id);
-            while (fb.executeStep()) {
-                Press p;
-                p.seq = fb.getColumn(0).getInt64();
-                p.shown_step = fb.getColumn(1).getInt64();
-                p.value = fb.getColumn(3).getInt();
-                p.input = fb.getColumn(4).getString() == "key" ? protocol::InputDevice::key
-                                                                : protocol::InputDevice::button;
-                p.client_time_ms = fb.getColumn(5).getDouble();
-                p.received_us = fb.getColumn(6).getInt64();
-                stored->feedback.emplace_back(fb.getColumn(2).getInt64(), p);
-            }
-            SQLite::Statement sg(db, "SELECT credited_step, client_seq, action FROM training_suggestions WHERE "
-                                     "session_id = ? ORDER BY received_us, client_seq");
-            sg.bind(1, stored->session_id);
-            while (sg.executeStep()) {
-                stored->suggestions.emplace_back(sg.getColumn(0).getInt64(), sg.getColumn(1).getInt64(),
-                                                 sg.getColumn(2).getString());
-            }
-        },
-        [self = shared_from_this(), stored](bool ok) {
-            if (!ok) {
-                return self->fail("the stored session could not be read");
-            }
-            self->on_loaded(stored);
-        });
+    store([stored, a = assignment_](SQLite::Database& db) { *stored = rows::read_session(db, a); },
+          [self = shared_from_this(), stored](bool ok) {
+              if (!ok) {
+                  return self->fail("the stored session could not be read");
+              }
+              self->on_loaded(stored);
+          });
 }
 
-void TrainingSession::on_loaded(std::shared_ptr<Stored> stored)
+void TrainingSession::on_loaded(std::shared_ptr<rows::StoredSession> stored)
 {
     if (stored->found) {
         id_ = stored->session_id;
@@ -153,14 +154,11 @@ void TrainingSession::on_loaded(std::shared_ptr<Stored> stored)
         // The stored block is the one the session ran: a rebuild uses it, not
         // whatever the study says now.
         block_json_ = json::parse(stored->block, nullptr, false);
-        resumed_ = true;
-        if (stored->ended) {
-            ended_ = true;
-            stop_reason_ = stored->stop_reason;
-            passed_ = stored->passed;
-        }
+        rebuilt_ = true;
+        stop_reason_ = stored->stop_reason;
+        passed_ = stored->passed;
     } else {
-        id_ = services_.ids ? services_.ids->uuid() : new_session_id();
+        id_ = (services_.ids ? *services_.ids : auth::IdSource::system()).uuid();
         seed_ = assignment_.seed;
         block_json_ = assignment_.block;
     }
@@ -176,28 +174,14 @@ void TrainingSession::on_loaded(std::shared_ptr<Stored> stored)
             return fail("the study has no environment called " + spec_->environment);
         }
     }
-    if (ended_) {
+    if (stored->ended) {
         // Nothing to rebuild: a reconnect only hears how the block ended.
-        ready_ = true;
-        return;
+        return enter(State::ended);
     }
     if (!stored->found) {
-        store(
-            [id = id_, a = assignment_, block = block_json_.dump(), seed = seed_, created = now_us()](SQLite::Database& db) {
-                SQLite::Statement s(db, "INSERT INTO training_sessions (session_id, participant_id, phase_index, "
-                                        "attempt, phase_type, block, seed, protocol_version, created_us) "
-                                        "VALUES (?,?,?,?,?,?,?,?,?)");
-                s.bind(1, id);
-                s.bind(2, a.participant_id);
-                s.bind(3, a.phase_index);
-                s.bind(4, a.attempt);
-                s.bind(5, a.phase_type);
-                s.bind(6, block);
-                s.bind(7, static_cast<std::int64_t>(seed));
-                s.bind(8, protocol::version);
-                s.bind(9, created);
-                s.exec();
-            });
+        store([row = rows::NewSession{id_, assignment_, block_json_.dump(), seed_, now_us()}](SQLite::Database& db) {
+            rows::insert(db, row);
+        });
     }
     // What the rebuild replays.
     for (const auto& [credited_step, press] : stored->feedback) {
@@ -211,7 +195,7 @@ void TrainingSession::on_loaded(std::shared_ptr<Stored> stored)
         seen_seqs_.insert(std::get<1>(sg));
         ++presses_;
     }
-    auto steps = std::make_shared<std::vector<StoredStep>>(std::move(stored->steps));
+    auto steps = std::make_shared<std::vector<rows::StoredStep>>(std::move(stored->steps));
     auto suggestions = std::make_shared<decltype(stored->suggestions)>(std::move(stored->suggestions));
     auto replay = [self = shared_from_this(), steps, suggestions](
                       std::shared_ptr<const learner::planning::EnvironmentPlans> plans, const std::string& error) {
@@ -250,7 +234,7 @@ void TrainingSession::on_loaded(std::shared_ptr<Stored> stored)
             self->active_us_ += window;
             ++self->completed_;
         }
-        self->ready_ = true;
+        self->enter(State::idle);
         if (self->peer_) {
             self->send_welcome();
         }
@@ -296,9 +280,7 @@ void TrainingSession::on_plans(std::shared_ptr<const learner::planning::Environm
 void TrainingSession::fail(const std::string& why)
 {
     spdlog::error("training session {} ({}): {}", id_, key_, why);
-    ended_ = true;
-    failed_ = true;
-    stepping_ = false;
+    enter(State::failed);
     step_timer_->cancel();
     ping_timer_->cancel();
     if (peer_) {
@@ -320,23 +302,25 @@ void TrainingSession::attach(std::shared_ptr<Peer> peer)
         }
         self->peer_ = std::move(peer);
         self->grace_timer_->cancel();
-        self->client_paused_ = false; // a new page starts unpaused; it reports hidden/blur itself
-        if (self->failed_) {
+        self->page_paused_ = false; // a new page starts unpaused; it reports hidden/blur itself
+        if (self->state_ == State::failed) {
             self->peer_->close(close_code::cannot_run, "This training block cannot run; please contact the researchers.");
             self->peer_.reset();
             return;
         }
-        if (self->ended_ && !self->ending_) {
+        if (self->state_ == State::ended) {
             self->send(protocol::encode("ended", {{"stop_reason", self->stop_reason_}, {"passed", self->passed_}}));
             self->peer_->close(close_code::ended, "the block has ended");
             self->peer_.reset();
             return;
         }
-        if (!self->ready_) {
+        if (self->state_ == State::loading) {
             return; // the welcome follows once the learner is ready
         }
         self->send_welcome();
-        if (self->clock_.paused()) {
+        if (self->store_->failing()) {
+            self->send(protocol::encode("paused", {{"reason", "saving"}}));
+        } else if (self->clock_.paused()) {
             self->resume_window();
         }
         self->maybe_begin();
@@ -351,13 +335,13 @@ void TrainingSession::detach(const Peer* peer)
         }
         self->peer_.reset();
         self->ping_timer_->cancel();
-        if (self->ended_) {
+        if (self->over()) {
             return;
         }
         self->pause_window("disconnected");
         const auto grace = std::chrono::seconds(self->spec_ ? self->spec_->resume_grace_s : 120);
         self->grace_timer_->wait_until(self->scheduler_->now() + grace, self->weakly([](TrainingSession& me) {
-            if (!me.peer_ && !me.ended_) {
+            if (!me.peer_ && !me.over()) {
                 me.end("abandoned", false);
             }
         }));
@@ -367,7 +351,7 @@ void TrainingSession::detach(const Peer* peer)
 void TrainingSession::receive(const Peer* peer, std::string text)
 {
     scheduler_->post([self = shared_from_this(), peer, text = std::move(text)] {
-        if (self->peer_.get() != peer || !self->ready_) {
+        if (self->peer_.get() != peer || self->state_ == State::loading) {
             return;
         }
         const std::int64_t received = self->now_us();
@@ -383,25 +367,24 @@ void TrainingSession::receive(const Peer* peer, std::string text)
         } else if (const auto* p = std::get_if<protocol::PongMessage>(&message)) {
             self->on_pong(*p, received);
         } else if (const auto* pause = std::get_if<protocol::PauseMessage>(&message)) {
-            self->client_paused_ = true;
+            self->page_paused_ = true;
             self->pause_window(std::string(protocol::to_string(pause->reason)));
         } else if (std::holds_alternative<protocol::ResumeMessage>(message)) {
-            self->client_paused_ = false;
-            if (self->clock_.paused()) {
+            self->page_paused_ = false;
+            if (self->clock_.paused() && !self->store_->failing()) {
                 self->resume_window();
             }
             self->maybe_begin();
         } else if (std::holds_alternative<protocol::FinishMessage>(message)) {
-            if (self->ended_ || self->ending_) {
+            if (!self->taking_input()) {
                 return;
             }
             if (!self->spec_->stop.finish_button) {
                 self->send(protocol::error_message("this block cannot be finished by the participant"));
                 return;
             }
-            if (self->stepping_) {
-                self->close_step_only_ = true;
-                self->close_step();
+            if (self->state_ == State::stepping) {
+                self->close_step(Next::stop);
             }
             self->end("finish_button", true);
         }
@@ -434,10 +417,11 @@ void TrainingSession::send_welcome()
         block["sprites"] = s.chase_sprites;
         environment["sprites"] = s.chase_sprites;
     }
-    const std::int64_t shown = stepping_ ? open_.index : completed_ - 1;
+    const bool stepping = state_ == State::stepping;
+    const std::int64_t shown = stepping ? open_.index : completed_ - 1;
     const std::int64_t next_seq = seen_seqs_.empty() ? 0 : *seen_seqs_.rbegin() + 1;
     send(protocol::encode("welcome", {{"session_id", id_},
-                                      {"resumed", resumed_ || completed_ > 0 || stepping_},
+                                      {"resumed", rebuilt_ || completed_ > 0 || stepping},
                                       {"block", block},
                                       {"environment", environment},
                                       {"state", agent_->state_json()},
@@ -450,7 +434,7 @@ void TrainingSession::send_welcome()
 
 void TrainingSession::maybe_begin()
 {
-    if (ready_ && peer_ && !ended_ && !ending_ && !stepping_ && !client_paused_) {
+    if (state_ == State::idle && peer_ && !page_paused_ && can_store()) {
         begin_step(scheduler_->now());
     }
 }
@@ -500,7 +484,7 @@ void TrainingSession::begin_step(SteadyTime scheduled)
     }
     send(protocol::encode("step", std::move(message)));
     open_ = std::move(step);
-    stepping_ = true;
+    enter(State::stepping);
     step_timer_->wait_until(clock_.deadline(), weakly([](TrainingSession& me) { me.close_step(); }));
 }
 
@@ -539,12 +523,12 @@ std::int64_t TrainingSession::window_of(std::int64_t interval_us) const
     return std::max<std::int64_t>(1, std::min(interval_us, limit_us - active_us_));
 }
 
-void TrainingSession::close_step()
+void TrainingSession::close_step(Next next)
 {
-    if (!stepping_) {
+    if (state_ != State::stepping) {
         return;
     }
-    stepping_ = false;
+    enter(State::idle);
     step_timer_->cancel();
     int credited = 0;
     if (open_.credited) {
@@ -557,39 +541,32 @@ void TrainingSession::close_step()
     const std::int64_t closed = now_us();
     const std::int64_t paused = std::chrono::duration_cast<std::chrono::microseconds>(clock_.paused_for()).count();
     const json beliefs = agent_->beliefs();
-    store(
-        [id = id_, st = open_, credited, closed, paused, beliefs = beliefs.is_null() ? std::string() : beliefs.dump()](
-            SQLite::Database& db) {
-            storage::Prepared s(db, "INSERT INTO training_steps (session_id, step_index, state_before, action, "
-                                    "state_after, entropy, num_applicable, top_probabilities, interval_ms, "
-                                    "scheduled_us, sent_us, closed_us, paused_us, credited_value, beliefs, optimal) "
-                                    "VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
-            s->bind(1, id);
-            s->bind(2, st.index);
-            s->bind(3, st.state_before);
-            s->bind(4, st.action);
-            s->bind(5, st.state_after.dump());
-            s->bind(6, std::clamp(st.entropy, 0.0, 1.0));
-            s->bind(7, static_cast<std::int64_t>(st.num_applicable));
-            s->bind(8, st.top.dump());
-            s->bind(9, st.interval_ms);
-            s->bind(10, st.scheduled_us);
-            s->bind(11, st.sent_us);
-            s->bind(12, closed);
-            s->bind(13, paused);
-            s->bind(14, credited);
-            if (beliefs.empty()) {
-                s->bind(15);
-            } else {
-                s->bind(15, beliefs);
-            }
-            if (st.optimal) {
-                s->bind(16, *st.optimal ? 1 : 0);
-            } else {
-                s->bind(16);
-            }
-            s->exec();
-        });
+    rows::Step row{id_,
+                   open_.index,
+                   open_.state_before,
+                   open_.action,
+                   open_.state_after.dump(),
+                   open_.entropy,
+                   static_cast<std::int64_t>(open_.num_applicable),
+                   open_.top.dump(),
+                   open_.interval_ms,
+                   open_.scheduled_us,
+                   open_.sent_us,
+                   closed,
+                   paused,
+                   credited,
+                   beliefs.is_null() ? std::string() : beliefs.dump(),
+                   open_.optimal};
+    if (store_->mode() == SessionStore::Mode::ordered) {
+        ++unstored_steps_;
+        store([row = std::move(row)](SQLite::Database& db) { rows::insert(db, row); },
+              [self = shared_from_this()](bool) {
+                  --self->unstored_steps_;
+                  self->on_step_stored();
+              });
+    } else {
+        store([row = std::move(row)](SQLite::Database& db) { rows::insert(db, row); });
+    }
     actions_.push_back(open_.action);
     credited_.push_back(credited);
     active_us_ += open_.window_us;
@@ -597,8 +574,7 @@ void TrainingSession::close_step()
     if (!goal_step_ && agent_->at_target_goal()) {
         goal_step_ = open_.index;
     }
-    if (close_step_only_) {
-        close_step_only_ = false;
+    if (next == Next::stop) {
         return;
     }
     const auto& stop = spec_->stop;
@@ -619,15 +595,20 @@ void TrainingSession::close_step()
     if (stop.time_limit_s && active_us_ >= std::llround(*stop.time_limit_s * 1e6)) {
         return end("time_limit", true);
     }
-    if (!peer_ || client_paused_) {
+    if (!peer_ || page_paused_) {
         return; // the next step waits for the page
+    }
+    if (!can_store()) {
+        // The next step waits until the steps before it are stored.
+        send(protocol::encode("paused", {{"reason", "saving"}}));
+        return;
     }
     begin_step(clock_.deadline());
 }
 
 void TrainingSession::pause_window(const std::string& reason)
 {
-    if (!stepping_ || clock_.paused()) {
+    if (state_ != State::stepping || clock_.paused()) {
         return;
     }
     // One reading serves both the step's clock and the pause row, so the
@@ -648,29 +629,19 @@ void TrainingSession::resume_window()
     const SteadyTime now = scheduler_->now();
     clock_.resume(now);
     const std::int64_t ended = timeline_.to_us(now);
-    store(
-        [id = id_, started = pause_started_us_, ended, reason = pause_reason_, step = open_.index](SQLite::Database& db) {
-            SQLite::Statement s(db, "INSERT OR IGNORE INTO training_pauses (session_id, started_us, ended_us, "
-                                    "duration_us, reason, step_index) VALUES (?,?,?,?,?,?)");
-            s.bind(1, id);
-            s.bind(2, started);
-            s.bind(3, ended);
-            s.bind(4, ended - started);
-            s.bind(5, reason);
-            s.bind(6, step);
-            s.exec();
-        });
+    store([row = rows::Pause{id_, pause_started_us_, ended, pause_reason_, open_.index}](SQLite::Database& db) {
+        rows::insert(db, row);
+    });
     send(protocol::encode("resumed", json::object()));
     step_timer_->wait_until(clock_.deadline(), weakly([](TrainingSession& me) { me.close_step(); }));
 }
 
 void TrainingSession::end(const std::string& reason, bool passed)
 {
-    if (ending_ || ended_) {
+    if (!taking_input()) {
         return;
     }
-    ending_ = true;
-    stepping_ = false;
+    enter(State::ending);
     step_timer_->cancel();
     grace_timer_->cancel();
     ping_timer_->cancel();
@@ -695,8 +666,7 @@ void TrainingSession::end(const std::string& reason, bool passed)
     }
     flow::TrainingOutcome outcome{reason, passed, summary};
     auto finish = [self = shared_from_this()](bool ok) {
-        self->ended_ = true;
-        self->ending_ = false;
+        self->enter(State::ended);
         if (!ok) {
             spdlog::error("training session {}: the outcome was not stored", self->id_);
         }
@@ -710,15 +680,8 @@ void TrainingSession::end(const std::string& reason, bool passed)
         }
     };
     store(
-        [id = id_, ended = now_us(), reason, passed, summary = summary.dump()](SQLite::Database& db) {
-            SQLite::Statement s(db, "UPDATE training_sessions SET ended_us = ?, stop_reason = ?, passed = ?, "
-                                    "summary = ? WHERE session_id = ?");
-            s.bind(1, ended);
-            s.bind(2, reason);
-            s.bind(3, passed ? 1 : 0);
-            s.bind(4, summary);
-            s.bind(5, id);
-            s.exec();
+        [row = rows::SessionEnd{id_, now_us(), reason, passed, summary.dump()}](SQLite::Database& db) {
+            rows::update(db, row);
         },
         [self = shared_from_this(), outcome, finish](bool ok) {
             if (!ok || !self->services_.gateway) {
@@ -752,27 +715,8 @@ void TrainingSession::keep_after_end(const LateInput& in)
 {
     seen_seqs_.insert(in.seq);
     store(
-        [id = id_, in](SQLite::Database& db) {
-            // OR IGNORE: a resend after a restart (seen_seqs_ is not rebuilt for these).
-            storage::Prepared s(db, "INSERT OR IGNORE INTO training_inputs_after_end (session_id, client_seq, kind, "
-                                    "shown_step, value, action, input, client_time_ms, received_us) "
-                                    "VALUES (?,?,?,?,?,?,?,?,?)");
-            s->bind(1, id);
-            s->bind(2, in.seq);
-            s->bind(3, in.value ? "feedback" : "suggestion");
-            s->bind(4, in.shown_step);
-            if (in.value) {
-                s->bind(5, *in.value);
-                s->bind(6);
-            } else {
-                s->bind(5);
-                s->bind(6, in.action.value_or(""));
-            }
-            s->bind(7, std::string(protocol::to_string(in.input)));
-            s->bind(8, in.client_time_ms);
-            s->bind(9, in.received_us);
-            s->exec();
-        },
+        [row = rows::LateInput{id_, in.seq, in.shown_step, in.value, in.action, std::string(protocol::to_string(in.input)),
+                               in.client_time_ms, in.received_us}](SQLite::Database& db) { rows::insert(db, row); },
         [self = shared_from_this(), seq = in.seq](bool ok) {
             self->send(ok ? protocol::ack_message(seq)
                           : protocol::error_message("input " + std::to_string(seq) + " was not stored; resend it"));
@@ -784,7 +728,7 @@ void TrainingSession::on_feedback(const protocol::FeedbackMessage& m, std::int64
     if (seen_seqs_.contains(m.seq)) {
         return ack_after_queue(m.seq);
     }
-    if (ended_ || ending_) {
+    if (!taking_input()) {
         return keep_after_end({m.seq, m.step, m.value, std::nullopt, m.input, m.client_time_ms, received_us});
     }
     if (action_input()) {
@@ -792,7 +736,7 @@ void TrainingSession::on_feedback(const protocol::FeedbackMessage& m, std::int64
                                      std::to_string(m.seq) + " was not counted"));
         return;
     }
-    if (!stepping_) {
+    if (state_ != State::stepping) {
         send(protocol::error_message("no step is on screen yet; feedback " + std::to_string(m.seq) + " was not counted"));
         return;
     }
@@ -801,7 +745,7 @@ void TrainingSession::on_feedback(const protocol::FeedbackMessage& m, std::int64
     // than the rebuilt session has taken again. Such a press waits for the
     // step it names (taken again the same way); anything further ahead is
     // not a step this block has shown.
-    const std::int64_t lead = resumed_ ? rebuilt_lead : 0;
+    const std::int64_t lead = rebuilt_ ? max_unstored_steps : 0;
     if (m.step > open_.index + lead) {
         send(protocol::error_message("feedback names step " + std::to_string(m.step) + " but the last step shown is " +
                                      std::to_string(open_.index)));
@@ -821,26 +765,7 @@ void TrainingSession::on_feedback(const protocol::FeedbackMessage& m, std::int64
     }
     seen_seqs_.insert(m.seq);
     ++presses_;
-    store(
-        [id = id_, p, credited, correct](SQLite::Database& db) {
-            storage::Prepared s(db, "INSERT OR IGNORE INTO training_feedback (session_id, client_seq, shown_step, "
-                                    "credited_step, value, input, client_time_ms, received_us, correct) "
-                                    "VALUES (?,?,?,?,?,?,?,?,?)");
-            s->bind(1, id);
-            s->bind(2, p.seq);
-            s->bind(3, p.shown_step);
-            s->bind(4, credited);
-            s->bind(5, p.value);
-            s->bind(6, std::string(protocol::to_string(p.input)));
-            s->bind(7, p.client_time_ms);
-            s->bind(8, p.received_us);
-            if (correct) {
-                s->bind(9, *correct ? 1 : 0);
-            } else {
-                s->bind(9);
-            }
-            s->exec();
-        },
+    store([row = rows::Feedback{id_, p, credited, correct}](SQLite::Database& db) { rows::insert(db, row); },
         [self = shared_from_this(), seq = m.seq](bool ok) {
             self->send(ok ? protocol::ack_message(seq)
                           : protocol::error_message("feedback " + std::to_string(seq) + " was not stored; resend it"));
@@ -852,7 +777,7 @@ void TrainingSession::on_suggest(const protocol::SuggestMessage& m, std::int64_t
     if (seen_seqs_.contains(m.seq)) {
         return ack_after_queue(m.seq);
     }
-    if (ended_ || ending_) {
+    if (!taking_input()) {
         return keep_after_end({m.seq, m.step, std::nullopt, m.action, m.input, m.client_time_ms, received_us});
     }
     if (!action_input()) {
@@ -867,12 +792,13 @@ void TrainingSession::on_suggest(const protocol::SuggestMessage& m, std::int64_t
     }
     // The suggestion is for the agent's next action, from the state on
     // screen (docs/PROTOCOL.md): the step after the one shown.
-    if (!stepping_ && completed_ == 0) {
+    const bool stepping = state_ == State::stepping;
+    if (!stepping && completed_ == 0) {
         send(protocol::error_message("no step is on screen yet; suggestion " + std::to_string(m.seq) +
                                      " was not counted"));
         return;
     }
-    const std::int64_t shown = stepping_ ? open_.index : completed_ - 1;
+    const std::int64_t shown = stepping ? open_.index : completed_ - 1;
     if (m.step > shown) {
         send(protocol::error_message("suggestion names step " + std::to_string(m.step) +
                                      " but the last step shown is " + std::to_string(shown)));
@@ -884,27 +810,9 @@ void TrainingSession::on_suggest(const protocol::SuggestMessage& m, std::int64_t
     suggestions_[credited].push_back({m.seq, *action});
     seen_seqs_.insert(m.seq);
     ++presses_;
-    store(
-        [id = id_, m, received_us, credited, matched, correct](SQLite::Database& db) {
-            storage::Prepared s(db, "INSERT OR IGNORE INTO training_suggestions (session_id, client_seq, shown_step, "
-                                    "credited_step, action, matched, correct, input, client_time_ms, received_us) "
-                                    "VALUES (?,?,?,?,?,?,?,?,?,?)");
-            s->bind(1, id);
-            s->bind(2, m.seq);
-            s->bind(3, m.step);
-            s->bind(4, credited);
-            s->bind(5, m.action);
-            s->bind(6, matched ? 1 : 0);
-            if (correct) {
-                s->bind(7, *correct ? 1 : 0);
-            } else {
-                s->bind(7);
-            }
-            s->bind(8, std::string(protocol::to_string(m.input)));
-            s->bind(9, m.client_time_ms);
-            s->bind(10, received_us);
-            s->exec();
-        },
+    store([row = rows::Suggestion{id_, m.seq, m.step, credited, m.action, matched, correct,
+                                  std::string(protocol::to_string(m.input)), m.client_time_ms, received_us}](
+              SQLite::Database& db) { rows::insert(db, row); },
         [self = shared_from_this(), seq = m.seq](bool ok) {
             self->send(ok ? protocol::ack_message(seq)
                           : protocol::error_message("suggestion " + std::to_string(seq) + " was not stored; resend it"));
@@ -913,22 +821,14 @@ void TrainingSession::on_suggest(const protocol::SuggestMessage& m, std::int64_t
 
 void TrainingSession::on_rendered(const protocol::RenderedMessage& m, std::int64_t received_us)
 {
-    store(
-        [id = id_, m, received_us](SQLite::Database& db) {
-            storage::Prepared s(db, "INSERT OR IGNORE INTO training_renders (session_id, step_index, frame_time_ms, "
-                                    "drawn_ms, received_us) VALUES (?,?,?,?,?)");
-            s->bind(1, id);
-            s->bind(2, m.step);
-            s->bind(3, m.frame_time_ms);
-            s->bind(4, m.drawn_ms);
-            s->bind(5, received_us);
-            s->exec();
-        });
+    store([row = rows::Render{id_, m.step, m.frame_time_ms, m.drawn_ms, received_us}](SQLite::Database& db) {
+        rows::insert(db, row);
+    });
 }
 
 void TrainingSession::send_ping()
 {
-    if (!peer_ || ended_) {
+    if (!peer_ || over()) {
         return;
     }
     const std::int64_t id = next_ping_id_++;
@@ -954,19 +854,8 @@ void TrainingSession::on_pong(const protocol::PongMessage& m, std::int64_t recei
     if (!best_clock_ || rtt < best_clock_->first) {
         best_clock_ = {rtt, offset_ms};
     }
-    store(
-        [id = id_, ping = m.id, sent, client = m.client_time_ms, received_us, rtt, offset_ms](SQLite::Database& db) {
-            storage::Prepared s(db, "INSERT OR IGNORE INTO training_clock_samples (session_id, ping_id, sent_us, "
-                                    "client_time_ms, received_us, rtt_us, offset_ms) VALUES (?,?,?,?,?,?,?)");
-            s->bind(1, id);
-            s->bind(2, ping);
-            s->bind(3, sent);
-            s->bind(4, client);
-            s->bind(5, received_us);
-            s->bind(6, rtt);
-            s->bind(7, offset_ms);
-            s->exec();
-        });
+    store([row = rows::ClockSample{id_, m.id, sent, m.client_time_ms, received_us, rtt, offset_ms}](
+              SQLite::Database& db) { rows::insert(db, row); });
 }
 
 // ---- plumbing ----------------------------------------------------------------------------
@@ -978,44 +867,44 @@ void TrainingSession::send(const std::string& text)
     }
 }
 
-void TrainingSession::store(std::function<void(SQLite::Database&)> apply)
-{
-    storage::WriteJob job;
-    job.apply = std::move(apply);
-    job.done = [id = id_](bool ok, const std::string& error) {
-        if (!ok) {
-            spdlog::error("training session {}: write failed: {}", id, error);
-        }
-    };
-    job.awaited = false;
-    if (!services_.writer || !services_.writer->submit(std::move(job))) {
-        spdlog::error("training session {}: the write queue is full", id_);
-    }
-}
+void TrainingSession::store(std::function<void(SQLite::Database&)> apply) { store_->add(std::move(apply)); }
 
 void TrainingSession::store(std::function<void(SQLite::Database&)> apply, std::function<void(bool ok)> then)
 {
-    storage::WriteJob job;
-    job.apply = std::move(apply);
-    auto shared_then = std::make_shared<std::function<void(bool)>>(std::move(then));
-    // done runs after the commit: on the writer thread (clicker serve), or
-    // on the scheduler (virtual time: session/virtual_writes.hpp), which then
-    // waits for it. Either way it hops to the scheduler, handing it the
-    // session, so the writer thread never holds the last reference (a
-    // session must be destroyed where its timers live).
-    job.done = [self = shared_from_this(), then = shared_then](bool ok, const std::string& error) mutable {
-        if (!ok) {
-            spdlog::error("training session {}: write failed: {}", self->id_, error);
+    store_->add(std::move(apply), std::move(then));
+}
+
+bool TrainingSession::can_store() const
+{
+    return !store_->failing() && unstored_steps_ < max_unstored_steps;
+}
+
+void TrainingSession::on_storage(bool failing)
+{
+    if (failing) {
+        // The block waits for its rows: the page says "saving, please wait".
+        if (state_ == State::stepping) {
+            pause_window("saving");
+        } else if (state_ == State::idle && peer_) {
+            send(protocol::encode("paused", {{"reason", "saving"}}));
         }
-        auto scheduler = self->scheduler_;
-        // `then` may hold the session too: move it as well, so nothing the
-        // writer thread keeps after this post owns the session.
-        scheduler->post([self = std::move(self), then = std::move(then), ok] { (*then)(ok); });
-    };
-    if (!services_.writer || !services_.writer->submit(std::move(job))) {
-        spdlog::error("training session {}: the write queue is full", id_);
-        scheduler_->post([then = shared_then] { (*then)(false); });
+        return;
     }
+    if (state_ == State::stepping && clock_.paused() && peer_ && !page_paused_) {
+        resume_window();
+    } else if (state_ == State::idle && peer_) {
+        send(protocol::encode("resumed", json::object()));
+    }
+    maybe_begin();
+}
+
+void TrainingSession::on_step_stored()
+{
+    if (state_ == State::idle && peer_ && !page_paused_ && can_store() && unstored_steps_ == max_unstored_steps - 1) {
+        // The step loop had stopped at the bound; the page had been told.
+        send(protocol::encode("resumed", json::object()));
+    }
+    maybe_begin();
 }
 
 } // namespace clicker::session

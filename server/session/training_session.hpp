@@ -20,6 +20,7 @@
 #include "server/session/feedback_window.hpp"
 #include "server/session/peer.hpp"
 #include "server/session/scheduler.hpp"
+#include "server/session/session_store.hpp"
 #include "server/session/step_clock.hpp"
 #include "server/training/block_spec.hpp"
 #include "learner/cleanup/layout_json.hpp"
@@ -28,6 +29,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -35,11 +37,15 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <string_view>
 #include <tuple>
 #include <vector>
 
 namespace SQLite {
 class Database;
+}
+namespace clicker::auth {
+class IdSource;
 }
 namespace clicker::storage {
 class Writer;
@@ -53,7 +59,9 @@ class PlanCache;
 
 namespace clicker::session {
 
-class IdSource;
+namespace rows {
+struct StoredSession;
+}
 class LatenessHistogram;
 class SessionRegistry;
 
@@ -64,7 +72,11 @@ struct SessionServices {
     const study::StudyResources* resources = nullptr;
     SessionRegistry* registry = nullptr;        // null: not registered
     LatenessHistogram* lateness = nullptr;      // null: not measured
-    IdSource* ids = nullptr;                    // null: the system's random source
+    auth::IdSource* ids = nullptr;              // null: the system's random source
+    // clicker serve: ordered writes, retried until stored (SessionStore);
+    // clicker simulate and most unit tests: rows straight to the writer.
+    SessionStore::Mode write_mode = SessionStore::Mode::direct;
+    std::atomic<std::int64_t>* rows_waiting = nullptr; // rows held back for a retry, process-wide
 };
 
 // What a test or clicker simulate may read about a session (on its scheduler's thread).
@@ -102,30 +114,25 @@ public:
     // Only on the scheduler's thread.
     [[nodiscard]] SessionSnapshot snapshot() const;
 
-private:
-    struct StoredStep {
-        std::int64_t index = 0;
-        std::string action;
-        int credited = 0;
-        double interval_ms = 0;
+    // Where the step loop is. Pauses (a hidden tab, lost focus, a dropped
+    // connection) stop the open window's clock without leaving `stepping`.
+    enum class State {
+        loading,  // reading stored rows and planning; messages are not taken yet
+        idle,     // ready, no window open: waiting for a page or for it to show again
+        stepping, // a step's feedback window is open
+        ending,   // the outcome is being stored; input is kept but not credited
+        ended,    // the outcome is stored (or was, before a rebuild)
+        failed,   // the block cannot run; connections are closed with cannot_run
     };
+    [[nodiscard]] static std::string_view state_name(State state);
+    // The table of allowed moves (training_session.cpp).
+    [[nodiscard]] static bool can_move(State from, State to);
+
+private:
     // An action suggestion, as it is kept for the step it is credited to.
     struct Suggestion {
         std::int64_t seq = 0;
         learner::ActionId action = 0;
-    };
-    struct Stored {
-        bool found = false;
-        std::string session_id;
-        std::uint64_t seed = 0;
-        std::string block;
-        bool ended = false;
-        std::string stop_reason;
-        bool passed = false;
-        std::vector<StoredStep> steps;
-        std::vector<std::pair<std::int64_t, Press>> feedback; // (credited_step, press)
-        std::vector<std::tuple<std::int64_t, std::int64_t, std::string>> suggestions; // (credited_step, seq, action)
-        std::int64_t pause_count = 0;
     };
     struct OpenStep {
         std::int64_t index = 0;
@@ -143,13 +150,22 @@ private:
         std::optional<int> credited;      // set when the step is taken (action input), else at the close
     };
 
-    void on_loaded(std::shared_ptr<Stored> stored);
+    void enter(State next);
+    [[nodiscard]] bool over() const { return state_ == State::ended || state_ == State::failed; }
+    [[nodiscard]] bool taking_input() const
+    {
+        return state_ != State::ending && state_ != State::ended && state_ != State::failed;
+    }
+    void on_loaded(std::shared_ptr<rows::StoredSession> stored);
     void on_plans(std::shared_ptr<const learner::planning::EnvironmentPlans> plans, const std::string& error);
     void fail(const std::string& why);
     void send_welcome();
     void maybe_begin();
     void begin_step(SteadyTime scheduled);
-    void close_step();
+    // Closes the open window: credits it, stores the step, and (Next::go)
+    // applies the stop rules and begins the next step.
+    enum class Next { go, stop };
+    void close_step(Next next = Next::go);
     void pause_window(const std::string& reason);
     void resume_window();
     void end(const std::string& reason, bool passed);
@@ -186,6 +202,12 @@ private:
     void store(std::function<void(SQLite::Database&)> apply);
     // A write something waits for: `then` runs on the scheduler after it.
     void store(std::function<void(SQLite::Database&)> apply, std::function<void(bool ok)> then);
+    // Whether the next step may begin as far as storage goes: writes succeed
+    // and fewer than max_unstored_steps closed steps wait for their rows.
+    [[nodiscard]] bool can_store() const;
+    // The store started retrying (true) or caught up (false).
+    void on_storage(bool failing);
+    void on_step_stored();
     [[nodiscard]] std::int64_t now_us() const { return timeline_.to_us(scheduler_->now()); }
     // A timer handler that does not own the session: a pending timer must
     // never keep a dropped session (and its plans) alive, so it holds a weak
@@ -217,14 +239,11 @@ private:
     std::optional<training::Choice> pending_; // action input: the next action, chosen when the previous step was taken
     std::shared_ptr<Peer> peer_;
 
-    bool ready_ = false;
-    bool resumed_ = false;
-    bool stepping_ = false;     // a window is open
-    bool client_paused_ = false;
-    bool ended_ = false;
-    bool ending_ = false;
-    bool failed_ = false;
-    bool close_step_only_ = false; // close the open window without starting the next
+    std::shared_ptr<SessionStore> store_;
+    std::int64_t unstored_steps_ = 0; // closed steps whose rows are not stored yet (ordered writes)
+    State state_ = State::loading;
+    bool rebuilt_ = false;     // the block ran before: rebuilt from its stored rows
+    bool page_paused_ = false; // the page said it is hidden or lost focus
     std::string stop_reason_;
     bool passed_ = false;
     std::string pause_reason_;

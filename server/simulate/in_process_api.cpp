@@ -64,7 +64,7 @@ void InProcessApi::call(http::verb method, const std::string& target, const std:
         done(ApiResponse{path_known ? 405 : 404, nlohmann::json::object(), ""});
         return;
     }
-    route->handler(context_, std::move(req), [done = std::move(done)](http::message_generator gen) {
+    route->handler(std::move(req), [done = std::move(done)](http::message_generator gen) {
         done(parse_response(serialise(gen)));
     });
 }

@@ -14,8 +14,8 @@ namespace clicker::simulate {
 
 class InProcessApi {
 public:
-    // Both must outlive this object.
-    InProcessApi(const web::RouteTable& routes, net::ServerContext& context) : routes_(routes), context_(context) {}
+    // `routes` must outlive this object.
+    explicit InProcessApi(const web::RouteTable& routes) : routes_(routes) {}
 
     // Calls the route for (method, target). `done` runs on whichever thread
     // the handler answers on (often the writer thread, after the commit).
@@ -24,7 +24,6 @@ public:
 
 private:
     const web::RouteTable& routes_;
-    net::ServerContext& context_;
 };
 
 } // namespace clicker::simulate

@@ -4,6 +4,7 @@
 #include "server/http/cookies.hpp"
 #include "server/net/server_context.hpp"
 #include "server/session/peer.hpp"
+#include "server/session/session_host.hpp"
 #include "server/session/training_session.hpp"
 
 namespace clicker::simulate {
@@ -15,29 +16,15 @@ namespace {
 // only when the page opens the link, as the endpoint does on upgrade.
 class SessionLink final : public TrainingLink {
 public:
-    SessionLink(net::ServerContext& context, flow::TrainingAssignment assignment,
-                std::shared_ptr<session::Scheduler> scheduler)
-        : context_(context), assignment_(std::move(assignment)), scheduler_(std::move(scheduler))
+    SessionLink(session::SessionHost& sessions, flow::TrainingAssignment assignment)
+        : sessions_(sessions), assignment_(std::move(assignment))
     {
     }
 
     void open(std::shared_ptr<session::Peer> page) override
     {
-        auto& ctx = context_;
-        session::SessionServices services{ctx.writer,           ctx.training_gateway,       &ctx.plans,
-                                          &ctx.study.resources, &ctx.training_sessions, &ctx.step_lateness};
-        services.ids = ctx.ids;
-        bool created = false;
-        session_ = ctx.training_sessions.find_or_create(session::TrainingSession::key_of(assignment_), [&] {
-            created = true;
-            ++ctx.counters.sessions_started;
-            return std::make_shared<session::TrainingSession>(services, assignment_, scheduler_);
-        });
-        if (created) {
-            session_->start();
-        }
         page_ = page.get();
-        session_->attach(std::move(page));
+        session_ = sessions_.open(assignment_, std::move(page));
     }
 
     void send(std::string text) override
@@ -48,18 +35,16 @@ public:
     }
 
 private:
-    net::ServerContext& context_;
+    session::SessionHost& sessions_;
     flow::TrainingAssignment assignment_;
-    std::shared_ptr<session::Scheduler> scheduler_;
     std::shared_ptr<session::TrainingSession> session_;
     const session::Peer* page_ = nullptr;
 };
 
 } // namespace
 
-InProcessTransport::InProcessTransport(const InProcessApi& api, net::ServerContext& context,
-                                       std::shared_ptr<session::Scheduler> scheduler)
-    : api_(api), context_(context), scheduler_(std::move(scheduler))
+InProcessTransport::InProcessTransport(const InProcessApi& api, net::ServerContext& context)
+    : api_(api), context_(context)
 {
 }
 
@@ -78,7 +63,7 @@ TrainingOpening InProcessTransport::open_training(const std::string& cookie, con
     if (!assignment) {
         return {{}, nullptr, "no training block is open for phase " + std::to_string(phase.value("index", -1)), {}};
     }
-    return {assignment->block, std::make_shared<SessionLink>(ctx, *assignment, scheduler_), {}, {}};
+    return {assignment->block, std::make_shared<SessionLink>(*ctx.sessions, *assignment), {}, {}};
 }
 
 } // namespace clicker::simulate

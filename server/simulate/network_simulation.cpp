@@ -214,7 +214,7 @@ NetworkSimulationResult run_network_simulation(const SimulationConfig& config, c
         // One strand per participant: its pages, timers and the answers of its connections.
         auto scheduler = std::make_shared<session::AsioScheduler>(ioc.get_executor());
         transports.push_back(std::make_unique<NetworkTransport>(ioc, server, scheduler, stats));
-        Services services{transports.back().get(), scheduler, &judges, &config.trainers};
+        Services services{transports.back().get(), scheduler, &judges, &config.trainers, study.phase_kinds};
         auto person = std::make_shared<SimulatedParticipant>(
             services, i, seed,
             [&, i](ParticipantRecord r) {

@@ -116,10 +116,11 @@ void SimulatedParticipant::show(const json& view)
     if (repeats_ > 3) {
         return stop("phase " + std::to_string(index) + " (" + type + ") did not advance");
     }
-    if (practice::is_practice_phase_type(type)) {
+    const study::PhaseKind* kind = services_.phase_kinds->find(type);
+    if (kind && kind->ends() == study::PhaseEnd::practice) {
         return run_practice(phase);
     }
-    if (study::is_training_phase_type(type)) {
+    if (kind && kind->ends() == study::PhaseEnd::agent) {
         return run_block(phase);
     }
     const TrainerConfig& t = *services_.trainers;
@@ -134,11 +135,11 @@ void SimulatedParticipant::show(const json& view)
 void SimulatedParticipant::submit(const json& phase)
 {
     const TrainerConfig& t = *services_.trainers;
-    PageChoices choices;
-    choices.agree = !std::bernoulli_distribution(t.decline_consent)(rng_);
-    choices.sees_colours = sees_colours_;
-    choices.time_on_page_ms = std::uniform_real_distribution<double>(t.page_seconds_min, t.page_seconds_max)(rng_) * 1000.0;
-    const json body = answer_phase(phase, choices, rng_);
+    study::SimulatedReader reader;
+    reader.agree = !std::bernoulli_distribution(t.decline_consent)(rng_);
+    reader.sees_colours = sees_colours_;
+    reader.time_on_page_ms = std::uniform_real_distribution<double>(t.page_seconds_min, t.page_seconds_max)(rng_) * 1000.0;
+    const json body = answer_phase(*services_.phase_kinds, phase, reader, rng_);
     const int index = phase.value("index", 0);
     ++record_.pages;
     call(http::verb::post, "/api/phases/" + std::to_string(index), body,

@@ -12,6 +12,7 @@
 #include "server/simulate/participant_transport.hpp"
 #include "server/simulate/simulated_page.hpp"
 #include "server/simulate/simulation_config.hpp"
+#include "server/study/phase_kind.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -31,6 +32,7 @@ struct Services {
     std::shared_ptr<session::Scheduler> scheduler;
     JudgeCache* judges = nullptr;
     const TrainerConfig* trainers = nullptr;
+    const study::PhaseCatalog* phase_kinds = nullptr; // the study's (what each page is)
 };
 
 struct ParticipantRecord {

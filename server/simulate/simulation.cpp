@@ -4,6 +4,7 @@
 #include "server/flow/flow_engine.hpp"
 #include "server/language/language_gateway.hpp"
 #include "server/net/server_context.hpp"
+#include "server/phases/kinds.hpp"
 #include "server/practice/practice_routes.hpp"
 #include "server/session/virtual_scheduler.hpp"
 #include "server/session/virtual_writes.hpp"
@@ -32,7 +33,7 @@ constexpr std::size_t write_queue_capacity = 1'000'000;
 
 study::Study load_simulated_study(const SimulationConfig& config)
 {
-    study::StudyLoad loaded = study::load_study(config.study_dir);
+    study::StudyLoad loaded = study::load_study(config.study_dir, phases::standard_catalog());
     if (!loaded.study) {
         throw std::runtime_error("the study in " + config.study_dir.string() + " is not valid:\n" +
                                  study::format_errors(loaded.errors));
@@ -61,8 +62,7 @@ SimulationResult run_simulation(const SimulationConfig& config, const std::funct
     ctx.writer = &writer;
     // The server's own draws (ids, tokens, participant seeds) come from the
     // run's seed too, so one seed writes the same rows every time.
-    session::IdSource ids(study::derive_seed(config.seed, "server ids"));
-    ctx.ids = &ids;
+    auth::IdSource ids(study::derive_seed(config.seed, "server ids"));
     flow::FlowEngine engine(ctx.study, writer, [scheduler] { return scheduler->wall_now_us(); });
     engine.use_ids(ids);
     // As in clicker serve: language-prior blocks are resolved on their way to the session.
@@ -74,14 +74,18 @@ SimulationResult run_simulation(const SimulationConfig& config, const std::funct
         language.restore(*db);
     }
     ctx.training_gateway = &language;
-    api::add_participant_routes(ctx.routes, engine);
+    ctx.sessions = std::make_unique<session::SessionHost>(
+        session::SessionHost::Services{&writer, &language, &ctx.study.resources, &ids,
+                                       session::SessionStore::Mode::direct},
+        [scheduler] { return scheduler; });
+    api::add_participant_routes(ctx.routes, engine, ctx.study);
     // As clicker serve does: the practice phases behind the study engine itself.
     practice::add_practice_routes(ctx.routes, engine, writer, ctx.study, [scheduler] { return scheduler->wall_now_us(); });
-    JudgeCache judges(ctx.plans, ctx.study.resources);
-    const InProcessApi api(ctx.routes, ctx);
-    InProcessTransport transport(api, ctx, scheduler);
+    JudgeCache judges(ctx.sessions->plans(), ctx.study.resources);
+    const InProcessApi api(ctx.routes);
+    InProcessTransport transport(api, ctx);
 
-    Services services{&transport, scheduler, &judges, &config.trainers};
+    Services services{&transport, scheduler, &judges, &config.trainers, ctx.study.phase_kinds};
     SimulationResult result;
     result.participants.resize(static_cast<std::size_t>(config.participants));
     int finished = 0;

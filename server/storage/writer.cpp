@@ -7,6 +7,7 @@
 #include <SQLiteCpp/Transaction.h>
 
 #include <algorithm>
+#include <stdexcept>
 #include <chrono>
 #include <utility>
 #include <vector>
@@ -35,6 +36,12 @@ void Writer::route_completions(CompletionRoute route)
 {
     std::lock_guard lock(mutex_);
     route_ = std::move(route);
+}
+
+void Writer::inject_faults(std::function<std::optional<std::string>()> fault)
+{
+    std::lock_guard lock(mutex_);
+    fault_ = std::move(fault);
 }
 
 bool Writer::submit(WriteJob job)
@@ -197,6 +204,16 @@ void Writer::record(const std::vector<std::pair<WriteJob*, std::string>>& outcom
     }
 }
 
+void Writer::throw_injected_fault() const
+{
+    // Read without the lock: set once before the first submit.
+    if (fault_) {
+        if (const auto message = fault_()) {
+            throw std::runtime_error(*message);
+        }
+    }
+}
+
 WriterStats Writer::stats() const
 {
     std::lock_guard lock(mutex_);
@@ -262,6 +279,7 @@ void Writer::run_batch(std::deque<WriteJob>& batch)
         for (auto& job : batch) {
             job.apply(*db_);
         }
+        throw_injected_fault();
         tx.commit();
         for (auto& job : batch) {
             outcomes.emplace_back(&job, std::string{});
@@ -276,6 +294,7 @@ void Writer::run_batch(std::deque<WriteJob>& batch)
             try {
                 SQLite::Transaction tx(*db_);
                 job.apply(*db_);
+                throw_injected_fault();
                 tx.commit();
                 outcomes.emplace_back(&job, std::string{});
             } catch (const std::exception& e) {

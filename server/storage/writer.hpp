@@ -22,6 +22,7 @@
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <utility>
@@ -73,6 +74,11 @@ public:
     // Sends awaited completions through `route`. Call before the first submit.
     void route_completions(CompletionRoute route);
 
+    // For the fault tests only (clicker serve --test-write-fault): while
+    // `fault` returns a message, every transaction fails with it, as it
+    // would on a full disk. Call before the first submit.
+    void inject_faults(std::function<std::optional<std::string>()> fault);
+
     // Queues a job. Returns false (and drops nothing already queued) when the
     // queue is full or the writer has stopped: the caller must report it.
     [[nodiscard]] bool submit(WriteJob job);
@@ -93,6 +99,7 @@ private:
     void run_in_savepoints(std::deque<WriteJob>& batch);
     void record(const std::vector<std::pair<WriteJob*, std::string>>& outcomes, std::size_t transactions);
     void commit_open_transaction();
+    void throw_injected_fault() const;
 
     std::unique_ptr<SQLite::Database> db_;
     const std::size_t capacity_;
@@ -101,6 +108,7 @@ private:
     const std::size_t commit_every_;
     std::unique_ptr<StatementCache> statements_; // declared after db_: finalised before it closes
     CompletionRoute route_;
+    std::function<std::optional<std::string>()> fault_;
     // long_transaction, on the writer thread (and in stop() once it joined):
     bool in_transaction_ = false;     // the long transaction is open
     bool commit_failed_ = false;      // completed jobs were lost

@@ -2,7 +2,7 @@
 target_sources(clicker_server_core PRIVATE
   design.cpp
   flow_resolver.cpp
-  phase_check.cpp
+  phase_kind.cpp
   rich_text.cpp
   study.cpp
   study_summary.cpp

@@ -2,7 +2,8 @@
 
 #include "server/study/checker.hpp"
 #include "server/study/flow_resolver.hpp"
-#include "server/study/phase_check.hpp"
+#include "server/study/phase_kind.hpp"
+#include "server/study/rich_text.hpp"
 
 #include <fstream>
 #include <set>
@@ -184,9 +185,11 @@ void load_outcomes(Checker& c, const json& doc, Study& study, std::set<std::stri
     }
     for (const auto& [name, value] : o->items()) {
         const std::string here = "/outcomes/" + name;
-        static const std::set<std::string> known{"completed", "screened_out", "excluded", "declined", "already_done", "abandoned"};
+        static const std::set<std::string> known{"completed",    "screened_out",      "excluded", "declined",
+                                                 "already_done", "started_elsewhere", "abandoned"};
         if (!known.count(name)) {
-            c.fail(here, "unknown outcome; expected completed, screened_out, excluded, declined, already_done, abandoned");
+            c.fail(here, "unknown outcome; expected completed, screened_out, excluded, declined, already_done, "
+                         "started_elsewhere, abandoned");
             continue;
         }
         if (!value.is_object()) {
@@ -205,6 +208,13 @@ void load_outcomes(Checker& c, const json& doc, Study& study, std::set<std::stri
         if (!study.outcomes.count(must)) {
             c.fail(std::string("/outcomes/") + must, "missing; expected {\"page\", \"code\"}");
         }
+    }
+    // A panel id names a participant but is no credential: someone with it but
+    // another submission is shown this page (docs/PARTICIPANT_API.md).
+    const bool panel_ids = study.recruitment.prolific || study.recruitment.mturk || study.recruitment.panel.has_value();
+    if (panel_ids && !study.outcomes.count("started_elsewhere")) {
+        c.fail("/outcomes/started_elsewhere", "missing; a study recruiting with panel ids needs the page shown when "
+                                              "their id already started in another browser ({\"page\"})");
     }
     if (study.recruitment.prolific && study.outcomes.count("completed") && study.outcomes["completed"].code.empty()) {
         c.fail("/outcomes/completed/code", "missing; Prolific needs a completion code");
@@ -242,7 +252,7 @@ void load_bonuses(Checker& c, const json& doc, Study& study)
         if (!std::set<std::string>{">", ">=", "<", "<="}.count(rule.op)) {
             c.fail(here + "/op", "expected one of >, >=, <, <=");
         }
-        if (!is_training_phase_type(rule.phase_type)) {
+        if (!study.phase_kinds->runs_block(rule.phase_type)) {
             c.fail(here + "/phase_type", "expected a phase type that runs an agent");
         }
         study.bonuses.push_back(std::move(rule));
@@ -273,26 +283,22 @@ void check_structure(Checker& c, const json& phases, const std::string& path, co
             if (const json* inner = c.field(p, here, "phases", Kind::array, "a non-empty list of phases")) {
                 check_structure(c, *inner, here + "/phases", study, depth + 1);
             }
-        } else if (!is_known_phase_type(t)) {
-            c.fail(here + "/type", "unknown phase type '" + t +
-                                       "'; expected consent, colour_vision, survey, instructions, tutorial, verification, "
-                                       "practice_control, practice_feedback, training, prompt, completion or sequence");
+        } else if (!study.phase_kinds->find(t)) {
+            std::string known;
+            for (const auto& k : study.phase_kinds->types()) {
+                known += k + ", ";
+            }
+            c.fail(here + "/type", "unknown phase type '" + t + "'; expected " + known + "or sequence");
         }
     }
 }
 
 } // namespace
 
-bool is_training_phase_type(const std::string& type)
+nlohmann::json rendered_text(const Study& study, const std::string& file)
 {
-    return type == "training" || type == "tutorial" || type == "verification" || type == "practice_control" ||
-           type == "practice_feedback";
-}
-
-bool is_known_phase_type(const std::string& type)
-{
-    return is_training_phase_type(type) || type == "consent" || type == "colour_vision" || type == "survey" ||
-           type == "instructions" || type == "prompt" || type == "completion";
+    const auto it = study.texts.find(file);
+    return file.empty() || it == study.texts.end() ? json::array() : parse_rich_text(it->second);
 }
 
 const std::vector<std::string>& required_string_keys()
@@ -304,7 +310,7 @@ const std::vector<std::string>& required_string_keys()
     return keys;
 }
 
-StudyLoad load_study(const std::filesystem::path& folder)
+StudyLoad load_study(const std::filesystem::path& folder, const PhaseCatalog& phase_kinds)
 {
     Checker c;
     const auto text = read_file(folder / "study.json");
@@ -316,6 +322,7 @@ StudyLoad load_study(const std::filesystem::path& folder)
         return {std::nullopt, {{"", (folder / "study.json").string() + " is not a JSON object"}}};
     }
     Study study;
+    study.phase_kinds = &phase_kinds;
     study.folder = folder;
     study.resources.folder = folder;
     if (const json* format = c.field(doc, "", "format", Kind::integer, "the format number 2")) {
@@ -418,17 +425,21 @@ StudyLoad load_study(const std::filesystem::path& folder)
         }
         add_unique(first);
     }
-    bool has_colour = false;
-    bool has_verification = false;
+    std::set<std::pair<std::string, std::string>> needed_outcomes; // (outcome, phase type) the flows' kinds need
     for (std::size_t cell = 0; cell < study.cells.size(); ++cell) {
         for (const std::uint64_t seed : {0ULL, 1ULL}) {
             std::vector<StudyError> found;
             const ResolvedFlow flow = resolve_flow(study, study.cells[cell], seed, found);
             Checker phase_checker;
             for (const auto& phase : flow.phases) {
-                check_phase(phase, study, phase_checker, files);
-                has_colour = has_colour || phase.type == "colour_vision";
-                has_verification = has_verification || phase.type == "verification";
+                const PhaseKind* kind = phase_kinds.find(phase.type);
+                if (!kind) {
+                    continue; // reported by the structure check
+                }
+                kind->check(phase, study, phase_checker, files);
+                for (const auto& outcome : kind->required_outcomes()) {
+                    needed_outcomes.insert({outcome, phase.type});
+                }
             }
             if (flow.phases.empty() || flow.phases.back().type != "completion") {
                 found.push_back({"/phases", "the flow must end with a completion phase"});
@@ -442,11 +453,10 @@ StudyLoad load_study(const std::filesystem::path& folder)
             add_unique(phase_checker.errors);
         }
     }
-    if (has_colour && !study.outcomes.count("screened_out")) {
-        c.fail("/outcomes/screened_out", "missing; a colour_vision phase needs the screened_out outcome");
-    }
-    if (has_verification && !study.outcomes.count("excluded")) {
-        c.fail("/outcomes/excluded", "missing; a verification phase needs the excluded outcome");
+    for (const auto& [outcome, type] : needed_outcomes) {
+        if (!study.outcomes.count(outcome)) {
+            c.fail("/outcomes/" + outcome, "missing; a " + type + " phase needs the " + outcome + " outcome");
+        }
     }
     for (const auto& file : files) {
         if (!safe_relative(file)) {

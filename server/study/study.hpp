@@ -17,6 +17,8 @@
 
 namespace clicker::study {
 
+class PhaseCatalog;
+
 // How the study ends for a participant: "completed", "screened_out",
 // "excluded", "declined", plus the "already_done" and "abandoned" pages.
 struct Outcome {
@@ -54,6 +56,7 @@ struct BonusRule {
 };
 
 struct Study {
+    const PhaseCatalog* phase_kinds = nullptr; // what each phase type is (server/phases/), set by load_study
     int format = 2;
     std::string name;
     std::string title;
@@ -77,13 +80,12 @@ struct StudyLoad {
     std::vector<StudyError> errors; // empty when study is set
 };
 
-// Never throws: every problem becomes a StudyError.
-[[nodiscard]] StudyLoad load_study(const std::filesystem::path& folder);
+// Never throws: every problem becomes a StudyError. `phase_kinds` (the app
+// layer's phases::standard_catalog()) must outlive the study.
+[[nodiscard]] StudyLoad load_study(const std::filesystem::path& folder, const PhaseCatalog& phase_kinds);
 
-// The phase types the format knows, and which of them run an agent (their
-// "block" goes to the training session).
-[[nodiscard]] bool is_known_phase_type(const std::string& type);
-[[nodiscard]] bool is_training_phase_type(const std::string& type);
+// A text file of the study (read at load) as rich-text nodes; empty for none.
+[[nodiscard]] nlohmann::json rendered_text(const Study& study, const std::string& file);
 
 // The keys "strings" must define (the wording of the participant shell).
 [[nodiscard]] const std::vector<std::string>& required_string_keys();

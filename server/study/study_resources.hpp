@@ -1,7 +1,7 @@
 #pragma once
 // What a study folder provides besides study.json, parsed once at load, for
 // checks that need it. NOTE for the training-session helper (H7):
-// session::check_block(block, json_path, resources) receives this; resolve
+// phases::check_block(block, json_path, resources) receives this; resolve
 // environment names with `environment(name)`, and any other JSON file the
 // study names under "resources" (e.g. Sokoban layouts) via `data_files`.
 

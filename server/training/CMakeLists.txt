@@ -9,4 +9,5 @@ target_sources(clicker_server_core PRIVATE
   make_agent.cpp
   plan_cache.cpp
   sokoban_agent.cpp
+  state_json.cpp
 )

@@ -3,7 +3,7 @@
 #include "learner/burlap2015/burlap2015_task_policy.hpp"
 #include "learner/sabl/strategy_set.hpp"
 #include "learner/speed/entropy.hpp"
-#include "server/session/state_json.hpp"
+#include "server/training/state_json.hpp"
 
 #include <algorithm>
 #include <stdexcept>
@@ -152,12 +152,12 @@ void CleanupAgent::credit(learner::Feedback feedback)
 
 nlohmann::json CleanupAgent::environment_json() const
 {
-    nlohmann::json out = session::layout_json(world_.layout());
+    nlohmann::json out = training::layout_json(world_.layout());
     out["domain"] = "cleanup";
     return out;
 }
 
-nlohmann::json CleanupAgent::state_json() const { return session::positions_json(positions_); }
+nlohmann::json CleanupAgent::state_json() const { return training::positions_json(positions_); }
 
 nlohmann::json CleanupAgent::step_fields() const { return {{"state", state_json()}}; }
 
@@ -177,7 +177,7 @@ std::string CleanupAgent::state_key() const
     if (sabl_) {
         return std::to_string(state_);
     }
-    return session::positions_json(positions_).dump();
+    return training::positions_json(positions_).dump();
 }
 
 bool CleanupAgent::at_target_goal() const { return target_ && target_->satisfied(world_, positions_); }

@@ -3,12 +3,8 @@
 # export` reads completely (need-for-speed's is in ../studies), and
 # --connect: simulated participants in real time against a real
 # `clicker serve` over HTTP and WebSockets.
-clicker_add_test(NAME simulate_integration_test
-  SOURCES
-    connect_test.cpp
-    simulate_action_assignment_test.cpp
-    simulate_learning_from_nothing_test.cpp
-    simulate_test_support.cpp
-  LIBS clicker_test_support SQLiteCpp nlohmann_json::nlohmann_json
-  LABELS integration)
-add_dependencies(simulate_integration_test clicker)
+target_sources(integration_tests PRIVATE
+  connect_test.cpp
+  simulate_action_assignment_test.cpp
+  simulate_learning_from_nothing_test.cpp
+  simulate_test_support.cpp)

@@ -7,7 +7,7 @@
 // stops by its rule, and `clicker export` writes every row it stores.
 #include "server/simulate/learner_table.hpp"
 #include "server/simulate/simulation.hpp"
-#include "../../unit/server/temp_dir.hpp"
+#include "support/temp_dir.hpp"
 #include "simulate_test_support.hpp"
 
 #include <gtest/gtest.h>

@@ -13,8 +13,5 @@ foreach(study
   set_tests_properties(study_check_${study} PROPERTIES LABELS integration)
 endforeach()
 
-clicker_add_test(NAME studies_integration_test
-  SOURCES simulate_need_for_speed_test.cpp
-  LIBS clicker_test_support SQLiteCpp
-  LABELS integration)
-add_dependencies(studies_integration_test clicker)
+target_sources(integration_tests PRIVATE
+  simulate_need_for_speed_test.cpp)

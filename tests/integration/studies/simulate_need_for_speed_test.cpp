@@ -2,7 +2,7 @@
 // assignment, every row a participant leaves (consent, screening, survey
 // answers, phase results, training sessions with steps and feedback), and
 // `clicker export` writes every row it stores.
-#include "../../unit/server/temp_dir.hpp"
+#include "support/temp_dir.hpp"
 #include "server/simulate/simulation.hpp"
 #include "server_process.hpp"
 

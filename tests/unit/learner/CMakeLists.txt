@@ -1,17 +1,11 @@
-clicker_add_test(NAME learner_core_test
-  SOURCES core/feedback_model_test.cpp
-  LIBS clicker::learner)
+# The learner's unit tests: one executable, each area's files from its folder.
+clicker_test_executable(NAME learner_tests LIBS clicker::learner LABELS unit)
 
-# learner/ must stay pure: no networking, database, logging framework or server code.
-add_test(NAME learner_dependency_rule
-  COMMAND ${CMAKE_COMMAND} -DLEARNER_DIR=${PROJECT_SOURCE_DIR}/learner
-          -P ${PROJECT_SOURCE_DIR}/cmake/CheckLearnerPurity.cmake)
-set_tests_properties(learner_dependency_rule PROPERTIES LABELS unit)
+# learner/ must stay pure and server/ keeps its layers (cmake/CheckLayers.cmake).
+add_test(NAME layering_rule
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/CheckLayers.cmake)
+set_tests_properties(layering_rule PROPERTIES LABELS unit)
 
-# Each learner area keeps its tests in its own folder.
-foreach(area cleanup planning sabl speed burlap2015 replay language
-             chase sokoban bandit shaping baselines trainers)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
-    add_subdirectory(${area})
-  endif()
+foreach(area bandit baselines burlap2015 chase cleanup core language planning replay sabl shaping sokoban speed trainers)
+  add_subdirectory(${area})
 endforeach()

@@ -1,17 +1,7 @@
-clicker_add_test(NAME server_unit_test
-  SOURCES
-    command_line_test.cpp
-    client_message_test.cpp
-    csv_test.cpp
-    migrations_test.cpp
-    static_files_test.cpp
-    study_test.cpp
-    writer_test.cpp
-  LIBS clicker::server_core SQLiteCpp)
+# The server's unit tests: one executable; each folder mirrors the server/
+# folder it tests.
+clicker_test_executable(NAME server_tests LIBS clicker::server_core SQLiteCpp LABELS unit)
 
-# Each server area may keep its own unit tests in a subfolder.
-foreach(area api export flow language participants practice session training protocol researcher metrics simulate)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
-    add_subdirectory(${area})
-  endif()
+foreach(area auth cli export flow http language metrics participants phases practice protocol researcher session simulate storage study)
+  add_subdirectory(${area})
 endforeach()

@@ -12,7 +12,7 @@ export function blockPhaseModule(run, id) {
       // The runner builds its own heading; this one is for the shell's focus.
       const heading = el('h2', { class: 'visually-hidden', id: 'phase-title', tabindex: '-1', text: ctx.view.study?.title ?? '' });
       ctx.root.append(heading, area);
-      run(area, ctx.phase).then(
+      run(area, ctx.phase, ctx.t).then(
         () => {
           document.body.dataset.blockEnded = 'true';
           ctx.refresh();

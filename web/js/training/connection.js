@@ -1,6 +1,6 @@
 // One training session's WebSocket, kept alive across drops: it reconnects
 // with a growing delay while the server may still resume the session, and
-// every client event that changes the record (feedback, finish) stays
+// every client event that changes the record (feedback, suggestions, finish) stays
 // pending until the server acknowledges it (only after it is committed), so
 // after a reconnect the unacknowledged ones are sent again. The server
 // deduplicates them by (session, seq).
@@ -12,7 +12,7 @@ const RECONNECT_DELAYS_MS = [250, 500, 1000, 2000, 4000];
 export class Connection extends EventTarget {
   #socket = null;
   #nextSeq = 0;
-  #pending = new Map(); // seq -> { body, sentAt }
+  #pending = new Map(); // seq -> { m: the message, sentAt }
   #resendTimer = null;
   #attempt = 0;
   #finished = false;
@@ -33,8 +33,9 @@ export class Connection extends EventTarget {
     socket.addEventListener('close', (event) => {
       clearInterval(this.#resendTimer);
       this.#emit('close', { code: event.code, reason: event.reason });
-      // 1000: the block ended; 4xxx: the server refused for good (no
-      // assignment, the session was abandoned): do not retry those.
+      // 1000: the block ended; 1008: over the message rate limit; 4xxx: the
+      // server refused for good (no assignment, the session was abandoned):
+      // do not retry those.
       if (!this.#finished && event.code !== 1000 && event.code < 4000 && event.code !== 1008) {
         const delay = RECONNECT_DELAYS_MS[Math.min(this.#attempt, RECONNECT_DELAYS_MS.length - 1)];
         this.#attempt += 1;

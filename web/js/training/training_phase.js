@@ -4,7 +4,9 @@
 // ({stop_reason, passed}) once the server says the block ended (which it
 // does only after the outcome is committed).
 //
-// `phase` may carry {block_number, block_count} ("Block k of n"). The
+// `phase` may carry {block_number, block_count} ("Block k of n"); `t` is the
+// study's wording (its "saving" text shows while the server waits for the
+// database, docs/PROTOCOL.md "paused"). The
 // renderer follows the block's domain (renderers.js); the controls follow its
 // input: Reward/Punish for `feedback`, arrow keys and arrow buttons for
 // `action`, plus "Finish training" where the block allows it. Every word
@@ -25,7 +27,7 @@ const DEFAULT_LABELS = {
   reward_sent: 'Reward sent', punish_sent: 'Punish sent', finish_sent: 'Finishing…',
   up: 'Up', down: 'Down', left: 'Left', right: 'Right',
   suggest: 'Suggest the next move', suggestion_sent: '{action} suggested',
-  keys: 'Keys', paused: 'Paused', continue: 'Click to continue',
+  keys: 'Keys', paused: 'Paused', continue: 'Click to continue', saving: 'Saving, please wait…',
   block: 'Block', of: 'of', step: 'Step', connecting: 'Connecting…',
   reconnecting: 'Connection lost. Reconnecting…', ended: 'This block is over.',
   focus_hint: 'Keys work while the training area has focus.',
@@ -62,7 +64,7 @@ function fillLegend(ui, labels, block) {
   ui.focusHint.textContent = labels.focus_hint;
 }
 
-export function runTrainingPhase(root, phase = {}) {
+export function runTrainingPhase(root, phase = {}, t = null) {
   return new Promise((resolve, reject) => {
     const ui = buildPage(root);
     let labels = { ...DEFAULT_LABELS };
@@ -75,6 +77,7 @@ export function runTrainingPhase(root, phase = {}) {
     let note = null; // a renderer's words for the current step (a label key)
     let inputs = []; // the block's controls, built on the first welcome
     let ended = false;
+    let saving = false; // the server holds the block until its rows are stored
     const connection = new Connection(socketUrl(window.location));
     const confirmation = new PressConfirmation(ui.confirm);
     ui.status.textContent = labels.connecting;
@@ -82,7 +85,7 @@ export function runTrainingPhase(root, phase = {}) {
     const setEnabled = (enabled) => {
       for (const control of inputs) control.setEnabled(enabled && !ended);
     };
-    const canPress = () => shownStep >= 0 && !pause.paused && !ended;
+    const canPress = () => shownStep >= 0 && !pause.paused && !ended && !saving;
 
     const pause = new PauseGuard({
       area: ui.area, overlay: ui.overlay, button: ui.continueButton,
@@ -92,7 +95,7 @@ export function runTrainingPhase(root, phase = {}) {
       },
       onResume: () => {
         connection.sendPlain('resume', { t: performance.now() });
-        if (shownStep >= 0) setEnabled(true);
+        if (shownStep >= 0 && !saving) setEnabled(true);
         ui.area.focus();
       },
     });
@@ -181,6 +184,8 @@ export function runTrainingPhase(root, phase = {}) {
       if (shownStep >= 0) ui.canvas.dataset.step = String(shownStep);
       connection.resendAll(detail.next_seq);
       ui.status.textContent = '';
+      saving = false; // the server says so again if it still waits for the database
+      delete document.body.dataset.saving;
       document.body.dataset.sessionId = detail.session_id;
       if (!pause.paused) {
         ui.area.focus();
@@ -199,8 +204,25 @@ export function runTrainingPhase(root, phase = {}) {
         ui.canvas.dataset.step = String(detail.index);
         showStepText(detail.index);
         connection.sendPlain('rendered', { step: detail.index, t: frameTime, drawn: performance.now() });
-        if (!pause.paused) setEnabled(true);
+        if (!pause.paused && !saving) setEnabled(true);
       });
+    });
+
+    // The server pauses the block itself only to wait for the database
+    // (reason "saving"); the other reasons are the page's own.
+    connection.addEventListener('paused', ({ detail }) => {
+      if (detail.reason !== 'saving') return;
+      saving = true;
+      document.body.dataset.saving = 'true';
+      setEnabled(false);
+      ui.status.textContent = t ? t('saving') : labels.saving;
+    });
+    connection.addEventListener('resumed', () => {
+      if (!saving) return;
+      saving = false;
+      delete document.body.dataset.saving;
+      ui.status.textContent = '';
+      if (!pause.paused && shownStep >= 0) setEnabled(true);
     });
 
     connection.addEventListener('ack', () => {

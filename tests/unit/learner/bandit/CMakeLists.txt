@@ -1,3 +1,4 @@
-clicker_add_test(NAME learner_bandit_test
-  SOURCES contextual_sabl_test.cpp isabl_test.cpp numeric_baseline_test.cpp
-  LIBS clicker::learner)
+target_sources(learner_tests PRIVATE
+  contextual_sabl_test.cpp
+  isabl_test.cpp
+  numeric_baseline_test.cpp)

@@ -1,3 +1,4 @@
-clicker_add_test(NAME learner_baselines_test
-  SOURCES credit_test.cpp tamer_test.cpp coach_test.cpp
-  LIBS clicker::learner)
+target_sources(learner_tests PRIVATE
+  coach_test.cpp
+  credit_test.cpp
+  tamer_test.cpp)

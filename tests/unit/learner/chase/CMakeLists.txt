@@ -1,3 +1,2 @@
-clicker_add_test(NAME learner_chase_test
-  SOURCES chase_task_test.cpp
-  LIBS clicker::learner)
+target_sources(learner_tests PRIVATE
+  chase_task_test.cpp)

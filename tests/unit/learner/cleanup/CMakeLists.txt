@@ -1,3 +1,4 @@
-clicker_add_test(NAME learner_cleanup_test
-  SOURCES cleanup_world_test.cpp state_space_test.cpp environments_test.cpp
-  LIBS clicker::learner)
+target_sources(learner_tests PRIVATE
+  cleanup_world_test.cpp
+  environments_test.cpp
+  state_space_test.cpp)

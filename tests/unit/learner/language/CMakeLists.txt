@@ -1,3 +1,6 @@
-clicker_add_test(NAME learner_language_test
-  SOURCES tokenizer_test.cpp ibm2_test.cpp task_model_test.cpp language_model_test.cpp fixture_priors_test.cpp
-  LIBS clicker::learner)
+target_sources(learner_tests PRIVATE
+  fixture_priors_test.cpp
+  ibm2_test.cpp
+  language_model_test.cpp
+  task_model_test.cpp
+  tokenizer_test.cpp)

@@ -1,3 +1,4 @@
-clicker_add_test(NAME learner_planning_test
-  SOURCES environment_plans_test.cpp exact_planner_test.cpp value_iteration_test.cpp
-  LIBS clicker::learner)
+target_sources(learner_tests PRIVATE
+  environment_plans_test.cpp
+  exact_planner_test.cpp
+  value_iteration_test.cpp)

@@ -1,3 +1,4 @@
-clicker_add_test(NAME learner_replay_test
-  SOURCES java_double_test.cpp log_readers_test.cpp session_replay_test.cpp
-  LIBS clicker::learner)
+target_sources(learner_tests PRIVATE
+  java_double_test.cpp
+  log_readers_test.cpp
+  session_replay_test.cpp)

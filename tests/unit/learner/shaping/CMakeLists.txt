@@ -1,3 +1,4 @@
-clicker_add_test(NAME learner_shaping_test
-  SOURCES action_table_test.cpp q_shaping_test.cpp sokoban_session_test.cpp
-  LIBS clicker::learner)
+target_sources(learner_tests PRIVATE
+  action_table_test.cpp
+  q_shaping_test.cpp
+  sokoban_session_test.cpp)

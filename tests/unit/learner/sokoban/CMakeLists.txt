@@ -1,3 +1,6 @@
-clicker_add_test(NAME learner_sokoban_test
-  SOURCES layout_test.cpp world_test.cpp raza_layout_test.cpp scoring_test.cpp practice_test.cpp
-  LIBS clicker::learner)
+target_sources(learner_tests PRIVATE
+  layout_test.cpp
+  practice_test.cpp
+  raza_layout_test.cpp
+  scoring_test.cpp
+  world_test.cpp)

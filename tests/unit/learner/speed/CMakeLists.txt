@@ -1,3 +1,2 @@
-clicker_add_test(NAME learner_speed_test
-  SOURCES speed_test.cpp
-  LIBS clicker::learner)
+target_sources(learner_tests PRIVATE
+  speed_test.cpp)

@@ -1,3 +1,2 @@
-clicker_add_test(NAME learner_trainers_test
-  SOURCES trainers_test.cpp
-  LIBS clicker::learner)
+target_sources(learner_tests PRIVATE
+  trainers_test.cpp)

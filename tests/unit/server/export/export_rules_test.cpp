@@ -4,7 +4,7 @@
 #include "csv_table.hpp"
 #include "export_fixture.hpp"
 
-#include "../temp_dir.hpp"
+#include "support/temp_dir.hpp"
 
 #include "server/export/csv.hpp"
 #include "server/export/study_export.hpp"

@@ -2,11 +2,12 @@
 // resumes, submissions acknowledged after commit, idempotency, the training
 // gateway, completion, and a restart that loses nothing.
 #include "server/flow/flow_engine.hpp"
+#include "server/phases/kinds.hpp"
 #include "server/storage/database.hpp"
 #include "server/storage/writer.hpp"
 #include "server/study/study.hpp"
 
-#include "study_fixture.hpp"
+#include "support/study_fixture.hpp"
 
 #include <SQLiteCpp/Database.h>
 #include <gtest/gtest.h>
@@ -46,7 +47,7 @@ int count(const std::filesystem::path& db, const std::string& sql)
 }
 
 struct Engine {
-    study::Study study = *study::load_study(clicker::testing::shipped_study()).study;
+    study::Study study = *study::load_study(clicker::testing::shipped_study(), clicker::phases::standard_catalog()).study;
     std::filesystem::path db = clicker::testing::fresh_temp_dir("flow") / "db.sqlite";
 };
 
@@ -65,7 +66,7 @@ TEST(FlowEngine, ConcurrentStartsWithOnePidGiveOneParticipant)
         replies.push_back(promises.back()->get_future());
     }
     for (int i = 0; i < 50; ++i) {
-        threads.emplace_back([&, i] { engine.start(prolific("PID-A"), "", [p = promises[static_cast<std::size_t>(i)]](flow::Reply r) { p->set_value(r); }); });
+        threads.emplace_back([&, i] { engine.start(prolific("PID-A"), "", "10.0.0.1", [p = promises[static_cast<std::size_t>(i)]](flow::Reply r) { p->set_value(r); }); });
     }
     for (auto& t : threads) {
         t.join();
@@ -89,7 +90,7 @@ TEST(FlowEngine, AParticipantWalksTheFlowAndARestartLosesNothing)
     {
         storage::Writer writer(e.db, 1000);
         flow::FlowEngine engine(e.study, writer);
-        const auto start = wait_for([&](flow::ReplyFn r) { engine.start(prolific("PID-B"), "", r); });
+        const auto start = wait_for([&](flow::ReplyFn r) { engine.start(prolific("PID-B"), "", "10.0.0.1", r); });
         ASSERT_EQ(start.status, 200);
         token = start.token;
         EXPECT_EQ(start.body["view"]["phase"]["type"], "consent");
@@ -124,7 +125,7 @@ TEST(FlowEngine, AParticipantWalksTheFlowAndARestartLosesNothing)
         const auto db = storage::open_database(e.db, storage::Access::read_only);
         engine.restore(*db);
     }
-    const auto view = engine.view(token);
+    const auto view = wait_for([&](flow::ReplyFn r) { engine.view(token, r); });
     ASSERT_EQ(view.status, 200);
     EXPECT_EQ(view.body["phase"]["type"], "training");
     const auto assignment = engine.current_training(token);
@@ -132,20 +133,30 @@ TEST(FlowEngine, AParticipantWalksTheFlowAndARestartLosesNothing)
     EXPECT_EQ(assignment->phase_index, 2);
     const int interval = assignment->block["speed"]["interval_ms"];
     EXPECT_TRUE(interval == 500 || interval == 2000);
-    // Resume by PID gives the same participant.
-    EXPECT_EQ(wait_for([&](flow::ReplyFn r) { engine.start(prolific("PID-B"), "", r); }).token, token);
+    // The same panel submission in a browser without the cookie continues
+    // the same participant with a new cookie (this process never saw the
+    // old one: the database keeps only its digest); the old cookie stops.
+    const auto resumed = wait_for([&](flow::ReplyFn r) { engine.start(prolific("PID-B"), "", "10.0.0.1", r); });
+    ASSERT_EQ(resumed.status, 200);
+    EXPECT_EQ(resumed.body["resumed"], true);
+    ASSERT_FALSE(resumed.token.empty());
+    EXPECT_NE(resumed.token, token);
+    EXPECT_EQ(wait_for([&](flow::ReplyFn r) { engine.view(token, r); }).status, 401);
+    token = resumed.token;
 
     std::promise<bool> finished;
     engine.training_finished(*assignment, {"finish_button", true, {{"steps", 40}}}, [&](bool ok) { finished.set_value(ok); });
     EXPECT_TRUE(finished.get_future().get());
-    const auto done = engine.view(token);
+    const auto done = wait_for([&](flow::ReplyFn r) { engine.view(token, r); });
     EXPECT_EQ(done.body["status"], "completed");
     EXPECT_EQ(done.body["phase"]["outcome"]["target"]["url"], "https://app.prolific.com/submissions/complete?cc=C1NFSDONE");
     // Starting again after completion: the "already taken part" page.
-    const auto again = wait_for([&](flow::ReplyFn r) { engine.start(prolific("PID-B"), "", r); });
+    const auto again = wait_for([&](flow::ReplyFn r) { engine.start(prolific("PID-B"), "", "10.0.0.1", r); });
     EXPECT_EQ(again.body["view"]["phase"]["outcome"]["kind"], "already_done");
     writer.stop();
     EXPECT_EQ(count(e.db, "SELECT COUNT(*) FROM participants WHERE status = 'completed' AND finished_us IS NOT NULL"), 1);
+    // The database holds digests of the cookies, never a cookie.
+    EXPECT_EQ(count(e.db, "SELECT COUNT(*) FROM participants WHERE length(token) = 64 AND token <> '" + token + "'"), 1);
 }
 
 TEST(FlowEngine, DecliningEndsWithoutACode)
@@ -153,7 +164,7 @@ TEST(FlowEngine, DecliningEndsWithoutACode)
     Engine e;
     storage::Writer writer(e.db, 1000);
     flow::FlowEngine engine(e.study, writer);
-    const auto start = wait_for([&](flow::ReplyFn r) { engine.start(prolific("PID-C"), "", r); });
+    const auto start = wait_for([&](flow::ReplyFn r) { engine.start(prolific("PID-C"), "", "10.0.0.1", r); });
     const auto r = wait_for([&](flow::ReplyFn cb) { engine.submit(start.token, 0, {{"agree", false}}, cb); });
     ASSERT_EQ(r.status, 200);
     EXPECT_EQ(r.body["view"]["phase"]["outcome"]["kind"], "declined");
@@ -168,7 +179,7 @@ TEST(FlowEngine, TimedOutParticipantsReleaseTheirCell)
     std::int64_t now = 1'000'000'000'000;
     flow::FlowEngine engine(e.study, writer, [&] { return now; });
     for (const char* pid : {"P1", "P2"}) {
-        const auto s = wait_for([&](flow::ReplyFn r) { engine.start(prolific(pid), "", r); });
+        const auto s = wait_for([&](flow::ReplyFn r) { engine.start(prolific(pid), "", "10.0.0.1", r); });
         ASSERT_EQ(wait_for([&](flow::ReplyFn r) { engine.submit(s.token, 0, {{"agree", true}}, r); }).status, 200);
     }
     EXPECT_EQ(engine.cell_fill(), (std::vector<int>{1, 1}));
@@ -176,4 +187,120 @@ TEST(FlowEngine, TimedOutParticipantsReleaseTheirCell)
     EXPECT_EQ(engine.cell_fill(), (std::vector<int>{0, 0}));
     writer.stop();
     EXPECT_EQ(count(e.db, "SELECT COUNT(*) FROM participants WHERE status = 'abandoned'"), 2);
+}
+
+TEST(FlowEngine, APanelIdWithAnotherSubmissionIsRefusedAndMovesNoData)
+{
+    Engine e;
+    storage::Writer writer(e.db, 1000);
+    flow::FlowEngine engine(e.study, writer);
+    const auto first = wait_for([&](flow::ReplyFn r) { engine.start(prolific("PID-V"), "", "10.0.0.1", r); });
+    ASSERT_EQ(first.status, 200);
+    ASSERT_EQ(wait_for([&](flow::ReplyFn r) { engine.submit(first.token, 0, {{"agree", true}}, r); }).status, 200);
+    // Someone who knows the Prolific id, with another SESSION_ID and no cookie.
+    auto other = prolific("PID-V");
+    other["SESSION_ID"] = "someone-else";
+    const auto refused = wait_for([&](flow::ReplyFn r) { engine.start(other, "", "10.0.0.9", r); });
+    EXPECT_EQ(refused.status, 200);
+    EXPECT_TRUE(refused.token.empty());
+    EXPECT_EQ(refused.body["refused"], "started_elsewhere");
+    EXPECT_EQ(refused.body["view"]["phase"]["outcome"]["kind"], "started_elsewhere");
+    EXPECT_FALSE(refused.body["view"].dump().find("survey") != std::string::npos);
+    // The participant goes on in their own browser.
+    const auto own = wait_for([&](flow::ReplyFn r) { engine.view(first.token, r); });
+    EXPECT_EQ(own.body["phase"]["type"], "survey");
+    // The same submission (a lost cookie) may continue.
+    const auto same = wait_for([&](flow::ReplyFn r) { engine.start(prolific("PID-V"), "", "10.0.0.9", r); });
+    EXPECT_EQ(same.body["resumed"], true);
+    writer.stop();
+    EXPECT_EQ(count(e.db, "SELECT COUNT(*) FROM flow_events WHERE event = 'start_refused' AND "
+                          "json_extract(detail, '$.session_ref') = 'someone-else'"),
+              1);
+    EXPECT_EQ(count(e.db, "SELECT COUNT(*) FROM participants"), 1);
+}
+
+TEST(FlowEngine, OneAddressIsRefusedAfterItsBurstWhileAnotherStarts)
+{
+    Engine e;
+    storage::Writer writer(e.db, 10000);
+    std::int64_t now = 1'000'000'000'000;
+    flow::FlowLimits limits;
+    limits.starts = {5, 60'000'000, 1000};
+    flow::FlowEngine engine(e.study, writer, [&] { return now; }, limits);
+    int accepted = 0;
+    int refused = 0;
+    for (int i = 0; i < 40; ++i) {
+        const auto r = wait_for([&](flow::ReplyFn cb) { engine.start({}, "", "10.0.0.66", cb); }); // a direct link
+        accepted += r.status == 200 ? 1 : 0;
+        refused += r.status == 429 ? 1 : 0;
+    }
+    EXPECT_EQ(accepted, 5);
+    EXPECT_EQ(refused, 35);
+    EXPECT_EQ(wait_for([&](flow::ReplyFn cb) { engine.start({}, "", "10.0.0.67", cb); }).status, 200);
+    // A minute later the address may start one more.
+    now += 60'000'000;
+    EXPECT_EQ(wait_for([&](flow::ReplyFn cb) { engine.start({}, "", "10.0.0.66", cb); }).status, 200);
+    writer.stop();
+    EXPECT_EQ(count(e.db, "SELECT COUNT(*) FROM participants"), 7);
+}
+
+TEST(FlowEngine, ParticipantsWhoNeverConsentedAreCappedEvictedAndReadBackOnReturn)
+{
+    Engine e;
+    storage::Writer writer(e.db, 10000);
+    std::int64_t now = 1'000'000'000'000;
+    flow::FlowLimits limits;
+    limits.max_unconsented = 3;
+    flow::FlowEngine engine(e.study, writer, [&] { return now; }, limits);
+    std::vector<std::string> tokens;
+    for (int i = 0; i < 3; ++i) {
+        tokens.push_back(wait_for([&](flow::ReplyFn cb) { engine.start({}, "", "10.0.0." + std::to_string(i), cb); }).token);
+    }
+    // The cap: a fourth waits until someone leaves.
+    EXPECT_EQ(wait_for([&](flow::ReplyFn cb) { engine.start({}, "", "10.0.0.9", cb); }).status, 503);
+    // After the study's timeout without consent they leave memory, not the database.
+    now += std::int64_t{91} * 60 * 1000000;
+    EXPECT_EQ(wait_for([&](flow::ReplyFn cb) { engine.start({}, "", "10.0.0.9", cb); }).status, 200);
+    EXPECT_EQ(engine.participants_in_memory(), 1U);
+    // One of them comes back with the cookie: read back, on the consent page.
+    const auto back = wait_for([&](flow::ReplyFn cb) { engine.start({}, tokens[1], "10.0.0.1", cb); });
+    EXPECT_EQ(back.status, 200);
+    EXPECT_EQ(back.body["resumed"], true);
+    EXPECT_EQ(back.body["view"]["phase"]["type"], "consent");
+    EXPECT_EQ(wait_for([&](flow::ReplyFn cb) { engine.submit(tokens[1], 0, {{"agree", true}}, cb); }).status, 200);
+    writer.stop();
+    EXPECT_EQ(count(e.db, "SELECT COUNT(*) FROM participants"), 4);
+}
+
+TEST(FlowEngine, ARestartReadsOnlyTheParticipantsInProgress)
+{
+    Engine e;
+    std::string active_token;
+    {
+        storage::Writer writer(e.db, 10000);
+        flow::FlowEngine engine(e.study, writer);
+        for (int i = 0; i < 20; ++i) { // abandoned on the consent page
+            ASSERT_EQ(wait_for([&](flow::ReplyFn cb) { engine.start({}, "", "10.0." + std::to_string(i), cb); }).status, 200);
+        }
+        const auto declined = wait_for([&](flow::ReplyFn cb) { engine.start(prolific("PID-D"), "", "10.1.0.1", cb); });
+        ASSERT_EQ(wait_for([&](flow::ReplyFn cb) { engine.submit(declined.token, 0, {{"agree", false}}, cb); }).status, 200);
+        const auto active = wait_for([&](flow::ReplyFn cb) { engine.start(prolific("PID-E"), "", "10.1.0.2", cb); });
+        active_token = active.token;
+        ASSERT_EQ(wait_for([&](flow::ReplyFn cb) { engine.submit(active_token, 0, {{"agree", true}}, cb); }).status, 200);
+        writer.stop();
+    }
+    storage::Writer writer(e.db, 1000);
+    flow::FlowEngine engine(e.study, writer);
+    {
+        const auto db = storage::open_database(e.db, storage::Access::read_only);
+        engine.restore(*db);
+    }
+    EXPECT_EQ(engine.participants_in_memory(), 1U);
+    EXPECT_EQ(engine.cell_fill()[0] + engine.cell_fill()[1], 1);
+    EXPECT_FALSE(engine.current_training(active_token)); // on the survey page: no block yet
+    EXPECT_EQ(wait_for([&](flow::ReplyFn cb) { engine.view(active_token, cb); }).body["phase"]["type"], "survey");
+    // The one who declined is read when they come back.
+    const auto again = wait_for([&](flow::ReplyFn cb) { engine.start(prolific("PID-D"), "", "10.1.0.1", cb); });
+    EXPECT_EQ(again.body["view"]["phase"]["outcome"]["kind"], "declined");
+    writer.stop();
 }

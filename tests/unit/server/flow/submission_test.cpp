@@ -1,9 +1,10 @@
 // The server-side check of page submissions: the check that counts.
-#include "server/flow/colour_plates.hpp"
+#include "server/phases/colour_plates.hpp"
+#include "server/phases/kinds.hpp"
 #include "server/flow/submission.hpp"
 #include "server/study/study.hpp"
 
-#include "study_fixture.hpp"
+#include "support/study_fixture.hpp"
 
 #include <gtest/gtest.h>
 
@@ -17,7 +18,7 @@ struct Fixture {
     std::vector<study::ResolvedPhase> phases;
     Fixture()
     {
-        auto load = study::load_study(clicker::testing::shipped_study());
+        auto load = study::load_study(clicker::testing::shipped_study(), clicker::phases::standard_catalog());
         s = *load.study;
         std::vector<study::StudyError> errors;
         phases = study::resolve_flow(s, s.cells[0], 1, errors).phases;
@@ -39,15 +40,15 @@ json good_survey()
 TEST(Submission, ConsentAgreeAndDecline)
 {
     Fixture f;
-    EXPECT_EQ(flow::check_submission(f.phases[0], f.s, {{"agree", true}}, {}).outcome, "next");
-    EXPECT_EQ(flow::check_submission(f.phases[0], f.s, {{"agree", false}}, {}).outcome, "declined");
-    EXPECT_FALSE(flow::check_submission(f.phases[0], f.s, {{"agree", "yes"}}, {}).ok);
+    EXPECT_EQ(flow::check_submission(f.phases[0], f.s, {{"agree", true}}).outcome, study::PhaseOutcome::next);
+    EXPECT_EQ(flow::check_submission(f.phases[0], f.s, {{"agree", false}}).outcome, study::PhaseOutcome::declined);
+    EXPECT_FALSE(flow::check_submission(f.phases[0], f.s, {{"agree", "yes"}}).ok);
 }
 
 TEST(Submission, AValidSurveyIsStoredWithWordingAttentionAndPastes)
 {
     Fixture f;
-    const auto c = flow::check_submission(f.phases[1], f.s, good_survey(), {});
+    const auto c = flow::check_submission(f.phases[1], f.s, good_survey());
     ASSERT_TRUE(c.ok) << c.errors.dump();
     EXPECT_EQ(c.result["items"].size(), 7u);
     EXPECT_EQ(c.result["items"][4]["other"], "Agility");
@@ -66,7 +67,7 @@ TEST(Submission, EachBadAnswerGetsTheStudysMessage)
     body["answers"].erase("dog_ownership");
     body["answers"]["games"] = "9";
     body["other"].erase("techniques");
-    const auto c = flow::check_submission(f.phases[1], f.s, body, {});
+    const auto c = flow::check_submission(f.phases[1], f.s, body);
     EXPECT_FALSE(c.ok);
     std::map<std::string, std::string> by_item;
     for (const auto& e : c.errors) {
@@ -85,7 +86,7 @@ TEST(Submission, AFailedAttentionCheckIsRecordedNotRejected)
     Fixture f;
     json body = good_survey();
     body["answers"]["attention_1"] = "4";
-    const auto c = flow::check_submission(f.phases[1], f.s, body, {});
+    const auto c = flow::check_submission(f.phases[1], f.s, body);
     ASSERT_TRUE(c.ok);
     EXPECT_EQ(c.result["items"][5]["attention_pass"], false);
 }
@@ -94,9 +95,9 @@ TEST(Submission, ColourPlatesAreSeededAndCheckedOnTheServer)
 {
     const json colours = json::array({{{"value", "blue"}, {"label", "Blue"}, {"rgb", "#2255cc"}},
                                       {{"value", "red"}, {"label", "Red"}, {"rgb", "#cc3322"}}});
-    const json a = flow::generate_plates(99, 4, colours);
-    EXPECT_EQ(a, flow::generate_plates(99, 4, colours));
-    EXPECT_NE(a, flow::generate_plates(100, 4, colours));
+    const json a = phases::generate_plates(99, 4, colours);
+    EXPECT_EQ(a, phases::generate_plates(99, 4, colours));
+    EXPECT_NE(a, phases::generate_plates(100, 4, colours));
     ASSERT_EQ(a["plates"].size(), 5u);
     int controls = 0;
     for (const auto& p : a["plates"]) {
@@ -105,7 +106,7 @@ TEST(Submission, ColourPlatesAreSeededAndCheckedOnTheServer)
         EXPECT_NE(std::find(p["choices"].begin(), p["choices"].end(), p["answer"]), p["choices"].end());
     }
     EXPECT_EQ(controls, 1);
-    const json pub = flow::public_plates(a);
+    const json pub = phases::public_plates(a);
     EXPECT_FALSE(pub["plates"][0].contains("answer"));
     EXPECT_FALSE(pub["swatches"][0].contains("answer"));
 }

@@ -7,7 +7,7 @@
 #include "server/storage/database.hpp"
 #include "server/storage/writer.hpp"
 #include "server/training/block_spec.hpp"
-#include "../temp_dir.hpp"
+#include "support/temp_dir.hpp"
 
 #include <SQLiteCpp/SQLiteCpp.h>
 #include <gtest/gtest.h>

@@ -1,4 +1,2 @@
-clicker_add_test(NAME metrics_unit_test
-  SOURCES
-    metrics_test.cpp
-  LIBS clicker::server_core)
+target_sources(server_tests PRIVATE
+  metrics_test.cpp)

@@ -1,3 +1,3 @@
-clicker_add_test(NAME participants_unit_test
-  SOURCES identity_test.cpp completion_target_test.cpp
-  LIBS clicker::server_core SQLiteCpp)
+target_sources(server_tests PRIVATE
+  completion_target_test.cpp
+  identity_test.cpp)

@@ -9,7 +9,7 @@
 #include "server/storage/writer.hpp"
 #include "server/study/study.hpp"
 
-#include "../temp_dir.hpp"
+#include "support/temp_dir.hpp"
 #include "tiny_map.hpp"
 
 #include <SQLiteCpp/Database.h>

@@ -1,7 +1,4 @@
-clicker_add_test(NAME researcher_unit_test
-  SOURCES
-    auth_test.cpp
-    export_jobs_test.cpp
-    plot_data_test.cpp
-    plot_kinds_test.cpp
-  LIBS clicker::server_core SQLiteCpp)
+target_sources(server_tests PRIVATE
+  export_jobs_test.cpp
+  plot_data_test.cpp
+  plot_kinds_test.cpp)

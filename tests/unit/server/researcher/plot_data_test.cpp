@@ -4,7 +4,7 @@
 #include "server/researcher/plot_data.hpp"
 #include "server/storage/database.hpp"
 
-#include "../temp_dir.hpp"
+#include "support/temp_dir.hpp"
 
 #include <SQLiteCpp/Database.h>
 #include <SQLiteCpp/Statement.h>

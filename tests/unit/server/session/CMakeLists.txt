@@ -1,8 +1,7 @@
-clicker_add_test(NAME session_unit_test
-  SOURCES
-    block_check_test.cpp
-    domains_test.cpp
-    step_arithmetic_test.cpp
-    training_session_test.cpp
-    virtual_scheduler_test.cpp
-  LIBS clicker::server_core SQLiteCpp)
+target_sources(server_tests PRIVATE
+  domains_test.cpp
+  session_host_test.cpp
+  session_store_test.cpp
+  step_arithmetic_test.cpp
+  training_session_test.cpp
+  virtual_scheduler_test.cpp)

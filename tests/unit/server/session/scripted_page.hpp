@@ -2,7 +2,7 @@
 // What the session tests share: a scripted page (a Peer that records what
 // the server sent, answers pings, and presses at chosen virtual times) and a
 // fixture with a real SQLite file behind a real Writer.
-#include "../temp_dir.hpp"
+#include "support/temp_dir.hpp"
 
 #include "server/session/peer.hpp"
 #include "server/session/training_session.hpp"

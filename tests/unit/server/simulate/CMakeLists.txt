@@ -1,10 +1,8 @@
-clicker_add_test(NAME simulate_unit_test
-  SOURCES
-    chase_judge_test.cpp
-    cleanup_judge_test.cpp
-    control_player_test.cpp
-    network_options_test.cpp
-    page_answers_test.cpp
-    simulation_config_test.cpp
-    sokoban_judge_test.cpp
-  LIBS clicker::server_core SQLiteCpp)
+target_sources(server_tests PRIVATE
+  chase_judge_test.cpp
+  cleanup_judge_test.cpp
+  control_player_test.cpp
+  network_options_test.cpp
+  page_answers_test.cpp
+  simulation_config_test.cpp
+  sokoban_judge_test.cpp)

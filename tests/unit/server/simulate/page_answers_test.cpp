@@ -2,7 +2,8 @@
 // every page of need-for-speed, attention checks included (an attentive
 // reader picks the point the wording quotes), and the colour check passes
 // exactly when the simulated participant sees the colours.
-#include "server/flow/colour_plates.hpp"
+#include "server/phases/colour_plates.hpp"
+#include "server/phases/kinds.hpp"
 #include "server/flow/submission.hpp"
 #include "server/simulate/page_answers.hpp"
 #include "server/study/study.hpp"
@@ -20,7 +21,7 @@ struct Fixture {
     std::vector<study::ResolvedPhase> phases;
     Fixture()
     {
-        auto load = study::load_study(std::filesystem::path(CLICKER_SOURCE_DIR) / "studies" / "need-for-speed");
+        auto load = study::load_study(std::filesystem::path(CLICKER_SOURCE_DIR) / "studies" / "need-for-speed", clicker::phases::standard_catalog());
         EXPECT_TRUE(load.study) << study::format_errors(load.errors);
         s = *load.study;
         std::vector<study::StudyError> errors;
@@ -39,13 +40,13 @@ struct Fixture {
             }
         }
         if (p.type == "colour_vision") {
-            params["plates"] = flow::public_plates(plates);
+            params["plates"] = phases::public_plates(plates);
         }
         return {{"index", p.index}, {"type", p.type}, {"params", params}, {"attempt", 0}};
     }
     json plates_of(const study::ResolvedPhase& p) const
     {
-        return flow::generate_plates(p.seed, p.params.value("red_green_plates", 1), p.params["task_colours"]);
+        return phases::generate_plates(p.seed, p.params.value("red_green_plates", 1), p.params["task_colours"]);
     }
 };
 
@@ -58,14 +59,14 @@ TEST(PageAnswers, EverySubmittedPageOfNeedForSpeedPassesTheServersCheck)
     int surveys = 0;
     for (int round = 0; round < 20; ++round) { // random answers: try many
         for (const auto& p : f.phases) {
-            if (study::is_training_phase_type(p.type) || p.type == "completion") {
+            if (f.s.phase_kinds->runs_block(p.type) || p.type == "completion") {
                 continue;
             }
             const json plates = p.type == "colour_vision" ? f.plates_of(p) : json();
-            const json body = simulate::answer_phase(f.view_of(p, plates), {true, true, 1234.0}, rng);
-            const auto check = flow::check_submission(p, f.s, body, plates);
+            const json body = simulate::answer_phase(clicker::phases::standard_catalog(), f.view_of(p, plates), {true, true, 1234.0}, rng);
+            const auto check = flow::check_submission(p, f.s, body);
             ASSERT_TRUE(check.ok) << p.id << ": " << check.errors.dump() << "\n" << body.dump();
-            EXPECT_EQ(check.outcome, "next") << p.id;
+            EXPECT_EQ(check.outcome, study::PhaseOutcome::next) << p.id;
             if (p.type == "survey") {
                 ++surveys;
                 for (const auto& item : check.result["items"]) {
@@ -85,16 +86,16 @@ TEST(PageAnswers, ConsentDeclineAndColourBlindnessGiveTheirOutcomes)
     Fixture f;
     learner::Rng rng(5);
     const auto& consent = f.phases.at(0);
-    EXPECT_EQ(flow::check_submission(consent, f.s, simulate::answer_phase(f.view_of(consent, {}), {false, true, 0}, rng), {})
+    EXPECT_EQ(flow::check_submission(consent, f.s, simulate::answer_phase(clicker::phases::standard_catalog(), f.view_of(consent, {}), {false, true, 0}, rng))
                   .outcome,
-              "declined");
+              study::PhaseOutcome::declined);
     const auto& colour = f.phases.at(1);
     ASSERT_EQ(colour.type, "colour_vision");
     const json plates = f.plates_of(colour);
     // Guessing on six red-green plates (with five needed) fails with these seeds.
     const auto check = flow::check_submission(
-        colour, f.s, simulate::answer_phase(f.view_of(colour, plates), {true, false, 0}, rng), plates);
+        colour, f.s, simulate::answer_phase(clicker::phases::standard_catalog(), f.view_of(colour, plates), {true, false, 0}, rng));
     ASSERT_TRUE(check.ok) << check.errors.dump();
-    EXPECT_EQ(check.outcome, "screened_out");
+    EXPECT_EQ(check.outcome, study::PhaseOutcome::screened_out);
     EXPECT_EQ(check.result["control_correct"], true);
 }

@@ -1,0 +1,17 @@
+# server/phases: one file per phase type of the study format (check, view,
+# submission, rows, simulated answer), and the catalog that lists them.
+target_sources(clicker_server_core PRIVATE
+  block_check.cpp
+  colour_plates.cpp
+  colour_vision.cpp
+  completion.cpp
+  consent.cpp
+  instructions.cpp
+  practice.cpp
+  prompt.cpp
+  simulated_text.cpp
+  standard_catalog.cpp
+  survey.cpp
+  training.cpp
+  wording.cpp
+)

@@ -1,0 +1,115 @@
+#include "server/phases/colour_plates.hpp"
+
+#include "server/study/seeds.hpp"
+
+#include <random>
+#include <string>
+#include <vector>
+
+namespace clicker::phases {
+
+namespace {
+
+using nlohmann::json;
+
+// Figure/ground palettes. Control: dark blue figure on light orange ground
+// (a large lightness difference). Red-green: reddish/orange versus
+// olive/green dots of similar lightness (confusion lines of protan/deutan
+// vision); each dot's lightness is jittered by the page within `jitter`.
+struct Palette {
+    const char* name;
+    std::vector<std::string> figure;
+    std::vector<std::string> ground;
+};
+
+const Palette control_palette{"control", {"#1f3a93", "#27408b", "#1b3380"}, {"#f4c27a", "#f7d08f", "#efb865"}};
+
+const std::vector<Palette> red_green_palettes{
+    {"red-green-1", {"#d1603d", "#e07a4b", "#c9553a"}, {"#8a9a3b", "#9aa64a", "#7f9137"}},
+    {"red-green-2", {"#c8745a", "#d9825f", "#bd6a52"}, {"#7fa05c", "#8eab66", "#739552"}},
+    {"red-green-3", {"#9aa64a", "#a7b058", "#8e9b42"}, {"#d88a5a", "#e39b68", "#cf7f52"}},
+    {"red-green-4", {"#b8865a", "#c39263", "#ad7c52"}, {"#86a86a", "#93b374", "#7b9d60"}},
+};
+
+std::vector<std::string> choices_for(int digit, std::mt19937_64& rng, const std::string& nothing)
+{
+    std::vector<std::string> c{std::to_string(digit)};
+    while (c.size() < 3) {
+        const std::string d = std::to_string(static_cast<int>(rng() % 9) + 1);
+        bool dup = false;
+        for (const auto& x : c) {
+            dup = dup || x == d;
+        }
+        if (!dup) {
+            c.push_back(d);
+        }
+    }
+    c.push_back(nothing);
+    for (std::size_t k = c.size(); k > 1; --k) {
+        std::swap(c[k - 1], c[static_cast<std::size_t>(rng() % k)]);
+    }
+    return c;
+}
+
+json plate(const std::string& id, const char* kind, const Palette& p, std::mt19937_64& rng)
+{
+    const int digit = static_cast<int>(rng() % 9) + 1;
+    return {{"id", id},
+            {"kind", kind},
+            {"palette", p.name},
+            {"figure", p.figure},
+            {"ground", p.ground},
+            {"jitter", 0.06},
+            {"digit", digit},
+            {"layout_seed", std::to_string(rng() >> 11)},
+            {"choices", choices_for(digit, rng, "nothing")},
+            {"answer", std::to_string(digit)}};
+}
+
+} // namespace
+
+json generate_plates(std::uint64_t seed, int red_green_plates, const json& task_colours)
+{
+    std::mt19937_64 rng(study::derive_seed(seed, "colour_vision"));
+    json plates = json::array();
+    plates.push_back(plate("control", "control", control_palette, rng));
+    for (int i = 0; i < red_green_plates; ++i) {
+        const auto& p = red_green_palettes[static_cast<std::size_t>(rng() % red_green_palettes.size())];
+        plates.push_back(plate("red-green-" + std::to_string(i + 1), "red_green", p, rng));
+    }
+    // Plates in a random order, the control not always first.
+    std::vector<json> order(plates.begin(), plates.end());
+    for (std::size_t k = order.size(); k > 1; --k) {
+        std::swap(order[k - 1], order[static_cast<std::size_t>(rng() % k)]);
+    }
+    json swatches = json::array();
+    for (std::size_t i = 0; i < task_colours.size(); ++i) {
+        std::vector<std::string> c;
+        for (const auto& col : task_colours) {
+            c.push_back(col.value("value", ""));
+        }
+        c.push_back("nothing");
+        for (std::size_t k = c.size(); k > 1; --k) {
+            std::swap(c[k - 1], c[static_cast<std::size_t>(rng() % k)]);
+        }
+        swatches.push_back({{"id", "colour-" + std::to_string(i + 1)},
+                            {"rgb", task_colours[i].value("rgb", "#000000")},
+                            {"choices", c},
+                            {"answer", task_colours[i].value("value", "")}});
+    }
+    return {{"plates", order}, {"swatches", swatches}};
+}
+
+json public_plates(const json& all)
+{
+    json out = all;
+    for (auto& p : out["plates"]) {
+        p.erase("answer"); // the page needs the digit to draw it; the check stays on the server
+    }
+    for (auto& s : out["swatches"]) {
+        s.erase("answer");
+    }
+    return out;
+}
+
+} // namespace clicker::phases

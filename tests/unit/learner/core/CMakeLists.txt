@@ -1,0 +1,2 @@
+target_sources(learner_tests PRIVATE
+  feedback_model_test.cpp)

@@ -1,0 +1,2 @@
+target_sources(server_tests PRIVATE
+  command_line_test.cpp)

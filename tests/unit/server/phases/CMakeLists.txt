@@ -1,0 +1,4 @@
+target_sources(server_tests PRIVATE
+  block_check_test.cpp
+  catalog_test.cpp
+  practice_check_test.cpp)

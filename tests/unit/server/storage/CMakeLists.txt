@@ -1,0 +1,3 @@
+target_sources(server_tests PRIVATE
+  migrations_test.cpp
+  writer_test.cpp)
