@@ -12,7 +12,7 @@ target_sources(clicker_learner PRIVATE
 target_include_directories(clicker_learner PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(clicker_learner
   PUBLIC Eigen3::Eigen
-  PRIVATE clicker::warnings)
+  PRIVATE clicker::warnings Boost::headers) # Boost.Math: the population fit's Beta masses and Brent minimisation
 
 # Each area adds its own sources; one folder, one concept.
 foreach(area cleanup planning sabl speed burlap2015 replay language

@@ -3,5 +3,6 @@ target_sources(clicker_learner PRIVATE
   java_double.cpp
   belief_log.cpp
   episode_log.cpp
+  feedback_counts.cpp
   session_replay.cpp
   text_lines.cpp)

@@ -11,6 +11,8 @@
 // (learner-algorithms.md section 4). The default centre 0.5 equals theta_f
 // only numerically.
 
+#include "learner/speed/entropy.hpp"
+
 #include <string_view>
 
 namespace clicker::learner::speed {
@@ -27,14 +29,17 @@ struct SpeedModel {
     double sigmoid_slope = 10.0;
     double threshold = 0.1;       // entropy above which the agent slows down
     double fixed_interval = 1.2;  // seconds; DynamicFeedbackEnvironment's default 1200 ms
+    EntropyBase entropy = EntropyBase::normalised; // which H the agent computes (entropy.hpp)
 
     // Throws std::invalid_argument unless 0 < theta_fast <= theta_slow
     // (finite), fixed_interval > 0, slope > 0, centre and threshold in [0, 1].
     void validate() const;
 
-    // The pause in seconds for entropy h (validated to lie in [0, 1]):
+    // The pause in seconds for entropy h (validated to be finite and >= 0;
+    // a normalised h lies in [0, 1], a natural one up to ln |A(s)|):
     //   fixed:     fixed_interval
-    //   linear:    tf + (ts - tf) h
+    //   linear:    tf + (ts - tf) h, at most ts ("the agent speed varies from
+    //              theta_f to theta_s", which a natural h above 1 would pass)
     //   sigmoid:   tf + (ts - tf) / (1 + exp(-slope (h - centre)))
     //   threshold: ts if h > threshold else tf
     [[nodiscard]] double interval_seconds(double h) const;

@@ -34,7 +34,7 @@ const FeedbackStrategy& LoftinTrainer::strategy() const
     return *current;
 }
 
-TrainerResponse LoftinTrainer::respond(StateId s, ActionId a)
+TrainerResponse LoftinTrainer::respond(StateId s, ActionId a, double feedback_factor)
 {
     const FeedbackStrategy& k = strategy();
     std::uniform_real_distribution<double> u(0.0, 1.0);
@@ -44,7 +44,8 @@ TrainerResponse LoftinTrainer::respond(StateId s, ActionId a)
     if (u(rng_) < k.epsilon) {
         r.judged_right = !r.judged_right;
     }
-    const double silent = r.judged_right ? k.mu_plus : k.mu_minus;
+    const double mu = r.judged_right ? k.mu_plus : k.mu_minus;
+    const double silent = feedback_factor == 1.0 ? mu : 1.0 - (1.0 - mu) * feedback_factor;
     if (u(rng_) >= silent) {
         r.feedback = r.judged_right ? Feedback::reward : Feedback::punish;
         r.delay = delay_.sample(rng_);

@@ -35,7 +35,9 @@ public:
                   std::vector<StrategySwitch> schedule = {});
 
     // The feedback for action a in s; counts as one response.
-    TrainerResponse respond(StateId s, ActionId a);
+    // `feedback_factor` scales the chance of pressing at all (1 - mu): the
+    // trainer's speed dependence (TrainerProfile::speed); 1 leaves mu as is.
+    TrainerResponse respond(StateId s, ActionId a, double feedback_factor = 1.0);
 
     // The strategy the next response will use.
     [[nodiscard]] const FeedbackStrategy& strategy() const;

@@ -8,4 +8,5 @@ target_sources(clicker_server_core PRIVATE
   export_command.cpp
   replay_burlap_command.cpp
   simulate_command.cpp
+  fit_trainers_command.cpp
 )

@@ -8,7 +8,7 @@ namespace clicker::app {
 const std::vector<Command>& all_commands()
 {
     static const std::vector<Command> commands{serve_command(), check_command(), export_command(), replay_burlap_command(),
-                                                admin_command(), simulate_command()};
+                                                admin_command(), simulate_command(), fit_trainers_command()};
     return commands;
 }
 

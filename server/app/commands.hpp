@@ -30,5 +30,6 @@ Command replay_burlap_command();
 Command check_command();
 Command admin_command();
 Command simulate_command();
+Command fit_trainers_command();
 
 } // namespace clicker::app

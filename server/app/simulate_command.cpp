@@ -6,6 +6,7 @@
 #include "server/simulate/learner_table.hpp"
 #include "server/simulate/metrics_table.hpp"
 #include "server/simulate/network_simulation.hpp"
+#include "server/simulate/paper_comparison.hpp"
 #include "server/simulate/simulation.hpp"
 #include "server/study/study.hpp"
 
@@ -92,8 +93,8 @@ int run_connected(const cli::ParsedArgs& args, simulate::SimulationConfig& confi
         return 2;
     }
     // The participants are stored by the server, in its database.
-    if (args.has("db") || args.has("table")) {
-        std::cerr << "clicker simulate: --" << (args.has("db") ? "db" : "table")
+    if (args.has("db") || args.has("table") || args.has("compare-paper")) {
+        std::cerr << "clicker simulate: --" << (args.has("db") ? "db" : args.has("table") ? "table" : "compare-paper")
                   << " cannot be used with --connect: the participants go into the server's database (its --db); "
                      "read it with clicker export --db FILE\n";
         return 2;
@@ -192,17 +193,22 @@ int run_simulate(const cli::ParsedArgs& args)
                      "--trainers)\n";
         return 2;
     }
+    // The study's own trainers (its simulation.json), unless --trainers names others.
+    std::string trainers_from = "the built-in defaults (docs/SIMULATE.md)";
     if (const auto file = args.get("trainers")) {
-        std::ifstream in(*file);
-        const auto j = nlohmann::json::parse(in, nullptr, false);
-        if (!in.good() && !in.eof()) {
-            std::cerr << "clicker simulate: cannot read " << *file << "\n";
+        if (const std::string error = simulate::apply_trainer_file(*file, config.trainers); !error.empty()) {
+            std::cerr << "clicker simulate: --trainers " << error << "\n";
             return 2;
         }
-        const std::string error = j.is_discarded() ? std::string("not valid JSON") : simulate::apply_trainer_json(j, config.trainers);
-        if (!error.empty()) {
-            std::cerr << "clicker simulate: " << *file << ": " << error << "\n";
+        trainers_from = *file;
+    } else {
+        bool found = false;
+        if (const std::string error = simulate::apply_study_trainers(config.study_dir, config.trainers, found); !error.empty()) {
+            std::cerr << "clicker simulate: " << error << "\n";
             return 2;
+        }
+        if (found) {
+            trainers_from = (config.study_dir / "simulation.json").string();
         }
     }
     // Session and flow errors are logged; the summary counts the problems.
@@ -232,16 +238,36 @@ int run_simulate(const cli::ParsedArgs& args)
     std::cout << "\n";
     print_training(result);
     std::cout << "writes: " << result.write_jobs << " jobs in " << result.transactions << " transactions\n";
+    std::cout << "trainers: " << trainers_from << "\n";
     std::cout << "database: " << config.db_file.string() << " (clicker export --db " << config.db_file.string()
               << " --out DIR)\n";
     for (const auto& p : result.problems) {
         std::cout << "problem: " << p << "\n";
     }
+    if (args.has("table") || args.has("compare-paper")) {
+        const study::StudyLoad loaded = study::load_study(config.study_dir);
+        try {
+            if (args.has("compare-paper")) {
+                // The simulated trainers' statistics beside the paper's (simulation.json "compare").
+                if (config.trainers.compare.empty()) {
+                    std::cout << "\nno paper numbers to compare with (" << trainers_from << " has no \"compare\")\n";
+                } else {
+                    std::cout << "\nThe simulated trainers next to the paper's (" << trainers_from << "):\n\n"
+                              << simulate::format_comparison(simulate::compare_with_paper(
+                                     config.db_file, loaded.study->name, config.trainers.compare));
+                }
+            }
+        }
+        catch (const std::exception& e) {
+            std::cerr << "clicker simulate: the comparison with the paper: " << e.what() << "\n";
+            return 1;
+        }
+    }
     if (args.has("table")) {
         const study::StudyLoad loaded = study::load_study(config.study_dir);
         try {
             // Need-for-speed's metrics for Cleanup blocks, a per-learner table for chase and Sokoban blocks.
-            const auto cleanup = simulate::metrics_table(config.db_file, loaded.study->resources.environments);
+            const auto cleanup = simulate::metrics_table(config.db_file, *loaded.study);
             if (!cleanup.empty()) {
                 std::cout << "\n" << simulate::format_metrics_table(cleanup);
             }
@@ -275,7 +301,8 @@ Command simulate_command()
                              {"speed", "MODE", "\"virtual\" (the default; --connect runs in real time)"},
                              {"connect", "ws://HOST:PORT", "run in real time against clicker serve at HOST:PORT (its database, its study: give --study the same folder)"},
                              {"rate", "P", "with --connect: participants arriving per second, Poisson (default 1 / arrival_seconds of the trainers, 0.5)"},
-                             {"trainers", "FILE", "a JSON file with the simulated trainers' settings (docs/SIMULATE.md)"},
+                             {"trainers", "FILE", "a JSON file with the simulated trainers' settings, instead of the study's simulation.json (docs/SIMULATE.md)"},
+                             {"compare-paper", "", "after the run, print the simulated trainers' statistics next to the paper's (the study's simulation.json \"compare\"); not with --connect"},
                              {"table", "", "also print the metrics per condition and environment (Cleanup blocks) and per learner (chase, Sokoban); not with --connect"},
                              {"quiet", "", "no progress bar"},
                          },

@@ -8,9 +8,8 @@
 // on a read-only connection, on the pool (never on an I/O thread).
 //
 // MAP task: after a step, the most likely task of the learner's stored task
-// marginal (training_steps.beliefs); the step counts as "MAP is the target"
-// only when the target's probability is strictly greater than every other
-// task's (a tie, such as the uniform prior, is not yet learned). Blocks whose
+// marginal (training_steps.beliefs), by the one tie rule of
+// metrics/map_task.hpp (strict maximum; ties counted). Blocks whose
 // learner stores no marginal, or whose target task is unknown, get empty MAP
 // metrics (trained, first optimal step, actions and wall time to it).
 
@@ -48,11 +47,6 @@ struct BlockSummary {
     // Loftin et al. Table II: the estimate over the first and the second half.
     metrics::StrategySwitch halves;
 };
-
-// Whether the target is the unique most likely task of a beliefs JSON object
-// ({"task": probability, ...}); empty when the text is not such an object or
-// the target is missing from it.
-[[nodiscard]] std::optional<bool> map_is_target(const std::string& beliefs_json, const std::string& target);
 
 [[nodiscard]] BlockSummary summarise_block(SQLite::Database& db, const TrainingBlock& block,
                                            const ExportOptions& options);

@@ -19,6 +19,9 @@ std::vector<ColumnSpec> block_columns()
     std::vector<ColumnSpec> c = block_context_columns();
     const std::vector<ColumnSpec> own{
         {"phase_type", T::text, "", "tutorial, practice, training, ...", "The phase type that ran the block."},
+        {"speed_condition", T::text, "", "constant 500 ms, sigmoid 500-2000 ms [instructed], ...",
+         "The speed as the papers' figures group blocks: constant and its interval, or the adaptive model and its "
+         "range, with the participant's `adaptive` factor level when the design has one (Peng et al. Figures 4-6)."},
         {"started_us", T::integer, "us since the Unix epoch", "", "When the session was created."},
         {"ended_us", T::integer, "us since the Unix epoch", "empty while running", "When the block ended."},
         {"stop_reason", T::text, "", "finish_button, step_limit, time_limit, learned, verified, abandoned, ...",
@@ -29,12 +32,21 @@ std::vector<ColumnSpec> block_columns()
          "Accuracy (Peng et al. Figure 4): 1 when the learner's MAP task after the last step is the target task; "
          "empty when the learner stores no task marginal or the target is unknown."},
         {"first_optimal_step", T::integer, "", ">= 0 or empty",
-         "The first step (0-based) from which the MAP task is the target and stays so to the end of the block; "
-         "empty when never reached or unknown."},
+         "The first step (0-based) after which the MAP task is the target (strict maximum), the paper's \"first "
+         "discovers an optimal policy\"; empty when never reached or unknown."},
         {"actions_to_optimal", T::integer, "", ">= 1 or empty",
          "Actions until the first optimal policy, that step included (first_optimal_step + 1)."},
         {"wall_time_to_optimal_us", T::integer, "us", ">= 0 or empty",
          "sent_us of the first optimal step minus sent_us of the block's first step."},
+        {"stable_optimal_step", T::integer, "", ">= 0 or empty",
+         "The first step (0-based) from which the MAP task is the target and stays so to the end of the block; "
+         "empty when the last step's MAP task is not the target, or unknown."},
+        {"actions_to_stable_optimal", T::integer, "", ">= 1 or empty", "stable_optimal_step + 1."},
+        {"wall_time_to_stable_optimal_us", T::integer, "us", ">= 0 or empty",
+         "sent_us of the stable optimal step minus sent_us of the block's first step."},
+        {"map_ties", T::integer, "", ">= 0 or empty",
+         "Steps after which the target shared the largest probability with another task (not counted as MAP = "
+         "target, e.g. the uniform prior); empty when the MAP task is unknown."},
         {"explicit_feedback", T::integer, "", ">= 0", "Steps whose credited feedback was not 0."},
         {"explicit_feedback_fast", T::integer, "", ">= 0",
          "Of those, steps whose interval was below the fast threshold (Figure 6; fast_below_ms)."},
@@ -89,6 +101,7 @@ std::size_t write_blocks(SQLite::Database& db, const ExportOptions& options, con
         block_context_cells(b, cells);
         std::size_t i = context;
         cells[i++] = Cell{b.phase_type};
+        cells[i++] = b.speed_condition.empty() ? Cell{Null{}} : Cell{b.speed_condition};
         cells[i++] = Cell{b.created_us};
         cells[i++] = cell(b.ended_us);
         cells[i++] = cell(b.stop_reason);
@@ -98,6 +111,10 @@ std::size_t write_blocks(SQLite::Database& db, const ExportOptions& options, con
         cells[i++] = cell(m.first_optimal_step);
         cells[i++] = cell(m.actions_to_optimal);
         cells[i++] = cell(m.wall_time_to_optimal_us);
+        cells[i++] = cell(m.stable_optimal_step);
+        cells[i++] = cell(m.actions_to_stable_optimal);
+        cells[i++] = cell(m.wall_time_to_stable_optimal_us);
+        cells[i++] = s.map_known ? cell(m.map_ties) : Cell{Null{}};
         cells[i++] = cell(m.explicit_feedback);
         cells[i++] = cell(m.explicit_feedback_fast);
         cells[i++] = cell(m.explicit_feedback_slow);

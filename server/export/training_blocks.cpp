@@ -7,6 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cstdio>
+
 namespace clicker::exporting {
 
 namespace {
@@ -31,7 +33,36 @@ std::optional<std::int64_t> optional_int(const SQLite::Column& c)
     return c.isNull() ? std::nullopt : std::optional<std::int64_t>(c.getInt64());
 }
 
+std::string whole_ms(double v)
+{
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.0f", v);
+    return buf;
+}
+
 } // namespace
+
+std::string speed_condition(const json& block, const std::string& cell_label)
+{
+    const auto speed = block.is_object() ? block.find("speed") : block.end();
+    if (!block.is_object() || speed == block.end() || !speed->is_object()) {
+        return {};
+    }
+    const std::string model = speed->value("model", "");
+    if (model == "fixed") {
+        return "constant " + whole_ms(speed->value("interval_ms", 0.0)) + " ms";
+    }
+    std::string out = model + " " + whole_ms(speed->value("theta_f_ms", 500.0)) + "-" +
+                      whole_ms(speed->value("theta_s_ms", 2000.0)) + " ms";
+    const std::string key = "adaptive=";
+    const auto at = cell_label.find(key);
+    if (at != std::string::npos && (at == 0 || cell_label[at - 1] == ' ' || cell_label[at - 1] == ',')) {
+        const auto from = at + key.size();
+        const auto to = cell_label.find_first_of(", ", from);
+        out += " [" + cell_label.substr(from, to == std::string::npos ? std::string::npos : to - from) + "]";
+    }
+    return out;
+}
 
 const std::vector<std::string>& training_tables()
 {
@@ -72,6 +103,7 @@ std::vector<TrainingBlock> load_training_blocks(SQLite::Database& db, const Expo
         b.environment = text_at(block, "/environment"_json_pointer);
         b.learner = text_at(block, "/learner/type"_json_pointer);
         b.speed_model = text_at(block, "/speed/model"_json_pointer);
+        b.speed_condition = speed_condition(block, b.condition.value_or(""));
         b.target_task = text_at(block, "/target_task"_json_pointer);
         if ((!b.target_task || b.target_task->empty()) && b.study && b.environment) {
             const auto it = options.target_tasks.find({*b.study, *b.environment});

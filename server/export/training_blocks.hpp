@@ -7,6 +7,8 @@
 
 #include "server/export/export_file.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -31,6 +33,7 @@ struct TrainingBlock {
     std::optional<std::string> environment;
     std::optional<std::string> learner;
     std::optional<std::string> speed_model;
+    std::string speed_condition; // speed_condition() of the block and the participant's cell
     std::optional<std::string> target_task; // block JSON target_task, else ExportOptions::target_tasks
     // Page clock minus server time line (ms) of the session's clock sample
     // with the shortest round trip; empty when the page never answered a ping.
@@ -43,6 +46,14 @@ struct TrainingBlock {
 
 // The tables every training export needs (migrations 0002, 0003 and 0005).
 [[nodiscard]] const std::vector<std::string>& training_tables();
+
+// The speed a block ran at, as the papers' figures group blocks (Peng et al.
+// Figure 4: constant fast, constant slow, adaptive): "constant 500 ms",
+// "sigmoid 500-2000 ms", and for an adaptive speed the level of the
+// participant's `adaptive` factor when the cell has one (need-for-speed's
+// with or without the speed instructions, Figure 6): "sigmoid 500-2000 ms
+// [instructed]". Empty when the block has no speed.
+[[nodiscard]] std::string speed_condition(const nlohmann::json& block, const std::string& cell_label);
 
 // Every block of the selected study, ordered by participant, phase, attempt.
 [[nodiscard]] std::vector<TrainingBlock> load_training_blocks(SQLite::Database& db, const ExportOptions& options);

@@ -1,6 +1,7 @@
 #include "server/language/language_gateway.hpp"
 
 #include "learner/language/task_model.hpp"
+#include "learner/sabl/strategy_set.hpp"
 #include "server/storage/writer.hpp"
 
 #include <SQLiteCpp/SQLiteCpp.h>
@@ -40,6 +41,44 @@ std::string string_or(const json& obj, const char* key, std::string fallback = {
     return it != obj.end() && it->is_string() ? it->get<std::string>() : fallback;
 }
 
+// The strategy names and priors a goal_sabl block starts from: its own list, or the 2015 set.
+json strategies_of(const json& learner)
+{
+    const auto it = learner.find("strategies");
+    if (it != learner.end() && it->is_array() && !it->empty()) {
+        return *it;
+    }
+    json out = json::array();
+    const auto set = learner::sabl::default_2015_strategies();
+    for (std::size_t k = 0; k < set.strategies.size(); ++k) {
+        const auto& s = set.strategies[k];
+        out.push_back({{"name", s.name}, {"mu_plus", s.mu_plus}, {"mu_minus", s.mu_minus}, {"epsilon", s.epsilon},
+                       {"prior", set.prior[static_cast<Eigen::Index>(k)]}});
+    }
+    return out;
+}
+
+// The priors of `strategies` replaced by `beliefs` (renormalised over the
+// listed names); false when a listed strategy has no carried value.
+bool carry_into(json& strategies, const json& beliefs)
+{
+    double total = 0.0;
+    for (const auto& s : strategies) {
+        const auto it = beliefs.find(s.value("name", ""));
+        if (it == beliefs.end() || !it->is_number() || it->get<double>() < 0.0) {
+            return false;
+        }
+        total += it->get<double>();
+    }
+    if (!(total > 0.0)) {
+        return false;
+    }
+    for (auto& s : strategies) {
+        s["prior"] = beliefs[s.value("name", "")].get<double>() / total;
+    }
+    return true;
+}
+
 // The block's command: its own, or its environment's.
 std::string command_of(const json& block, const learner::cleanup::Environment& environment)
 {
@@ -63,6 +102,19 @@ void LanguageGateway::restore(SQLite::Database& db)
     while (s.executeStep()) {
         learned_.emplace(s.getColumn(0).getString(), s.getColumn(1).getInt(), s.getColumn(2).getInt());
     }
+    // Each dog's last ended block's strategy posterior, for `carry` blocks.
+    SQLite::Statement c(db, "SELECT participant_id, json_extract(block, '$.learner.task_prior.language.dog'), "
+                            "json_extract(summary, '$.strategy_beliefs'), phase_index, attempt FROM training_sessions "
+                            "WHERE ended_us IS NOT NULL AND json_extract(summary, '$.strategy_beliefs') IS NOT NULL "
+                            "AND json_extract(block, '$.learner.task_prior.language.dog') IS NOT NULL "
+                            "ORDER BY ended_us, session_id");
+    while (c.executeStep()) {
+        json beliefs = json::parse(c.getColumn(2).getString(), nullptr, false);
+        if (beliefs.is_object()) {
+            carried_[{c.getColumn(0).getString(), c.getColumn(1).getString()}] =
+                Carried{std::move(beliefs), c.getColumn(3).getInt(), c.getColumn(4).getInt()};
+        }
+    }
 }
 
 std::optional<flow::TrainingAssignment> LanguageGateway::current_training(std::string_view participant_token)
@@ -76,6 +128,21 @@ std::optional<flow::TrainingAssignment> LanguageGateway::current_training(std::s
         return assignment;
     }
     const std::string dog = string_or(*prior, "dog");
+    json& learner_json = assignment->block["learner"];
+    if (string_or(learner_json, "strategy_prior") == "carry" && !learner_json.contains("strategy_prior_from")) {
+        std::optional<Carried> from;
+        {
+            std::scoped_lock lock(mutex_);
+            if (const auto it = carried_.find({assignment->participant_id, dog}); it != carried_.end()) {
+                from = it->second;
+            }
+        }
+        json strategies = strategies_of(learner_json);
+        if (from && carry_into(strategies, from->beliefs)) {
+            learner_json["strategies"] = std::move(strategies);
+            learner_json["strategy_prior_from"] = {{"phase_index", from->phase_index}, {"attempt", from->attempt}};
+        }
+    }
     const std::string pretrained = string_or(*prior, "pretrained");
     const auto* environment = resources_.environment(string_or(assignment->block, "environment"));
     json resolved;
@@ -127,6 +194,13 @@ void LanguageGateway::training_finished(const flow::TrainingAssignment& assignme
     if (from_language) {
         std::scoped_lock lock(mutex_);
         first_time = learned_.insert(key).second;
+    }
+    const auto strategy_beliefs = outcome.summary.find("strategy_beliefs");
+    if (prior && provenance != prior->end() && provenance->is_object() && strategy_beliefs != outcome.summary.end() &&
+        strategy_beliefs->is_object()) {
+        std::scoped_lock lock(mutex_);
+        carried_[{assignment.participant_id, string_or(*provenance, "dog")}] =
+            Carried{*strategy_beliefs, assignment.phase_index, assignment.attempt};
     }
     const auto* environment = resources_.environment(string_or(assignment.block, "environment"));
     const auto beliefs = outcome.summary.find("beliefs");

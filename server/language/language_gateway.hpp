@@ -9,6 +9,13 @@
 // and the prior, the posterior and the model after learning are stored
 // (language_models) before the study engine hears the outcome.
 //
+// It also carries a dog's strategy prior (`"strategy_prior": "carry"`): a
+// block of the dog gets, as its strategies' priors, the strategy posterior
+// the dog ended its previous block with (the block summary's
+// strategy_beliefs), written into the block with `strategy_prior_from`; the
+// dog's first block keeps the block's own priors. The 2015 agent did the same
+// across the episodes of a session (fixtures README, "Priors").
+//
 // It decorates the study engine's TrainingGateway, so neither the flow nor
 // the session knows language models exist.
 
@@ -16,8 +23,11 @@
 #include "server/language/dog_models.hpp"
 #include "server/study/study_resources.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <mutex>
 #include <set>
 #include <string>
@@ -56,6 +66,12 @@ private:
     DogModels dogs_;
     std::mutex mutex_;
     std::set<std::tuple<std::string, int, int>> learned_; // (participant, phase, attempt) already learned from
+    struct Carried {
+        nlohmann::json beliefs; // {strategy: probability}
+        int phase_index = 0;
+        int attempt = 0;
+    };
+    std::map<std::pair<std::string, std::string>, Carried> carried_; // (participant, dog) -> its last block's posterior
 };
 
 } // namespace clicker::language

@@ -89,7 +89,9 @@ std::vector<std::string> plot_kinds(const study::Study& study)
 {
     bool speed = false, strategy = false, assignment = false, likert = false;
     walk(study.phases, [&](const nlohmann::json& o) {
-        if (string_at(o, "type") == "likert") {
+        // An attention check is not a questionnaire answer (likert_distributions leaves them out too),
+        // so a study whose only Likert items are checks (need-for-speed) gets no questionnaire section.
+        if (string_at(o, "type") == "likert" && !o.contains("attention_check")) {
             likert = true;
         }
         const auto block = o.find("block");
@@ -102,7 +104,7 @@ std::vector<std::string> plot_kinds(const study::Study& study)
         const std::string domain = string_at(*block, "domain");
         const std::string input = string_at(*block, "input");
         speed = speed || learner == "goal_sabl";
-        strategy = strategy || learner == "contextual_sabl" || learner == "isabl" || learner == "m0" || learner == "m_plus0";
+        strategy = strategy || learner == "contextual_sabl" || learner == "isabl" || learner == "m0" || learner == "m+0";
         assignment = assignment || domain == "sokoban" || input == "action" || learner == "q_sfra" || learner == "q_sfaa";
     });
     std::vector<std::string> kinds;

@@ -26,11 +26,12 @@ namespace clicker::researcher {
 // "speed": Peng et al. Figures 4-6, for a study with a goal_sabl training
 //   block (a learner with a most likely task, trained at a step interval);
 // "strategy": Loftin et al. Tables I-III, for a study with a Loftin learner
-//   (contextual_sabl, isabl, m0, m_plus0);
+//   (contextual_sabl, isabl, m0, m+0);
 // "assignment": Raza et al. Table 2, for a study with a Sokoban block, an
 //   action-input block or a Q-shaping learner (q_sfra, q_sfaa);
 // "likert": the answer distributions (Raza et al. Figures 7-11), for a study
-//   with a Likert item. In this order; a study may get several.
+//   with a Likert item that is not an attention check. In this order; a
+//   study may get several, and none for a paper it does not replicate.
 [[nodiscard]] std::vector<std::string> plot_kinds(const study::Study& study);
 
 // An export file as JSON: {"file", "columns": [{"name","type","unit"}],

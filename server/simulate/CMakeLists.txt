@@ -15,6 +15,8 @@ target_sources(clicker_server_core PRIVATE
   network_simulation.cpp
   network_transport.cpp
   page_answers.cpp
+  paper_comparison.cpp
+  population_json.cpp
   practice_driver.cpp
   simulated_page.cpp
   simulated_participant.cpp

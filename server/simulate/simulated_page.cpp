@@ -36,7 +36,7 @@ SimulatedPage::SimulatedPage(std::shared_ptr<session::Scheduler> scheduler, Page
         [judge, inverted](learner::StateId s, learner::ActionId a) {
             return judge->judge(s, a).value_or(false) != inverted;
         },
-        behaviour_.strategy, behaviour_.delay, learner::Rng(rng_()));
+        behaviour_.strategy, behaviour_.delay, learner::Rng(rng_()), behaviour_.schedule);
 }
 
 void SimulatedPage::connect(std::shared_ptr<TrainingLink> link, std::function<std::shared_ptr<TrainingLink>()> reconnect)
@@ -160,13 +160,18 @@ void SimulatedPage::on_step(const json& m)
             }
         }
     } else if (right) {
-        const auto response = trainer_->respond(*before, *action);
+        // How fast the agent moves as the trainer sees it: the time since the previous step.
+        const double factor = last_step_at_ ? behaviour_.speed.factor(
+                                                  std::chrono::duration<double, std::milli>(scheduler_->now() - *last_step_at_).count())
+                                            : 1.0;
+        const auto response = trainer_->respond(*before, *action, factor);
         if (response.feedback != learner::Feedback::none && response.delay) {
             const int value = static_cast<int>(response.feedback);
             after(*response.delay, [this, index, value] { press(index, value); });
         }
     }
     state_ = next;
+    last_step_at_ = scheduler_->now();
     if (!finish_allowed_ || finishing_) {
         return;
     }

@@ -17,6 +17,7 @@
 #include "learner/trainers/action_assignment_trainer.hpp"
 #include "learner/trainers/loftin_trainer.hpp"
 #include "learner/trainers/response_delay.hpp"
+#include "learner/trainers/trainer_population.hpp"
 #include "server/session/clock.hpp"
 #include "server/session/peer.hpp"
 #include "server/session/scheduler.hpp"
@@ -38,6 +39,8 @@ namespace clicker::simulate {
 struct PageBehaviour {
     std::shared_ptr<const BlockJudge> judge;
     learner::FeedbackStrategy strategy;
+    std::vector<learner::trainers::StrategySwitch> schedule; // the block's strategy switches (by response number)
+    learner::trainers::SpeedDependence speed;                // feedback chance by the interval the trainer saw
     bool inverted = false;            // did not understand: judges every action the wrong way round
     learner::trainers::ResponseDelay delay = learner::trainers::ResponseDelay::gamma();
     double key_share = 0.5;           // presses with the keyboard, the rest with the buttons
@@ -102,6 +105,7 @@ private:
     session::SteadyTime opened_;
     PageResult result_;
     std::optional<learner::StateId> state_;
+    std::optional<session::SteadyTime> last_step_at_; // when the previous step arrived
     std::int64_t next_seq_ = 0;
     bool finish_allowed_ = false;
     bool action_input_ = false;

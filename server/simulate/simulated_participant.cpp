@@ -16,30 +16,12 @@ namespace http = boost::beast::http;
 
 namespace {
 
-learner::FeedbackStrategy draw_strategy(const TrainerConfig& t, learner::Rng& rng)
-{
-    std::vector<double> weights;
-    for (const auto& s : t.strategies) {
-        weights.push_back(s.weight);
-    }
-    std::discrete_distribution<std::size_t> d(weights.begin(), weights.end());
-    return t.strategies.at(d(rng)).strategy;
-}
-
 // The count the block's judge must reach before "Finish training"
 // (BlockJudge::progress): Cleanup counts steps at the goal and finishes after
 // more than finish_after_goal_steps of them; chase counts a run of right actions.
 int finish_progress(const TrainerConfig& t, const std::string& domain)
 {
     return domain == "chase" ? t.finish_after_correct_steps : t.finish_after_goal_steps + 1;
-}
-
-learner::trainers::ResponseDelay delay_of(const DelayConfig& d)
-{
-    if (d.distribution == "uniform") {
-        return learner::trainers::ResponseDelay::uniform(d.low, d.high);
-    }
-    return learner::trainers::ResponseDelay::gamma(d.shape, d.scale, d.low, d.high);
 }
 
 } // namespace
@@ -51,8 +33,9 @@ SimulatedParticipant::SimulatedParticipant(Services services, int number, std::u
 {
     const TrainerConfig& t = *services_.trainers;
     record_.number = number;
-    strategy_ = draw_strategy(t, rng_);
-    record_.strategy = strategy_.name;
+    // One person, kept for the whole participation (docs/SIMULATE.md, "Trainer populations").
+    profile_ = effective_population(t).draw(rng_);
+    record_.strategy = profile_.type;
     record_.understood = std::bernoulli_distribution(t.verification_pass)(rng_);
     sees_colours_ = std::bernoulli_distribution(t.screening_pass)(rng_);
 }
@@ -165,14 +148,17 @@ void SimulatedParticipant::run_block(const json& phase)
     const TrainerConfig& t = *services_.trainers;
     PageBehaviour behaviour;
     behaviour.judge = std::move(judge);
-    behaviour.strategy = strategy_;
+    behaviour.strategy = profile_.strategy;
+    behaviour.schedule = profile_.block_schedule(rng_);
+    behaviour.speed = profile_.speed;
     behaviour.inverted = !record_.understood;
-    behaviour.delay = delay_of(t.delay);
+    behaviour.delay = profile_.delay;
     behaviour.key_share = t.key_presses;
     behaviour.finish_progress = finish_progress(t, opening.block.value("domain", std::string()));
     behaviour.patience_steps = t.patience_steps;
-    behaviour.suggestion_error = t.action_assignment.error_rate;
-    behaviour.suggest_rate = t.action_assignment.suggest_rate;
+    // SfAA: the population's per-trainer rates where it models them, else the fixed ones.
+    behaviour.suggestion_error = profile_.suggestion_error.value_or(t.action_assignment.error_rate);
+    behaviour.suggest_rate = profile_.suggest_rate.value_or(t.action_assignment.suggest_rate);
     ++record_.blocks;
     auto page = std::make_shared<SimulatedPage>(services_.scheduler, behaviour, rng_(),
                                                 [self = shared_from_this()](PageResult r) {

@@ -8,6 +8,7 @@
 // elsewhere (the writer) holds it.
 
 #include "learner/core/types.hpp"
+#include "learner/trainers/trainer_population.hpp"
 #include "server/simulate/judge_cache.hpp"
 #include "server/simulate/participant_transport.hpp"
 #include "server/simulate/simulated_page.hpp"
@@ -36,7 +37,7 @@ struct Services {
 struct ParticipantRecord {
     int number = 0;
     std::string status;        // the flow's final status: completed, screened_out, excluded, declined, ...
-    std::string strategy;      // the simulated trainer's strategy name
+    std::string strategy;      // the simulated trainer's type (its population type or strategy name)
     bool understood = true;
     int pages = 0;             // non-training pages submitted
     int blocks = 0;            // training-type blocks run
@@ -65,7 +66,7 @@ private:
     Services services_;
     learner::Rng rng_;
     ParticipantRecord record_;
-    learner::FeedbackStrategy strategy_;
+    learner::trainers::TrainerProfile profile_;
     bool sees_colours_ = true;
     std::string cookie_;
     std::string id_prefix_;

@@ -37,8 +37,13 @@ study::Study load_simulated_study(const SimulationConfig& config)
         throw std::runtime_error("the study in " + config.study_dir.string() + " is not valid:\n" +
                                  study::format_errors(loaded.errors));
     }
-    if (config.trainers.strategies.empty()) {
+    if (!config.trainers.population && config.trainers.strategies.empty()) {
         throw std::runtime_error("the simulated trainers need at least one strategy");
+    }
+    try {
+        effective_population(config.trainers).validate();
+    } catch (const std::invalid_argument& e) {
+        throw std::runtime_error(std::string("the simulated trainers: ") + e.what());
     }
     return std::move(*loaded.study);
 }

@@ -1,6 +1,9 @@
 #include "server/simulate/simulation_config.hpp"
 
+#include "server/simulate/population_json.hpp"
+
 #include <algorithm>
+#include <fstream>
 
 namespace clicker::simulate {
 
@@ -101,14 +104,35 @@ std::string apply_trainer_json(const json& j, TrainerConfig& t)
     }
     static const std::vector<std::string> known{"strategies", "delay", "screening_pass", "verification_pass",
                                                 "decline_consent", "key_presses", "finish_after_goal_steps", "patience_steps", "page_seconds",
-                                                "arrival_seconds", "finish_after_correct_steps", "action_assignment"};
+                                                "arrival_seconds", "finish_after_correct_steps", "action_assignment",
+                                                "population", "compare", "source"};
     for (const auto& [k, v] : j.items()) {
         if (std::find(known.begin(), known.end(), k) == known.end()) {
             return k + ": unknown field";
         }
     }
     std::string e;
+    if (j.contains("strategies") && j.contains("population")) {
+        return "strategies: give either a fixed mix (strategies) or a population, not both";
+    }
+    if (j.contains("population")) {
+        learner::trainers::TrainerPopulation p;
+        if (e = read_population(j["population"], p); !e.empty()) {
+            return e;
+        }
+        t.population = std::move(p);
+    }
+    if (j.contains("compare")) {
+        if (!j["compare"].is_array()) {
+            return "compare: expected a list of the paper's numbers (docs/SIMULATE.md)";
+        }
+        t.compare = j["compare"];
+    }
+    if (j.contains("source") && !j["source"].is_string() && !j["source"].is_object()) {
+        return "source: expected a sentence or an object saying where the numbers come from";
+    }
     if (j.contains("strategies")) {
+        t.population.reset();
         const json& s = j["strategies"];
         if (!s.is_array() || s.empty()) {
             return "strategies: expected a non-empty list of {name, mu_plus, mu_minus, epsilon, weight}";
@@ -168,6 +192,53 @@ std::string apply_trainer_json(const json& j, TrainerConfig& t)
         return e;
     }
     return {};
+}
+
+learner::trainers::TrainerPopulation effective_population(const TrainerConfig& t)
+{
+    if (t.population) {
+        return *t.population;
+    }
+    learner::trainers::TrainerPopulation p;
+    for (const auto& s : t.strategies) {
+        learner::trainers::TrainerType type;
+        type.name = s.strategy.name;
+        type.share = s.weight;
+        type.reward = learner::trainers::RateDistribution::fixed(1.0 - s.strategy.mu_plus);
+        type.punish = learner::trainers::RateDistribution::fixed(1.0 - s.strategy.mu_minus);
+        type.epsilon = learner::trainers::RateDistribution::fixed(s.strategy.epsilon);
+        p.types.push_back(type);
+    }
+    p.delay.uniform = t.delay.distribution == "uniform";
+    p.delay.shape = t.delay.shape;
+    p.delay.scale = t.delay.scale;
+    p.delay.low = t.delay.low;
+    p.delay.high = t.delay.high;
+    return p;
+}
+
+std::string apply_trainer_file(const std::filesystem::path& file, TrainerConfig& base)
+{
+    std::ifstream in(file);
+    if (!in) {
+        return "cannot read " + file.string();
+    }
+    const auto j = json::parse(in, nullptr, false);
+    if (j.is_discarded()) {
+        return file.string() + ": not valid JSON";
+    }
+    if (std::string e = apply_trainer_json(j, base); !e.empty()) {
+        return file.string() + ": " + e;
+    }
+    return {};
+}
+
+std::string apply_study_trainers(const std::filesystem::path& study_dir, TrainerConfig& base, bool& found)
+{
+    const auto file = study_dir / "simulation.json";
+    std::error_code ec;
+    found = std::filesystem::is_regular_file(file, ec);
+    return found ? apply_trainer_file(file, base) : std::string();
 }
 
 } // namespace clicker::simulate

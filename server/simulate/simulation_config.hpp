@@ -5,11 +5,13 @@
 // field can be changed from a JSON file (--trainers FILE) without rebuilding.
 
 #include "learner/core/feedback_model.hpp"
+#include "learner/trainers/trainer_population.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -40,8 +42,15 @@ struct ActionAssignmentConfig {
 };
 
 struct TrainerConfig {
-    std::vector<StrategyShare> strategies; // drawn once per participant
+    // A fixed mix: each participant draws one strategy (by weight) and keeps
+    // it; the delay is everyone's. Used when `population` is not set.
+    std::vector<StrategyShare> strategies;
     DelayConfig delay;
+    // A distribution over trainers (a study's simulation.json), drawn once per participant.
+    std::optional<learner::trainers::TrainerPopulation> population;
+    // The paper's numbers the population is meant to reproduce
+    // (simulation.json "compare", read by simulate --compare-paper).
+    nlohmann::json compare = nlohmann::json::array();
     double screening_pass = 0.97;      // sees the colour plates correctly
     double verification_pass = 0.9;    // understood the tutorial (else judges every action the wrong way round)
     double decline_consent = 0.0;      // declines the consent
@@ -74,5 +83,17 @@ struct SimulationConfig {
 // Overrides fields of `base` from a JSON object (the keys of docs/SIMULATE.md).
 // Returns an error sentence naming the bad field, or empty.
 [[nodiscard]] std::string apply_trainer_json(const nlohmann::json& j, TrainerConfig& base);
+
+// The population the participants are drawn from: `population`, or the
+// fixed mix of `strategies` with everyone's `delay`.
+[[nodiscard]] learner::trainers::TrainerPopulation effective_population(const TrainerConfig& t);
+
+// The study's own trainers: STUDY_DIR/simulation.json applied over `base`
+// when the file exists (`found` says whether it did). Returns an error
+// sentence (unreadable, not JSON, a bad field), or empty.
+[[nodiscard]] std::string apply_study_trainers(const std::filesystem::path& study_dir, TrainerConfig& base, bool& found);
+
+// Reads a JSON file and applies it (--trainers FILE); an error sentence or empty.
+[[nodiscard]] std::string apply_trainer_file(const std::filesystem::path& file, TrainerConfig& base);
 
 } // namespace clicker::simulate

@@ -158,7 +158,8 @@ bool valid_key_name(const std::string& key)
 void parse_learner(const Reader& outer, const json& obj, LearnerSpec& out, std::vector<study::StudyError>& errors)
 {
     const Reader r(errors, outer.at("learner"));
-    r.unknown_keys(obj, {"type", "policy", "strategies", "task_prior", "alpha", "gamma", "epsilon", "script"});
+    r.unknown_keys(obj, {"type", "policy", "strategies", "task_prior", "strategy_prior", "strategy_prior_from", "alpha",
+                         "gamma", "epsilon", "script"});
     const auto kind = choice<LearnerKind>(r, obj, "type",
                                           {{"goal_sabl", LearnerKind::goal_sabl},
                                            {"contextual_sabl", LearnerKind::contextual_sabl},
@@ -265,7 +266,22 @@ void parse_learner(const Reader& outer, const json& obj, LearnerSpec& out, std::
             }
         }
     }
-    out.alpha = r.number(obj, "alpha", 1e-6, 1.0).value_or(out.alpha);
+    if (auto p = choice<StrategyPrior>(r, obj, "strategy_prior",
+                                       {{"reset", StrategyPrior::reset}, {"carry", StrategyPrior::carry}},
+                                       StrategyPrior::reset)) {
+        out.strategy_prior = *p;
+    }
+    if (const json* from = r.find(obj, "strategy_prior_from"); from && !from->is_object()) {
+        r.fail("strategy_prior_from", "expected {\"phase_index\", \"attempt\"} (written by the server)");
+    }
+    if (out.strategy_prior == StrategyPrior::carry &&
+        (out.kind != LearnerKind::goal_sabl || (out.task_prior != TaskPriorSource::language && out.language_dog.empty()))) {
+        r.fail("strategy_prior", "\"carry\" needs a goal_sabl learner whose dog is named (task_prior: "
+                                 "{\"source\": \"language\", \"dog\": NAME}): the prior carries from that dog's previous block");
+    }
+    // M-0 and M+0 default to Loftin's alpha 0.2 (rtloftin/SABL TAMERAgent); the rest to 0.1.
+    const double default_alpha = out.kind == LearnerKind::m0 || out.kind == LearnerKind::m_plus0 ? 0.2 : out.alpha;
+    out.alpha = r.number(obj, "alpha", 1e-6, 1.0).value_or(default_alpha);
     out.gamma = r.number(obj, "gamma", 0.0, 1.0).value_or(out.gamma);
     out.epsilon = r.number(obj, "epsilon", 0.0, 1.0).value_or(out.epsilon);
     if (const json* s = r.find(obj, "script")) {
@@ -290,7 +306,13 @@ void parse_speed(const Reader& outer, const json& obj, learner::speed::SpeedMode
 {
     using learner::speed::SpeedKind;
     const Reader r(errors, outer.at("speed"));
-    r.unknown_keys(obj, {"model", "interval_ms", "theta_f_ms", "theta_s_ms", "centre", "slope", "threshold"});
+    r.unknown_keys(obj, {"model", "interval_ms", "theta_f_ms", "theta_s_ms", "centre", "slope", "threshold", "entropy"});
+    using learner::speed::EntropyBase;
+    if (auto e = choice<EntropyBase>(r, obj, "entropy",
+                                     {{"normalised", EntropyBase::normalised}, {"natural", EntropyBase::natural}},
+                                     EntropyBase::normalised)) {
+        m.entropy = *e;
+    }
     if (auto k = choice<SpeedKind>(r, obj, "model",
                                    {{"fixed", SpeedKind::fixed},
                                     {"linear", SpeedKind::linear},
@@ -305,9 +327,11 @@ void parse_speed(const Reader& outer, const json& obj, learner::speed::SpeedMode
     m.fixed_interval = r.whole(obj, "interval_ms", 100, 60000).value_or(1200) / 1000.0;
     m.theta_fast = r.whole(obj, "theta_f_ms", 100, 60000).value_or(500) / 1000.0;
     m.theta_slow = r.whole(obj, "theta_s_ms", 100, 60000).value_or(2000) / 1000.0;
-    m.sigmoid_centre = r.number(obj, "centre", 0.0, 1.0).value_or(0.5);
+    // A natural entropy reaches ln |A(s)| (ln 5 = 1.61 in Cleanup), so its centre and threshold may lie above 1.
+    const double h_max = m.entropy == EntropyBase::natural ? 3.0 : 1.0;
+    m.sigmoid_centre = r.number(obj, "centre", 0.0, h_max).value_or(0.5);
     m.sigmoid_slope = r.number(obj, "slope", 1e-6, 1000.0).value_or(10.0);
-    m.threshold = r.number(obj, "threshold", 0.0, 1.0).value_or(0.1);
+    m.threshold = r.number(obj, "threshold", 0.0, h_max).value_or(0.1);
     if (m.theta_fast > m.theta_slow) {
         r.fail("theta_f_ms", "the fast interval must not be longer than the slow one (theta_s_ms)");
     }

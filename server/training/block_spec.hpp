@@ -25,6 +25,11 @@ enum class PolicyMode { exact, burlap_2015 };
 // language model) into `given` when the block is assigned, so sessions only
 // ever see uniform or given.
 enum class TaskPriorSource { uniform, given, language };
+// goal_sabl's prior over feedback strategies at a block's start: the block's
+// own priors every time (`reset`), or the strategy posterior the same dog
+// ended its previous block with (`carry`, as the 2015 agent did across
+// episodes); server/language writes the carried values into the block.
+enum class StrategyPrior { reset, carry };
 
 struct StrategySpec {
     std::string name;
@@ -42,7 +47,10 @@ struct LearnerSpec {
     std::map<std::string, double> task_prior_probabilities; // for `given`, by task name
     std::string language_dog;        // `language`: the participant's dog whose model gives the prior
     std::string language_pretrained; // `language`: a study resource the dog's model starts from (empty: fresh)
-    double alpha = 0.1, gamma = 0.95, epsilon = 0.0;         // Q-learning (SfRA/SfAA)
+    StrategyPrior strategy_prior = StrategyPrior::reset;
+    // Learning rate: Q-learning (SfRA/SfAA, Raza et al.: 0.1), TAMER and
+    // COACH 0.1; M-0/M+0 0.2 (Loftin's TAMERAgent default) unless the block sets it.
+    double alpha = 0.1, gamma = 0.95, epsilon = 0.0;
     std::vector<std::string> script;                          // scripted: action names, cycled
 };
 

@@ -84,7 +84,7 @@ std::unique_ptr<learner::Learner> make_learner(const BlockSpec& spec, learner::R
 } // namespace
 
 ChaseAgent::ChaseAgent(const BlockSpec& spec, std::uint64_t seed)
-    : learner_(make_learner(spec, learner::Rng(seed))), task_(learner::Rng(seed ^ arrivals_stream))
+    : entropy_(spec.speed.entropy), learner_(make_learner(spec, learner::Rng(seed))), task_(learner::Rng(seed ^ arrivals_stream))
 {
     if (spec.learner.kind == LearnerKind::isabl) {
         isabl_ = static_cast<lb::ISabl*>(learner_.get());
@@ -99,7 +99,7 @@ Choice ChaseAgent::choose()
     const auto o = task_.current();
     c.distribution = learner_->action_distribution(o);
     c.num_applicable = lch::num_actions;
-    c.entropy = learner::speed::normalised_entropy(c.distribution, c.num_applicable);
+    c.entropy = learner::speed::action_entropy(c.distribution, c.num_applicable, entropy_);
     c.action = learner_->choose_action(o);
     return c;
 }

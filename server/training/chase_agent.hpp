@@ -10,6 +10,7 @@
 
 #include "learner/chase/chase_task.hpp"
 #include "learner/core/learner.hpp"
+#include "learner/speed/entropy.hpp"
 #include "server/training/agent.hpp"
 #include "server/training/block_spec.hpp"
 
@@ -55,6 +56,7 @@ public:
     [[nodiscard]] std::size_t correct_observations() const;
 
 private:
+    learner::speed::EntropyBase entropy_;
     std::unique_ptr<learner::Learner> learner_;
     learner::bandit::ISabl* isabl_ = nullptr; // learner_ when it is I-SABL (its policy is lambda)
     learner::chase::ChaseTask task_;

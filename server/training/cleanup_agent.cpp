@@ -107,7 +107,7 @@ Choice CleanupAgent::choose()
     if (sabl_) {
         c.distribution = sabl_->action_distribution(state_);
         c.num_applicable = plans_->space()->num_applicable(state_);
-        c.entropy = learner::speed::normalised_entropy(c.distribution, c.num_applicable);
+        c.entropy = learner::speed::action_entropy(c.distribution, c.num_applicable, spec_.speed.entropy);
         c.action = sabl_->choose_action(state_);
         return c;
     }
@@ -194,6 +194,21 @@ nlohmann::json CleanupAgent::beliefs() const
     for (std::size_t i = 0; i < sabl_->task_names().size(); ++i) {
         out[sabl_->task_names()[i]] = m[static_cast<Eigen::Index>(i)];
     }
+    return out;
+}
+
+nlohmann::json CleanupAgent::facts() const
+{
+    nlohmann::json out = nlohmann::json::object();
+    if (!sabl_) {
+        return out;
+    }
+    nlohmann::json strategies = nlohmann::json::object();
+    const Eigen::VectorXd m = sabl_->strategy_marginal();
+    for (std::size_t k = 0; k < sabl_->strategies().size(); ++k) {
+        strategies[sabl_->strategies()[k].name] = m[static_cast<Eigen::Index>(k)];
+    }
+    out["strategy_beliefs"] = std::move(strategies);
     return out;
 }
 

@@ -54,6 +54,9 @@ public:
     // On some shortest plan to the target task's goal (goal_sabl with the
     // target among the environment's tasks), else unknown.
     [[nodiscard]] std::optional<bool> optimal(learner::ActionId a) const override;
+    // goal_sabl: {"strategy_beliefs": {name: P(k | F)}}, the strategy
+    // posterior a `carry` block of the same dog starts from (server/language).
+    [[nodiscard]] nlohmann::json facts() const override;
 
     [[nodiscard]] const learner::cleanup::Positions& positions() const { return positions_; }
     [[nodiscard]] const std::string& target_task_name() const { return target_name_; }

@@ -33,7 +33,7 @@ nlohmann::json cell_json(ls::Cell c) { return {{"x", c.x}, {"y", c.y}}; }
 } // namespace
 
 SokobanAgent::SokobanAgent(const BlockSpec& spec, std::uint64_t seed)
-    : world_(ls::raza_layout()),
+    : entropy_(spec.speed.entropy), world_(ls::raza_layout()),
       learner_(learner::shaping::ActionTable(ls::applicable_table(world_), ls::World::num_actions()), config_of(spec),
                learner::Rng(seed)),
       starts_(seed ^ starts_stream)
@@ -46,7 +46,7 @@ Choice SokobanAgent::choose()
     Choice c;
     c.distribution = learner_.action_distribution(state_);
     c.num_applicable = world_.applicable_actions(state_).size();
-    c.entropy = learner::speed::normalised_entropy(c.distribution, c.num_applicable);
+    c.entropy = learner::speed::action_entropy(c.distribution, c.num_applicable, entropy_);
     c.action = learner_.choose_action(state_);
     return c;
 }

@@ -10,6 +10,7 @@
 
 #include "learner/shaping/q_shaping.hpp"
 #include "learner/sokoban/world.hpp"
+#include "learner/speed/entropy.hpp"
 #include "server/training/agent.hpp"
 #include "server/training/block_spec.hpp"
 
@@ -59,6 +60,7 @@ public:
 private:
     [[nodiscard]] nlohmann::json positions_json(learner::StateId s) const;
 
+    learner::speed::EntropyBase entropy_;
     learner::sokoban::World world_;
     learner::shaping::QShaping learner_;
     learner::Rng starts_;

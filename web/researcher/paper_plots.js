@@ -20,13 +20,19 @@ function section(plots, title, ...children) {
   return node;
 }
 
-// One grouped series per condition over the environments.
+// Peng et al. group by the speed a dog ran at (constant fast, constant slow,
+// adaptive), not by counterbalancing cell: each cell mixes a constant and an
+// adaptive dog. blocks.csv's speed_condition is that speed.
+const speedOf = (b) => orBlank(b.speed_condition ?? b.condition);
+const isAdaptive = (b) => !String(b.speed_condition ?? '').startsWith('constant');
+
+// One grouped series per speed condition over the environments.
 function byEnvironmentAndCondition(blocks, value, scale = 1) {
   const environments = [...groupBy(blocks, (b) => orBlank(b.environment)).keys()];
-  const conditions = [...groupBy(blocks, (b) => orBlank(b.condition)).keys()];
+  const conditions = [...groupBy(blocks, speedOf).keys()];
   const series = conditions.map((condition) => {
     const stats = environments.map((env) => meanSe(blocks
-      .filter((b) => orBlank(b.environment) === env && orBlank(b.condition) === condition)
+      .filter((b) => orBlank(b.environment) === env && speedOf(b) === condition)
       .map(value)));
     return {
       label: condition,
@@ -57,7 +63,7 @@ function speedFigures(blocks) {
     const percent = scale === 100 ? { yMin: -5, yMax: 105 } : {}; // a share keeps its full 0-100% axis
     out.push(figure({
       ...percent, title, yLabel, xLabel: 'environment', categories: grouping.environments, series: grouping.series, kind: 'dots',
-      caption: `${title}: mean per environment and condition, error bars one standard error; n = blocks.`,
+      caption: `${title}: mean per environment and speed condition, error bars one standard error; n = blocks.`,
     }));
   }
   // Figure 5, per environment: each metric's condition means as a percentage of the best one.
@@ -74,22 +80,25 @@ function speedFigures(blocks) {
       caption: 'The best condition per metric is 100% (largest accuracy and feedback, smallest time and actions).',
     }));
   });
-  // Figure 6: explicit feedback per step while the agent moved fast or slowly.
-  const groups = [...groupBy(blocks, (b) => `${orBlank(b.environment)} · ${orBlank(b.condition)}`).entries()];
+  // Figure 6: explicit feedback per step while the adaptive agent moved fast
+  // or slowly, with and without the speed instructions, per environment.
+  const adaptive = blocks.filter(isAdaptive);
+  if (adaptive.length === 0) return out;
+  const environments = [...groupBy(adaptive, (b) => orBlank(b.environment)).keys()];
+  const threshold = adaptive.find((b) => b.fast_below_ms !== null)?.fast_below_ms;
   const rate = (rows, fb, steps) => meanSe(rows.map((b) => (b[steps] > 0 ? (b[fb] / b[steps]) * 100 : null)));
-  const fast = groups.map(([, rows]) => rate(rows, 'explicit_feedback_fast', 'fast_steps'));
-  const slow = groups.map(([, rows]) => rate(rows, 'explicit_feedback_slow', 'slow_steps'));
-  const threshold = blocks.find((b) => b.fast_below_ms !== null)?.fast_below_ms;
+  const series = [];
+  for (const condition of groupBy(adaptive, speedOf).keys()) {
+    for (const [speed, fb, steps] of [['fast', 'explicit_feedback_fast', 'fast_steps'], ['slow', 'explicit_feedback_slow', 'slow_steps']]) {
+      const stats = environments.map((env) => rate(adaptive.filter((b) => orBlank(b.environment) === env && speedOf(b) === condition), fb, steps));
+      series.push({ label: `${condition}, ${speed}`, values: stats.map((s) => s.mean), errors: stats.map((s) => s.se), counts: stats.map((s) => s.n) });
+    }
+  }
   out.push(figure({
-    title: 'Figure 6: explicit feedback when fast and when slow',
-    yLabel: 'steps with feedback (%)', xLabel: 'environment · condition',
-    categories: groups.map(([k]) => k),
-    series: [
-      { label: `fast (interval < ${threshold} ms)`, values: fast.map((s) => s.mean), errors: fast.map((s) => s.se), counts: fast.map((s) => s.n) },
-      { label: 'slow', values: slow.map((s) => s.mean), errors: slow.map((s) => s.se), counts: slow.map((s) => s.n) },
-    ],
-    kind: 'dots',
-    caption: 'Per block, the share of fast (or slow) steps that got explicit feedback; mean over blocks, error bars one standard error.',
+    title: 'Figure 6: explicit feedback when the adaptive agent moved fast and when slowly',
+    yLabel: 'steps with feedback (%)', xLabel: 'environment',
+    categories: environments, series, kind: 'dots',
+    caption: `Adaptive-speed blocks: per block, the share of fast steps (interval < ${threshold} ms) and of slow steps that got explicit feedback; mean over blocks, error bars one standard error.`,
   }));
   return out;
 }
@@ -149,6 +158,6 @@ export function paperSections(data) {
   if (kinds.includes('speed')) elements.push(section(plots, 'A Need for Speed (Peng et al.): Figures 4 to 6', ...speedFigures(blocks)));
   if (kinds.includes('strategy')) elements.push(section(plots, 'Learning Something from Nothing (Loftin et al.): Tables I to III', ...strategyTables(blocks, data.switches ?? [])));
   if (kinds.includes('assignment')) elements.push(section(plots, 'Action assignment (Raza et al.): Table 2', ...assignmentTable(data.assignment ?? [])));
-  if (kinds.includes('likert')) elements.push(section(plots, 'Questionnaire answers (Raza et al.: Figures 7 to 11)', ...likertFigures(data.likert ?? [])));
+  if (kinds.includes('likert')) elements.push(section(plots, 'Questionnaire answers (Likert items; Raza et al. Figures 7 to 11)', ...likertFigures(data.likert ?? [])));
   return { elements, plots };
 }

@@ -1,8 +1,10 @@
 // uPlot figures for categorical data: grouped dot plots (means with error
 // bars of one standard error) and grouped bars. Each (category, series)
-// pair gets its own x slot, so groups never overlap; the x axis names the
-// categories. Each figure carries its numbers as a table too, so no reading
-// depends on colour or on seeing the canvas.
+// pair gets its own x slot, so groups never overlap. The categories are
+// named under the plot in page text (wrapped within their group's width, so
+// long commands never run into each other), then the x label; the legend
+// shows each series' colour. Each figure carries its numbers as a table too,
+// so no reading depends on colour or on seeing the canvas.
 import uPlot from '/vendor/uPlot.esm.js';
 import { el, dataTable, formatNumber } from '/researcher/dom.js';
 
@@ -17,6 +19,21 @@ function slots(categories, seriesCount) {
   }
   const centre = (c) => c * width + (seriesCount - 1) / 2;
   return { xs, width, centre };
+}
+
+// One label per category under its group: the groups are evenly spaced,
+// so the labels tile a row, each as wide as its group (positions from the
+// plot's own scale, which does not need the figure to be on the page yet).
+function categoryLabels(u, spec, layout, holder) {
+  holder.replaceChildren();
+  const slot = u.valToPos(layout.width, 'x') - u.valToPos(0, 'x');
+  const first = u.bbox.left / devicePixelRatio + u.valToPos(layout.centre(0), 'x') - slot / 2;
+  holder.style.paddingLeft = `${Math.max(0, first)}px`;
+  for (const name of spec.categories) {
+    const span = el('span', { class: 'plot-category' }, name);
+    span.style.flex = `0 0 ${slot}px`;
+    holder.append(span);
+  }
 }
 
 function errorBars(seriesList, layout) {
@@ -68,20 +85,18 @@ export function figure(spec, width = 520) {
       y: { range: [spec.yMin ?? bottom - 0.05 * ((top - bottom) || 1), spec.yMax ?? (top > 0 ? top * 1.1 : 1)] },
     },
     axes: [
-      {
-        label: spec.xLabel,
-        splits: () => spec.categories.map((_, c) => layout.centre(c)),
-        values: (u, splits) => splits.map((x) => spec.categories[spec.categories.findIndex((_, c) => layout.centre(c) === x)] ?? ''),
-        grid: { show: false },
-      },
-      { label: spec.yLabel },
+      // The category names are page text under the plot (categoryLabels), not canvas ticks.
+      { splits: () => spec.categories.map((_, c) => layout.centre(c)), values: (u, splits) => splits.map(() => ''),
+        grid: { show: false }, size: 12 },
+      { label: spec.yLabel, size: 60 },
     ],
     series: [
       { label: spec.xLabel, value: (u, x) => (x === null ? '' : spec.categories[Math.floor(x / layout.width)] ?? '') },
       ...spec.series.map((series, s) => ({
         label: series.label,
         stroke: palette[s % palette.length],
-        fill: bars ? palette[s % palette.length] : undefined,
+        // Dots draw no path, but the legend marker takes the fill: without it the marker stays blank.
+        fill: palette[s % palette.length],
         width: bars ? 1 : 0,
         paths: bars ?? (() => null),
         points: { show: !bars, size: 9, fill: palette[s % palette.length] },
@@ -89,10 +104,11 @@ export function figure(spec, width = 520) {
       })),
     ],
     legend: { show: spec.series.length > 1 || Boolean(spec.series[0]?.label) },
-    hooks: { draw: [errorBars(spec.series, layout)] },
+    hooks: { draw: [errorBars(spec.series, layout)], ready: [(u) => categoryLabels(u, spec, layout, labels)] },
   };
   const holder = el('div', { class: 'plot', role: 'img', 'aria-label': `${spec.title}: plot; the numbers are in the table below it` });
-  const fig = el('figure', {}, holder);
+  const labels = el('div', { class: 'plot-categories', 'aria-hidden': 'true' });
+  const fig = el('figure', {}, holder, labels, el('p', { class: 'plot-x-label' }, spec.xLabel));
   const plot = new uPlot(options, data, holder);
   const header = [spec.xLabel, ...spec.series.map((s) => s.label || spec.yLabel)];
   const rows = spec.categories.map((category, c) => [category, ...spec.series.map((s) => {

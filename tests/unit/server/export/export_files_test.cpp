@@ -438,22 +438,3 @@ TEST_F(ExportFiles, ProgressCountsRowsOfEveryFile)
     EXPECT_EQ(last["events.csv"], (std::pair<std::size_t, std::size_t>{7, 7}));
     EXPECT_EQ(last["payments.csv"], (std::pair<std::size_t, std::size_t>{2, 2}));
 }
-
-TEST(MapIsTarget, OnlyAStrictMaximumCounts)
-{
-    EXPECT_EQ(map_is_target(R"({"blue":0.6,"green":0.4})", "blue"), true);
-    EXPECT_EQ(map_is_target(R"({"blue":0.4,"green":0.6})", "blue"), false);
-    EXPECT_EQ(map_is_target(R"({"blue":0.5,"green":0.5})", "blue"), false); // a tie is not learned
-    EXPECT_EQ(map_is_target(R"({"blue":1})", "blue"), true);
-    EXPECT_EQ(map_is_target(R"({"green":1})", "blue"), std::nullopt); // the target is not a hypothesis
-    EXPECT_EQ(map_is_target("not json", "blue"), std::nullopt);
-    EXPECT_EQ(map_is_target("[0.5]", "blue"), std::nullopt);
-    EXPECT_EQ(map_is_target("{}", "blue"), std::nullopt);
-    // Spacing, exponents, escapes and non-numbers read the same (the last two
-    // through the full JSON parser).
-    EXPECT_EQ(map_is_target(R"( { "blue" : 6e-1 , "green" : 4E-1 } )", "blue"), true);
-    EXPECT_EQ(map_is_target(R"({"blue":0.6,"gr\"een":0.7})", "blue"), false);
-    EXPECT_EQ(map_is_target(R"({"b\u006cue":0.6,"green":0.4})", "blue"), true);
-    EXPECT_EQ(map_is_target(R"({"blue":0.6,"green":null})", "blue"), false);
-    EXPECT_EQ(map_is_target(R"({"blue":0.6,"green":0.4} x)", "blue"), std::nullopt);
-}

@@ -291,3 +291,57 @@ TEST_F(LanguageGatewayTest, APretrainedDogStartsFromTheStudysModel)
 }
 
 } // namespace
+
+// "strategy_prior": "carry": a dog's block starts from the strategy
+// posterior its previous block ended with (here 0.2 / 0.5 / 0.3 over the
+// 2015 set, renormalised over the block's strategies); its first block, a
+// `reset` block and another dog keep their own priors.
+TEST_F(LanguageGatewayTest, ACarryBlockStartsFromTheDogsLastStrategyPosterior)
+{
+    const auto carry_block = [](const std::string& dog, int phase, const char* rule = "carry") {
+        TrainingAssignment a = language_block(dog, phase);
+        a.block["learner"]["strategy_prior"] = rule;
+        return a;
+    };
+    const auto priors = [](const TrainingAssignment& a) {
+        std::map<std::string, double> out;
+        for (const auto& s : a.block["learner"].value("strategies", json::array())) {
+            out[s["name"].get<std::string>()] = s["prior"].get<double>();
+        }
+        return out;
+    };
+    LanguageGateway gateway(engine_, resources_, *writer_);
+    engine_.current = carry_block("first", 3);
+    const auto first = gateway.current_training("token");
+    EXPECT_FALSE(first->block["learner"].contains("strategy_prior_from")); // nothing to carry yet
+    EXPECT_TRUE(priors(*first).empty());                                 // the block's own (the 2015 set)
+    TrainingOutcome outcome = believed_blue();
+    outcome.summary["strategy_beliefs"] = {{"balanced", 0.2}, {"R+/P-", 0.5}, {"R-/P+", 0.3}};
+    finish(gateway, *first, outcome);
+
+    engine_.current = carry_block("first", 4);
+    const auto second = gateway.current_training("token");
+    const auto p = priors(*second);
+    ASSERT_EQ(p.size(), 3u);
+    EXPECT_DOUBLE_EQ(p.at("balanced"), 0.2);
+    EXPECT_DOUBLE_EQ(p.at("R+/P-"), 0.5);
+    EXPECT_DOUBLE_EQ(p.at("R-/P+"), 0.3);
+    EXPECT_EQ(second->block["learner"]["strategy_prior_from"], (json{{"phase_index", 3}, {"attempt", 0}}));
+    // The carried block is still a valid block.
+    EXPECT_TRUE(clicker::training::parse_block(second->block, "/b").errors.empty());
+
+    // Two strategies listed: the carried values renormalised over them (0.2 / 0.7, 0.5 / 0.7).
+    TrainingAssignment two = carry_block("first", 5);
+    two.block["learner"]["strategies"] = json::array(
+        {{{"name", "balanced"}, {"mu_plus", 0.75}, {"mu_minus", 0.75}, {"epsilon", 0.1}, {"prior", 0.5}},
+         {{"name", "R+/P-"}, {"mu_plus", 0.75}, {"mu_minus", 0.85}, {"epsilon", 0.1}, {"prior", 0.5}}});
+    engine_.current = two;
+    const auto p2 = priors(*gateway.current_training("token"));
+    EXPECT_DOUBLE_EQ(p2.at("balanced"), 0.2 / 0.7);
+    EXPECT_DOUBLE_EQ(p2.at("R+/P-"), 0.5 / 0.7);
+
+    engine_.current = carry_block("first", 6, "reset");
+    EXPECT_TRUE(priors(*gateway.current_training("token")).empty());
+    engine_.current = carry_block("second", 7);
+    EXPECT_FALSE(gateway.current_training("token")->block["learner"].contains("strategy_prior_from"));
+}

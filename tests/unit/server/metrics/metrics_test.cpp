@@ -1,18 +1,54 @@
 #include "server/metrics/block_metrics.hpp"
+#include "server/metrics/map_task.hpp"
 #include "server/metrics/strategy_estimate.hpp"
 
 #include <gtest/gtest.h>
 
 using namespace clicker::metrics;
 
-TEST(FirstOptimal, TheFirstStepFromWhichTheMapTaskStaysTheTarget)
+// The paper's "first discovers an optimal policy": the first step whose MAP task is the target.
+TEST(FirstOptimal, TheFirstStepWhoseMapTaskIsTheTarget)
 {
     EXPECT_EQ(first_optimal_step({}), std::nullopt);
     EXPECT_EQ(first_optimal_step({false, false}), std::nullopt);
-    EXPECT_EQ(first_optimal_step({true, false}), std::nullopt); // lost again at the end
+    EXPECT_EQ(first_optimal_step({true, false}), 0u); // lost again later: still discovered at 0
     EXPECT_EQ(first_optimal_step({true, true, true}), 0u);
+    EXPECT_EQ(first_optimal_step({false, true, false, true, true}), 1u);
+}
+
+// The other reading: the step from which it stays the target to the end.
+TEST(StableOptimal, TheFirstStepFromWhichTheMapTaskStaysTheTarget)
+{
+    EXPECT_EQ(stable_optimal_step({}), std::nullopt);
+    EXPECT_EQ(stable_optimal_step({false, false}), std::nullopt);
+    EXPECT_EQ(stable_optimal_step({true, false}), std::nullopt); // lost again at the end
+    EXPECT_EQ(stable_optimal_step({true, true, true}), 0u);
     // Optimal at 1, lost at 2, optimal again from 3 on: the answer is 3.
-    EXPECT_EQ(first_optimal_step({false, true, false, true, true}), 3u);
+    EXPECT_EQ(stable_optimal_step({false, true, false, true, true}), 3u);
+}
+
+// One tie rule for blocks.csv, simulate --table and the dashboard: the
+// strict maximum. (simulate --table used to take the first task in key
+// order among equals, so a tie counted as learned when the target's name
+// sorted first.)
+TEST(MapVerdict, StrictMaximumWithTiesReported)
+{
+    EXPECT_EQ(map_verdict(R"({"blue":0.6,"green":0.4})", "blue"), MapVerdict::target);
+    EXPECT_EQ(map_verdict(R"({"blue":0.4,"green":0.6})", "blue"), MapVerdict::other);
+    EXPECT_EQ(map_verdict(R"({"blue":0.5,"green":0.5})", "blue"), MapVerdict::tie); // "blue" sorts first: still a tie
+    EXPECT_EQ(map_verdict(R"({"a":0.25,"blue":0.25,"c":0.5})", "blue"), MapVerdict::other);
+    EXPECT_EQ(map_verdict(R"({"a":0.4,"blue":0.4,"c":0.2})", "blue"), MapVerdict::tie);
+    EXPECT_EQ(map_verdict(R"({"blue":1})", "blue"), MapVerdict::target);
+    EXPECT_EQ(map_verdict(R"({"green":1})", "blue"), MapVerdict::unknown); // the target is not a hypothesis
+    EXPECT_EQ(map_verdict("not json", "blue"), MapVerdict::unknown);
+    EXPECT_EQ(map_verdict("[0.5]", "blue"), MapVerdict::unknown);
+    EXPECT_EQ(map_verdict("{}", "blue"), MapVerdict::unknown);
+    // The fast reader and the full parser agree: spaces, exponents, escapes, non-numbers.
+    EXPECT_EQ(map_verdict(R"( { "blue" : 6e-1 , "green" : 4E-1 } )", "blue"), MapVerdict::target);
+    EXPECT_EQ(map_verdict(R"({"blue":0.6,"gr\"een":0.7})", "blue"), MapVerdict::other);
+    EXPECT_EQ(map_verdict(R"({"b\u006cue":0.5,"green":0.5})", "blue"), MapVerdict::tie);
+    EXPECT_EQ(map_verdict(R"({"blue":0.6,"green":null})", "blue"), MapVerdict::other);
+    EXPECT_EQ(map_verdict(R"({"blue":0.6,"green":0.4} x)", "blue"), MapVerdict::unknown);
 }
 
 TEST(BlockMetrics, HandComputedBlock)
@@ -26,19 +62,25 @@ TEST(BlockMetrics, HandComputedBlock)
     const BlockMetrics m = block_metrics(steps, 1250);
     EXPECT_EQ(m.total_actions, 6u);
     EXPECT_TRUE(m.trained);
-    EXPECT_EQ(m.first_optimal_step, 3u);
-    EXPECT_EQ(m.actions_to_optimal, 4u);
-    EXPECT_EQ(m.wall_time_to_optimal_us, 3'000'000); // 4.0 s - 1.0 s
+    EXPECT_EQ(m.first_optimal_step, 1u); // first discovered at step 1
+    EXPECT_EQ(m.actions_to_optimal, 2u);
+    EXPECT_EQ(m.wall_time_to_optimal_us, 500'000); // 1.5 s - 1.0 s
+    EXPECT_EQ(m.stable_optimal_step, 3u); // kept from step 3 on
+    EXPECT_EQ(m.actions_to_stable_optimal, 4u);
+    EXPECT_EQ(m.wall_time_to_stable_optimal_us, 3'000'000); // 4.0 s - 1.0 s
+    EXPECT_EQ(m.map_ties, 0u);
     EXPECT_EQ(m.explicit_feedback, 4u);
     EXPECT_EQ(m.explicit_feedback_fast, 2u);
     EXPECT_EQ(m.explicit_feedback_slow, 2u);
     EXPECT_EQ(m.fast_steps, 3u);
     EXPECT_EQ(m.slow_steps, 3u);
 
-    const BlockMetrics untrained = block_metrics({{0, 500, 0, true}, {1, 500, 0, false}}, 1250);
+    const BlockMetrics untrained = block_metrics({{0, 500, 0, true}, {1, 500, 0, false, true}}, 1250);
     EXPECT_FALSE(untrained.trained);
-    EXPECT_FALSE(untrained.actions_to_optimal);
-    EXPECT_FALSE(untrained.wall_time_to_optimal_us);
+    EXPECT_EQ(untrained.actions_to_optimal, 1u); // discovered at step 0, lost at step 1
+    EXPECT_FALSE(untrained.actions_to_stable_optimal);
+    EXPECT_FALSE(untrained.wall_time_to_stable_optimal_us);
+    EXPECT_EQ(untrained.map_ties, 1u);
     EXPECT_FALSE(block_metrics({}, 1250).trained);
 }
 

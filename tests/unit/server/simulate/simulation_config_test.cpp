@@ -82,3 +82,75 @@ TEST(SimulationConfig, ChaseAndActionAssignmentSettingsHaveDefaultsAndAreChecked
     EXPECT_EQ(apply_trainer_json(json::parse(R"({"action_assignment": [0.1]})"), t),
               "action_assignment: expected {error_rate, suggest_rate, practice_error_rate, input_seconds}");
 }
+
+// A population (docs/SIMULATE.md, "Trainer populations") is read with every
+// field, and a bad field is named with its path.
+TEST(SimulationConfig, PopulationsAreReadAndBadFieldsNamed)
+{
+    auto t = default_trainers();
+    const auto j = nlohmann::json::parse(R"({
+      "population": {
+        "types": [{"name": "R+/P-", "class": "R+/P-", "share": 2, "reward": {"mean": 0.8, "sd": 0.1}, "punish": 0.1},
+                  {"name": "quiet", "reward": 0.05}],
+        "epsilon": {"mean": 0.085, "sd": 0.05},
+        "silent": {"share": 0.05, "factor": 0.02},
+        "delay": {"shape": 2, "mean_seconds": [0.54, 1.09], "clip": [0.2, 2]},
+        "speed": {"fast_ms": 500, "slow_ms": 2000, "fast_factor": 0.8},
+        "switches": {"rows": {"R+/P-": {"R+/P+": 10, "R+/P-": 52}}, "after_steps": [10, 60]},
+        "action_assignment": {"correctness_gain": 0.067}
+      },
+      "compare": [{"kind": "trainer_error", "value": 0.085}]
+    })");
+    ASSERT_EQ(clicker::simulate::apply_trainer_json(j, t), "");
+    ASSERT_TRUE(t.population);
+    const auto& p = *t.population;
+    ASSERT_EQ(p.types.size(), 2u);
+    EXPECT_EQ(p.types[0].strategy_class, "R+/P-");
+    EXPECT_DOUBLE_EQ(p.types[0].share, 2.0);
+    EXPECT_DOUBLE_EQ(p.types[0].punish->mean, 0.1);
+    EXPECT_FALSE(p.types[1].punish); // the same chance as reward
+    EXPECT_DOUBLE_EQ(*p.delay.mean_max, 1.09);
+    EXPECT_DOUBLE_EQ(p.speed.fast_factor, 0.8);
+    EXPECT_DOUBLE_EQ(p.drift.rows.at("R+/P-").at("R+/P+"), 10.0);
+    EXPECT_DOUBLE_EQ(p.action_assignment->correctness_gain, 0.067);
+    EXPECT_EQ(t.compare.size(), 1u);
+    // The population drives the participants, not the fixed mix.
+    EXPECT_EQ(clicker::simulate::effective_population(t).types.size(), 2u);
+
+    const std::vector<std::pair<std::string, std::string>> bad{
+        {R"({"population": {"types": []}})", "population/types: expected a non-empty list"},
+        {R"({"population": {"types": [{"name": "a", "reward": {"mean": 0.1, "sd": 0.4}}]}})", "population/types/0/reward: "},
+        {R"({"population": {"types": [{"name": "a", "reward": 0.5, "class": "R+"}]}})", "population/types/0/class: "},
+        {R"({"population": {"types": [{"name": "a", "reward": 0.5}], "speed": {"fast_factor": 2}}})",
+         "population/speed/fast_factor: "},
+        {R"({"population": {"types": [{"name": "a", "reward": 0.5}]}, "strategies": []})", "strategies: give either"},
+        {R"({"compare": {}})", "compare: expected a list"},
+    };
+    for (const auto& [text, start] : bad) {
+        auto u = default_trainers();
+        const std::string e = clicker::simulate::apply_trainer_json(nlohmann::json::parse(text), u);
+        EXPECT_EQ(e.rfind(start, 0), 0u) << text << " gave: " << e;
+    }
+}
+
+// Every shipped study's simulation.json reads, and its comparisons name the paper.
+TEST(SimulationConfig, EveryShippedStudysTrainersRead)
+{
+    int found_files = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(CLICKER_SOURCE_DIR) / "studies")) {
+        auto t = default_trainers();
+        bool found = false;
+        EXPECT_EQ(clicker::simulate::apply_study_trainers(entry.path(), t, found), "") << entry.path();
+        EXPECT_TRUE(found) << entry.path() << " has no simulation.json";
+        if (!found) {
+            continue;
+        }
+        ++found_files;
+        EXPECT_TRUE(t.population) << entry.path();
+        EXPECT_FALSE(t.compare.empty()) << entry.path();
+        for (const auto& c : t.compare) {
+            EXPECT_FALSE(c.value("source", "").empty()) << entry.path() << ": " << c.dump();
+        }
+    }
+    EXPECT_EQ(found_files, 7);
+}
