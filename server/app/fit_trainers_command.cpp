@@ -309,15 +309,26 @@ int run(const cli::ParsedArgs& args)
         }
     }
     const auto round3 = [](double x) { return std::round(x * 1e4) / 1e4; };
+    // Per trainer, averaged: what the population describes (people), whatever
+    // the study's stop rule makes each of them train for (pooled over steps,
+    // the 2015 sessions that ran longest would decide the rates).
+    const lt::StepRates per_trainer = mean_over_trainers(trainers);
     kept.push_back({{"kind", "per_step_rates"},
+                    {"average", "trainers"},
                     {"source", "the 2015 logs (" + std::to_string(sessions) + " sessions, " + std::to_string(trainers.size()) +
-                                   " trainers, " + std::to_string(all.steps()) + " labelled steps), pooled; clicker fit-trainers"},
+                                   " trainers, " + std::to_string(all.steps()) +
+                                   " labelled steps), each trainer's rates averaged; clicker fit-trainers"},
                     {"tolerance", 0.03},
-                    {"rates", {{"feedback", round3(pooled.feedback)},
-                               {"reward_if_right", round3(pooled.reward_if_right)},
-                               {"punish_if_right", round3(pooled.punish_if_right)},
-                               {"reward_if_wrong", round3(pooled.reward_if_wrong)},
-                               {"punish_if_wrong", round3(pooled.punish_if_wrong)}}}});
+                    {"rates", {{"feedback", round3(per_trainer.feedback)},
+                               {"reward_if_right", round3(per_trainer.reward_if_right)},
+                               {"punish_if_right", round3(per_trainer.punish_if_right)},
+                               {"reward_if_wrong", round3(per_trainer.reward_if_wrong)},
+                               {"punish_if_wrong", round3(per_trainer.punish_if_wrong)}}},
+                    {"pooled_over_steps", {{"feedback", round3(pooled.feedback)},
+                                           {"reward_if_right", round3(pooled.reward_if_right)},
+                                           {"punish_if_right", round3(pooled.punish_if_right)},
+                                           {"reward_if_wrong", round3(pooled.reward_if_wrong)},
+                                           {"punish_if_wrong", round3(pooled.punish_if_wrong)}}}});
     file["compare"] = kept;
     json source = file.contains("source") && file["source"].is_object() ? file["source"] : json::object();
     source["population"] = "clicker fit-trainers over " + std::to_string(sessions) + " 2015 sessions (" +

@@ -135,53 +135,87 @@ void trainer_error(const Blocks& b, const json& e, std::vector<ComparisonRow>& o
                    std::nullopt, n, text(e, "source")});
 }
 
+// A participant's scored steps by label and credited feedback: [right][punish, none, reward].
+struct LabelCounts {
+    std::size_t c[2][3] = {{0, 0, 0}, {0, 0, 0}};
+    [[nodiscard]] std::size_t right() const { return c[1][0] + c[1][1] + c[1][2]; }
+    [[nodiscard]] std::size_t wrong() const { return c[0][0] + c[0][1] + c[0][2]; }
+    // name -> (count, of how many steps)
+    [[nodiscard]] std::map<std::string, std::pair<std::size_t, std::size_t>> rates() const
+    {
+        return {{"feedback", {c[1][0] + c[1][2] + c[0][0] + c[0][2], right() + wrong()}},
+                {"reward_if_right", {c[1][2], right()}},
+                {"punish_if_right", {c[1][0], right()}},
+                {"reward_if_wrong", {c[0][2], wrong()}},
+                {"punish_if_wrong", {c[0][0], wrong()}}};
+    }
+};
+
 void per_step_rates(SQLite::Database& db, const std::string& study, const json& e, std::vector<ComparisonRow>& out)
 {
     const auto rates = e.find("rates");
     if (rates == e.end() || !rates->is_object()) {
         throw std::runtime_error("compare: a per_step_rates entry needs \"rates\": {name: rate}");
     }
-    // Scored steps of the study's Cleanup blocks by the action's label and the credited feedback.
-    SQLite::Statement q(db, "SELECT t.optimal, t.credited_value, COUNT(*) FROM training_steps t "
+    // "trainers" (default): each participant's own rates, averaged over the
+    // participants, as the population describes people whatever the stop
+    // rule makes them train for; "steps": pooled over every step.
+    const std::string average = e.value("average", std::string("trainers"));
+    if (average != "trainers" && average != "steps") {
+        throw std::runtime_error("compare: per_step_rates \"average\" is \"trainers\" or \"steps\"");
+    }
+    // Scored steps of the study's Cleanup blocks by participant, label and credited feedback.
+    SQLite::Statement q(db, "SELECT s.participant_id, t.optimal, t.credited_value, COUNT(*) FROM training_steps t "
                             "JOIN training_sessions s ON s.session_id = t.session_id "
                             "JOIN participants p ON p.participant_id = s.participant_id "
                             "WHERE p.study = ? AND json_extract(s.block, '$.domain') = 'cleanup' "
-                            "AND t.optimal IS NOT NULL GROUP BY t.optimal, t.credited_value");
+                            "AND t.optimal IS NOT NULL GROUP BY s.participant_id, t.optimal, t.credited_value");
     q.bind(1, study);
-    std::size_t c[2][3] = {{0, 0, 0}, {0, 0, 0}}; // [right][punish, none, reward]
+    std::map<std::string, LabelCounts> by_participant;
+    LabelCounts all;
     while (q.executeStep()) {
-        const int right = q.getColumn(0).getInt() == 1 ? 1 : 0;
-        const int f = q.getColumn(1).getInt();
-        c[right][f > 0 ? 2 : f < 0 ? 0 : 1] += static_cast<std::size_t>(q.getColumn(2).getInt64());
+        const int right = q.getColumn(1).getInt() == 1 ? 1 : 0;
+        const int f = q.getColumn(2).getInt();
+        const auto n = static_cast<std::size_t>(q.getColumn(3).getInt64());
+        by_participant[q.getColumn(0).getString()].c[right][f > 0 ? 2 : f < 0 ? 0 : 1] += n;
+        all.c[right][f > 0 ? 2 : f < 0 ? 0 : 1] += n;
     }
-    const std::size_t right = c[1][0] + c[1][1] + c[1][2];
-    const std::size_t wrong = c[0][0] + c[0][1] + c[0][2];
-    const std::map<std::string, std::pair<std::size_t, std::size_t>> measured{
-        {"feedback", {c[1][0] + c[1][2] + c[0][0] + c[0][2], right + wrong}},
-        {"reward_if_right", {c[1][2], right}},
-        {"punish_if_right", {c[1][0], right}},
-        {"reward_if_wrong", {c[0][2], wrong}},
-        {"punish_if_wrong", {c[0][0], wrong}},
-    };
+    const auto pooled = all.rates();
     for (const auto& [name, paper] : rates->items()) {
-        const auto m = measured.find(name);
-        if (m == measured.end()) {
+        const auto m = pooled.find(name);
+        if (m == pooled.end()) {
             throw std::runtime_error("compare: per_step_rates has no rate \"" + name + "\"");
         }
-        out.push_back({"per_step_rates", name, paper.get<double>(), share(m->second.first, m->second.second),
-                       tolerance_of(e, 0.03), std::nullopt, m->second.second, text(e, "source")});
+        ComparisonRow r{"per_step_rates", name + (average == "trainers" ? " (mean over trainers)" : " (pooled)"),
+                        paper.get<double>(), std::nullopt, tolerance_of(e, 0.03), std::nullopt, 0, text(e, "source")};
+        if (average == "steps") {
+            r.simulated = share(m->second.first, m->second.second);
+            r.n = m->second.second;
+        } else {
+            double sum = 0.0;
+            for (const auto& [participant, counts] : by_participant) {
+                const auto [k, of] = counts.rates().at(name);
+                if (of > 0) {
+                    sum += static_cast<double>(k) / static_cast<double>(of);
+                    ++r.n;
+                }
+            }
+            if (r.n > 0) {
+                r.simulated = sum / static_cast<double>(r.n);
+            }
+        }
+        out.push_back(r);
     }
 }
 
-std::string format(const std::optional<double>& v, int decimals = 3)
+std::string format(double v)
 {
-    if (!v) {
-        return "-";
-    }
     char buf[32];
-    std::snprintf(buf, sizeof buf, "%.*f", decimals, *v);
+    std::snprintf(buf, sizeof buf, "%.3f", v);
     return buf;
 }
+
+std::string format(const std::optional<double>& v) { return v ? format(*v) : std::string("-"); }
 
 } // namespace
 
@@ -245,10 +279,9 @@ std::string format_comparison(const std::vector<ComparisonRow>& rows)
     o << "| measure | paper | simulated | difference | allowed | within | n | source |\n"
          "|---|---:|---:|---:|---|---|---:|---|\n";
     for (const auto& r : rows) {
-        const std::optional<double> diff =
-            r.simulated && r.paper ? std::optional<double>(*r.simulated - *r.paper) : std::nullopt;
-        const std::string allowed = r.minimum ? ">= " + format(r.minimum) : "+/- " + format(r.tolerance);
-        o << "| " << r.measure << " | " << format(r.paper) << " | " << format(r.simulated) << " | " << format(diff)
+        const std::string diff = r.simulated && r.paper ? format(*r.simulated - *r.paper) : std::string("-");
+        const std::string allowed = r.minimum ? ">= " + format(*r.minimum) : "+/- " + format(r.tolerance);
+        o << "| " << r.measure << " | " << format(r.paper) << " | " << format(r.simulated) << " | " << diff
           << " | " << allowed << " | " << (r.within() ? "yes" : "**no**") << " | " << r.n << " | " << r.source << " |\n";
     }
     return o.str();

@@ -19,7 +19,9 @@
 //                    "minus"; "value", and "min": the least it must be);
 //   per_step_rates   the 2015 logs (clicker fit-trainers): per-step rates over
 //                    the scored steps of Cleanup blocks ("rates": {feedback,
-//                    reward_if_right, punish_if_right, reward_if_wrong, punish_if_wrong}).
+//                    reward_if_right, punish_if_right, reward_if_wrong,
+//                    punish_if_wrong}), each participant's own averaged
+//                    ("average": "trainers", the default) or pooled ("steps").
 
 #include <nlohmann/json.hpp>
 

@@ -13,6 +13,7 @@ foreach(name
     training_pause
     researcher_dashboard
     researcher_stats
+    researcher_plots
     flow
     flow_mturk
     training_chase

@@ -4,8 +4,10 @@
 // their rules say (two wins and two losses; seven right answers in a row,
 // each practice of the method trained next), every training block runs its
 // 200 steps with presses (SfRA) or suggestions (SfAA) scored against the
-// optimal moves at the simulated trainer's rates, Q1-Q7 are answered, and
-// `clicker export` writes every row it stores.
+// optimal moves, the simulated trainers (the study's simulation.json) give
+// Raza et al.'s Table 2 feedback rates and correctness within 10 points with
+// SfAA at least 4 points more correct than SfRA (H1), Q1-Q7 are answered,
+// and `clicker export` writes every row it stores.
 #include "server/simulate/learner_table.hpp"
 #include "server/simulate/simulation.hpp"
 #include "../../unit/server/temp_dir.hpp"
@@ -22,7 +24,7 @@ using clicker::testing::count;
 TEST(ActionAssignmentSimulation, TwoHundredParticipantsLeaveEveryRowAndExportCompletely)
 {
     const auto dir = clicker::testing::fresh_temp_dir("aa200");
-    auto c = clicker::testing::shipped_study("action-assignment", dir / "study.sqlite", 200, 31); // practice error 0.1, SfAA error 0.1, suggests 80% of the time
+    auto c = clicker::testing::shipped_study("action-assignment", dir / "study.sqlite", 200, 31); // practice error 0.1
     const auto result = simulate::run_simulation(c);
     ASSERT_TRUE(result.problems.empty()) << result.problems.front();
     EXPECT_EQ(result.protocol_errors, 0) << result.first_protocol_error;
@@ -83,18 +85,14 @@ TEST(ActionAssignmentSimulation, TwoHundredParticipantsLeaveEveryRowAndExportCom
     EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_suggestions g JOIN training_sessions s USING (session_id) "
                         "WHERE json_extract(s.block, '$.learner.type') <> 'q_sfaa'"),
               0);
-    // SfRA: Loftin's epsilon (0.1) of the presses misjudge; exit steps get none.
-    EXPECT_GT(result.presses, 200 * 200 / 10);
+    // SfRA: exit steps get no press.
+    EXPECT_GT(result.presses, 200 * 200 / 2);
     EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_feedback f JOIN training_steps t ON t.session_id = f.session_id "
                         "AND t.step_index = f.shown_step WHERE t.action = 'exit'"),
               0);
-    EXPECT_NEAR(db.execAndGet("SELECT AVG(correct) FROM training_feedback").getDouble(), 0.9, 0.03);
-    // SfAA: a suggestion in about 80% of the windows, 90% of them optimal
-    // (a late one, past its window, is scored in the state then on screen).
-    const int suggestions = count(db, "SELECT COUNT(*) FROM training_suggestions");
-    EXPECT_GT(suggestions, 200 * 200 * 7 / 10);
-    EXPECT_LT(suggestions, 200 * 200 * 85 / 100);
-    EXPECT_NEAR(db.execAndGet("SELECT AVG(correct) FROM training_suggestions").getDouble(), 0.9, 0.03);
+    // Raza et al. Table 2 and H1, measured as blocks.csv measures them (a late
+    // suggestion, past its window, is scored in the state then on screen).
+    clicker::testing::expect_paper_statistics(c, "action-assignment");
 
     // Q1-Q7 and the two attention checks: everything but the optional Q7 answered.
     EXPECT_EQ(count(db, "SELECT COUNT(DISTINCT participant_id) FROM survey_responses"), 200);
@@ -112,9 +110,9 @@ TEST(ActionAssignmentSimulation, TwoHundredParticipantsLeaveEveryRowAndExportCom
         EXPECT_DOUBLE_EQ(row.mean_steps, 200.0) << row.learner;
         ASSERT_TRUE(row.mean_wins && row.mean_losses && row.correct_share) << row.learner;
         EXPECT_FALSE(row.mean_accuracy) << row.learner;
-        EXPECT_NEAR(*row.correct_share, 0.9, 0.03) << row.learner;
+        EXPECT_GT(*row.correct_share, 0.7) << row.learner;
     }
-    EXPECT_GT(table[0].mean_inputs, table[1].mean_inputs); // suggestions in 80% of the windows, presses in about 20%
+    EXPECT_GT(*table[0].correct_share, *table[1].correct_share); // SfAA more correct than SfRA (H1)
 
     std::map<std::string, int> analysis;
     clicker::testing::expect_complete_export(c.db_file, dir,

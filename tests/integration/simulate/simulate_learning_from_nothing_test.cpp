@@ -3,8 +3,10 @@
 // participant completes, the four orders fill evenly, every row a
 // participant leaves is there (consent, survey answers, strategy prompts,
 // four training sessions with steps, renders and scored presses, the bonus
-// rule's verdict), the simulated trainer judges as Loftin's model says and
-// stops by its rule, and `clicker export` writes every row it stores.
+// rule's verdict), the simulated trainers (the study's simulation.json:
+// Loftin et al.'s Table I shares, epsilon 0.085, Table II switches) show the
+// paper's strategy shares within 10 points and its trainer error within
+// 0.03, stop by their rule, and `clicker export` writes every row it stores.
 #include "server/simulate/learner_table.hpp"
 #include "server/simulate/simulation.hpp"
 #include "../../unit/server/temp_dir.hpp"
@@ -22,11 +24,9 @@ using clicker::testing::count;
 TEST(LearningFromNothingSimulation, TwoHundredParticipantsLeaveEveryRowAndExportCompletely)
 {
     const auto dir = clicker::testing::fresh_temp_dir("lfn200");
+    // The study's trainers: everyone understood the tutorial (verification_pass 1),
+    // so the finish rule's run of right actions is a run of optimal steps.
     auto c = clicker::testing::shipped_study("learning-from-nothing", dir / "study.sqlite", 200, 21);
-    // Everyone understood the tutorial, so every press should be right but
-    // for Loftin's epsilon (0.1 in each default strategy), and the finish
-    // rule's run of right actions is a run of optimal steps.
-    c.trainers.verification_pass = 1.0;
     const auto result = simulate::run_simulation(c);
     ASSERT_TRUE(result.problems.empty()) << result.problems.front();
     EXPECT_EQ(result.protocol_errors, 0) << result.first_protocol_error;
@@ -65,9 +65,8 @@ TEST(LearningFromNothingSimulation, TwoHundredParticipantsLeaveEveryRowAndExport
     EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_suggestions"), 0);
     EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_steps WHERE optimal IS NULL"), 0);
     EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_feedback WHERE correct IS NULL"), 0);
-    // Loftin's model: a press is right unless the trainer misjudged (epsilon 0.1).
-    const double right = db.execAndGet("SELECT AVG(correct) FROM training_feedback").getDouble();
-    EXPECT_NEAR(right, 0.9, 0.02);
+    // Loftin et al. Table I and section V.C, measured as blocks.csv measures them.
+    clicker::testing::expect_paper_statistics(c, "learning-from-nothing");
     // The stopping rule: patience (150 steps; the finish is pressed one response
     // delay later, within the next window at the latest), or a run of ten
     // optimal actions just before the finish.
@@ -94,7 +93,7 @@ TEST(LearningFromNothingSimulation, TwoHundredParticipantsLeaveEveryRowAndExport
         EXPECT_EQ(row.blocks, 200) << row.learner;
         ASSERT_TRUE(row.mean_accuracy && row.correct_share) << row.learner;
         EXPECT_GT(*row.mean_accuracy, 0.25) << row.learner; // better than a random policy
-        EXPECT_NEAR(*row.correct_share, 0.9, 0.03) << row.learner;
+        EXPECT_GT(*row.correct_share, 0.8) << row.learner; // a press is right unless the trainer erred (mean 0.085)
         EXPECT_FALSE(row.mean_wins) << row.learner;
     }
 

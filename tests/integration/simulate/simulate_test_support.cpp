@@ -1,10 +1,12 @@
 #include "simulate_test_support.hpp"
 
 #include "server_process.hpp"
+#include "server/simulate/paper_comparison.hpp"
 
 #include <gtest/gtest.h>
 
 
+#include <iostream>
 #include <regex>
 
 namespace clicker::testing {
@@ -46,7 +48,22 @@ simulate::SimulationConfig shipped_study(const std::string& study, const std::fi
     c.participants = participants;
     c.seed = seed;
     c.trainers = simulate::default_trainers();
+    bool found = false;
+    const std::string error = simulate::apply_study_trainers(c.study_dir, c.trainers, found);
+    EXPECT_EQ(error, "");
+    EXPECT_TRUE(found) << study << " has no simulation.json";
     return c;
+}
+
+void expect_paper_statistics(const simulate::SimulationConfig& c, const std::string& study_name)
+{
+    ASSERT_FALSE(c.trainers.compare.empty());
+    const auto rows = simulate::compare_with_paper(c.db_file, study_name, c.trainers.compare);
+    const std::string table = simulate::format_comparison(rows);
+    for (const auto& r : rows) {
+        EXPECT_TRUE(r.within()) << r.measure << " (" << r.source << ")\n" << table;
+    }
+    std::cout << table;
 }
 
 } // namespace clicker::testing

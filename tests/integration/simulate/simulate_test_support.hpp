@@ -17,7 +17,8 @@ namespace clicker::testing {
 
 [[nodiscard]] int count(SQLite::Database& db, const std::string& sql);
 
-// A run of the shipped study studies/<study> into `db_file` with the default trainers.
+// A run of the shipped study studies/<study> into `db_file` with the study's
+// own trainers (its simulation.json over the defaults), as clicker simulate runs it.
 [[nodiscard]] simulate::SimulationConfig shipped_study(const std::string& study, const std::filesystem::path& db_file,
                                                        int participants, std::uint64_t seed);
 
@@ -25,6 +26,10 @@ namespace clicker::testing {
 // `tables`, a tables/<table>.csv with as many rows as the table holds (the
 // export's "path: N rows" lines). The analysis files' row counts (steps.csv,
 // blocks.csv, ...) go to `analysis` by file name. Uses GoogleTest assertions.
+// Every comparison of the study's simulation.json ("compare") holds on the
+// run in `db_file` (GoogleTest expectations, one per row, printing the table).
+void expect_paper_statistics(const simulate::SimulationConfig& c, const std::string& study_name);
+
 void expect_complete_export(const std::filesystem::path& db_file, const std::filesystem::path& dir,
                             const std::vector<std::string>& tables, std::map<std::string, int>& analysis);
 

@@ -14,7 +14,7 @@ foreach(study
 endforeach()
 
 clicker_add_test(NAME studies_integration_test
-  SOURCES simulate_need_for_speed_test.cpp
+  SOURCES simulate_need_for_speed_test.cpp ../simulate/simulate_test_support.cpp
   LIBS clicker_test_support SQLiteCpp
   LABELS integration)
 add_dependencies(studies_integration_test clicker)

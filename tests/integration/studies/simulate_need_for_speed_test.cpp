@@ -5,6 +5,7 @@
 #include "../../unit/server/temp_dir.hpp"
 #include "server/simulate/simulation.hpp"
 #include "server_process.hpp"
+#include "../simulate/simulate_test_support.hpp"
 
 #include <SQLiteCpp/Database.h>
 #include <gtest/gtest.h>
@@ -28,6 +29,9 @@ simulate::SimulationConfig config(const std::filesystem::path& db, int participa
     c.participants = participants;
     c.seed = seed;
     c.trainers = simulate::default_trainers();
+    bool found = false;
+    EXPECT_EQ(simulate::apply_study_trainers(c.study_dir, c.trainers, found), "");
+    EXPECT_TRUE(found); // the population fitted to the 2015 people
     return c;
 }
 
@@ -107,6 +111,9 @@ TEST(NeedForSpeedSimulation, TwoHundredParticipantsLeaveEveryRowAndExportComplet
     EXPECT_EQ(count(db, "SELECT COUNT(*) FROM (SELECT participant_id FROM language_models GROUP BY participant_id "
                         "HAVING COUNT(DISTINCT dog) = 3)"),
               200);
+
+    // The 2015 people's per-step feedback rates, within 0.03 (the fitted population, simulation.json).
+    clicker::testing::expect_paper_statistics(c, "need-for-speed");
 
     const auto exported = clicker::testing::run_clicker({"export", "--db", c.db_file.string(), "--out", (dir / "out").string()});
     ASSERT_EQ(exported.exit_code, 0) << exported.output;

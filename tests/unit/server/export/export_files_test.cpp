@@ -149,14 +149,20 @@ TEST_F(ExportFiles, BlocksCarryThePapersMetrics)
 {
     const CsvTable t = file("blocks.csv");
     ASSERT_EQ(t.rows.size(), 4u);
-    // s-1: MAP is blue (strictly) after steps 1, 3, 4, 5; the tie at step 0 is not.
+    // s-1: MAP is blue (strictly) after steps 1, 3, 4, 5; the tie at step 0 is not (one tie).
+    // First discovered at step 1: 2 actions, 500000 us after step 0.
     // From step 3 on it stays: 4 actions, 6000010 - 3000000 us.
     EXPECT_EQ(t.at(0, "session_id"), "s-1");
     EXPECT_EQ(t.at(0, "total_actions"), "6");
     EXPECT_EQ(t.at(0, "trained"), "1");
-    EXPECT_EQ(t.at(0, "first_optimal_step"), "3");
-    EXPECT_EQ(t.at(0, "actions_to_optimal"), "4");
-    EXPECT_EQ(t.at(0, "wall_time_to_optimal_us"), "3000010");
+    EXPECT_EQ(t.at(0, "first_optimal_step"), "1");
+    EXPECT_EQ(t.at(0, "actions_to_optimal"), "2");
+    EXPECT_EQ(t.at(0, "wall_time_to_optimal_us"), "500000");
+    EXPECT_EQ(t.at(0, "stable_optimal_step"), "3");
+    EXPECT_EQ(t.at(0, "actions_to_stable_optimal"), "4");
+    EXPECT_EQ(t.at(0, "wall_time_to_stable_optimal_us"), "3000010");
+    EXPECT_EQ(t.at(0, "map_ties"), "1");
+    EXPECT_EQ(t.at(0, "speed_condition"), "constant 500 ms"); // the speed, not the counterbalancing cell
     // Credited feedback on steps 0 (500 ms), 1 (2000 ms), 2 (500 ms), 4 (500 ms).
     EXPECT_EQ(t.at(0, "explicit_feedback"), "4");
     EXPECT_EQ(t.at(0, "explicit_feedback_fast"), "3");
@@ -204,6 +210,8 @@ TEST_F(ExportFiles, BlocksCarryThePapersMetrics)
     // s-3: no task marginal (scripted learner): no MAP metrics.
     EXPECT_EQ(t.at(2, "trained"), "<NULL>");
     EXPECT_EQ(t.at(2, "first_optimal_step"), "<NULL>");
+    EXPECT_EQ(t.at(2, "stable_optimal_step"), "<NULL>");
+    EXPECT_EQ(t.at(2, "map_ties"), "<NULL>");
     EXPECT_EQ(t.at(2, "phase_type"), "tutorial");
     // s-4: one silent non-optimal action: mu- = 1, mu+ undefined, so no class.
     EXPECT_EQ(t.at(3, "mu_minus"), "1");
@@ -219,7 +227,8 @@ TEST(ExportBlocks, WithoutTheTrueTaskTheMapMetricsAreEmpty)
     const auto blocks = block_summaries(*db, ExportOptions{});
     ASSERT_EQ(blocks.size(), 4u);
     EXPECT_TRUE(blocks[0].map_known); // s-1 names its target_task
-    EXPECT_EQ(blocks[0].metrics.actions_to_optimal, 4u);
+    EXPECT_EQ(blocks[0].metrics.actions_to_optimal, 2u);
+    EXPECT_EQ(blocks[0].metrics.actions_to_stable_optimal, 4u);
     EXPECT_FALSE(blocks[1].map_known); // s-2 names none
     EXPECT_FALSE(blocks[1].metrics.first_optimal_step);
     EXPECT_EQ(blocks[1].metrics.total_actions, 2u);

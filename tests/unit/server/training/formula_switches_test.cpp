@@ -40,8 +40,8 @@ BlockSpec parsed(const json& b)
 // P(a) = (0.5, 0.25, 0.25, 0, 0) over five applicable actions:
 // natural H = 1.5 ln 2 = 1.039721, normalised H = 1.5 ln 2 / ln 5 = 0.646015.
 // Sigmoid 0.5-2.0 s centred at 0.5, slope 10:
-// normalised T = 0.5 + 1.5 / (1 + e^-1.46015) = 1.717331 s,
-// natural    T = 0.5 + 1.5 / (1 + e^-5.39721) = 1.993236 s.
+// normalised T = 0.5 + 1.5 / (1 + e^-1.46015) = 1.717333 s,
+// natural    T = 0.5 + 1.5 / (1 + e^-5.39721) = 1.993237 s.
 TEST(EntropySwitch, NormalisedByDefaultNaturalWhenAsked)
 {
     Eigen::VectorXd p(5);
@@ -56,8 +56,8 @@ TEST(EntropySwitch, NormalisedByDefaultNaturalWhenAsked)
     const double he = learner::speed::action_entropy(p, 5, natural.speed.entropy);
     EXPECT_NEAR(hn, 0.646015, 1e-6);
     EXPECT_NEAR(he, 1.039721, 1e-6);
-    EXPECT_NEAR(normalised.speed.interval_seconds(hn), 1.717331, 1e-6);
-    EXPECT_NEAR(natural.speed.interval_seconds(he), 1.993236, 1e-6);
+    EXPECT_NEAR(normalised.speed.interval_seconds(hn), 1.717333, 1e-6);
+    EXPECT_NEAR(natural.speed.interval_seconds(he), 1.993237, 1e-6);
     // Linear: the natural H above 1 would pass theta_s; the paper's speed stays within [theta_f, theta_s].
     json linear = {{"model", "linear"}, {"theta_f_ms", 500}, {"theta_s_ms", 2000}, {"entropy", "natural"}};
     EXPECT_DOUBLE_EQ(parsed(block({{"type", "goal_sabl"}}, linear)).speed.interval_seconds(he), 2.0);
