@@ -88,6 +88,11 @@ std::vector<std::pair<std::string, nlohmann::json>> likert_items(const study::St
 std::vector<std::string> plot_kinds(const study::Study& study)
 {
     bool speed = false, strategy = false, assignment = false, likert = false;
+    const auto learner_kind = [&](const std::string& learner) {
+        speed = speed || learner == "goal_sabl";
+        strategy = strategy || learner == "contextual_sabl" || learner == "isabl" || learner == "m0" || learner == "m+0";
+        assignment = assignment || learner == "q_sfra" || learner == "q_sfaa";
+    };
     walk(study.phases, [&](const nlohmann::json& o) {
         // An attention check is not a questionnaire answer (likert_distributions leaves them out too),
         // so a study whose only Likert items are checks (need-for-speed) gets no questionnaire section.
@@ -98,15 +103,30 @@ std::vector<std::string> plot_kinds(const study::Study& study)
         if (block == o.end() || !block->is_object()) {
             return;
         }
-        const std::string learner = block->contains("learner") && (*block)["learner"].is_object()
-                                        ? string_at((*block)["learner"], "type")
-                                        : std::string();
+        if (block->contains("learner") && (*block)["learner"].is_object()) {
+            learner_kind(string_at((*block)["learner"], "type"));
+        }
         const std::string domain = string_at(*block, "domain");
-        const std::string input = string_at(*block, "input");
-        speed = speed || learner == "goal_sabl";
-        strategy = strategy || learner == "contextual_sabl" || learner == "isabl" || learner == "m0" || learner == "m+0";
-        assignment = assignment || domain == "sokoban" || input == "action" || learner == "q_sfra" || learner == "q_sfaa";
+        assignment = assignment || domain == "sokoban" || string_at(*block, "input") == "action";
     });
+    // A block's learner may come from the design ("learner": "$agent.learner",
+    // learning-from-nothing's four learners): every learner a level names counts.
+    const auto levels = [&](const std::vector<study::Level>& ls) {
+        for (const auto& level : ls) {
+            walk(level.values, [&](const nlohmann::json& o) {
+                const auto learner = o.find("learner");
+                if (learner != o.end() && learner->is_object()) {
+                    learner_kind(string_at(*learner, "type"));
+                }
+            });
+        }
+    };
+    for (const auto& f : study.design.between) {
+        levels(f.levels);
+    }
+    for (const auto& w : study.design.within) {
+        levels(w.items);
+    }
     std::vector<std::string> kinds;
     for (const auto& [on, name] : {std::pair{speed, "speed"}, std::pair{strategy, "strategy"},
                                    std::pair{assignment, "assignment"}, std::pair{likert, "likert"}}) {

@@ -51,6 +51,7 @@ TEST(PlotKinds, AttentionChecksAloneGiveNoQuestionnaireSection)
         return load.study ? researcher::plot_kinds(*load.study) : std::vector<std::string>{};
     };
     EXPECT_EQ(shipped("need-for-speed"), std::vector<std::string>{"speed"});
+    // Its learners come from the design ("learner": "$agent.learner"): it used to get no Loftin section at all.
     EXPECT_EQ(shipped("learning-from-nothing"), std::vector<std::string>{"strategy"});
     EXPECT_EQ(shipped("action-assignment"), (std::vector<std::string>{"assignment", "likert"}));
 }
