@@ -1,5 +1,7 @@
 #include "server/metrics/strategy_estimate.hpp"
 
+#include "learner/trainers/trainer_population.hpp"
+
 namespace clicker::metrics {
 
 StrategyEstimate estimate_strategy(const std::vector<JudgedStep>& steps)
@@ -29,7 +31,7 @@ StrategyEstimate estimate_strategy(const std::vector<JudgedStep>& steps)
         e.error = static_cast<double>(wrong_feedback) / static_cast<double>(e.explicit_feedback);
     }
     if (e.mu_plus && e.mu_minus) {
-        e.strategy = std::string(*e.mu_plus < 0.5 ? "R+" : "R-") + "/" + (*e.mu_minus < 0.5 ? "P+" : "P-");
+        e.strategy = learner::trainers::strategy_class(*e.mu_plus, *e.mu_minus); // the rule the simulated trainers are drawn by
     }
     return e;
 }
