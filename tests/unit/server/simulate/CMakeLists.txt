@@ -3,6 +3,8 @@ clicker_add_test(NAME simulate_unit_test
     chase_judge_test.cpp
     cleanup_judge_test.cpp
     control_player_test.cpp
+    metrics_table_test.cpp
+    ../export/export_fixture.cpp
     network_options_test.cpp
     page_answers_test.cpp
     simulation_config_test.cpp
