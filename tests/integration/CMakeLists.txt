@@ -10,6 +10,7 @@ target_include_directories(clicker_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DI
 clicker_add_test(NAME integration_test
   SOURCES
     http_test.cpp
+    fit_trainers_test.cpp
     replay_burlap_test.cpp
     websocket_test.cpp
   LIBS clicker_test_support SQLiteCpp
