@@ -11,6 +11,7 @@ target_include_directories(clicker_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DI
 clicker_test_executable(NAME integration_tests LIBS clicker_test_support SQLiteCpp LABELS integration)
 add_dependencies(integration_tests clicker)
 target_sources(integration_tests PRIVATE
+  fit_trainers_test.cpp
   http_test.cpp
   replay_burlap_test.cpp
   websocket_test.cpp)

@@ -2,6 +2,6 @@
 # folder it tests.
 clicker_test_executable(NAME server_tests LIBS clicker::server_core SQLiteCpp LABELS unit)
 
-foreach(area auth cli export flow http language metrics participants phases practice protocol researcher session simulate storage study)
+foreach(area auth cli export flow http language metrics participants phases practice protocol researcher session simulate storage study training)
   add_subdirectory(${area})
 endforeach()
