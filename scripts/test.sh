@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The test command: set up, build, and run every test: unit, integration and
 # browser tests on the Release build, then the unit and integration tests again
-# under AddressSanitizer + UndefinedBehaviorSanitizer. Exits non-zero on any
-# failure.
+# under AddressSanitizer + UndefinedBehaviorSanitizer, and each libFuzzer
+# target for a bounded time (CLICKER_FUZZ_SECONDS, default 20). Exits
+# non-zero on any failure.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -23,3 +24,6 @@ cmake --build --preset asan-ubsan -j "$jobs"
 # of CI's time.
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --preset asan-ubsan -j "$jobs"
+
+echo "== Fuzzing: each libFuzzer target for ${CLICKER_FUZZ_SECONDS:-20} s (scripts/fuzz.sh runs them longer)"
+bash scripts/fuzz.sh "${CLICKER_FUZZ_SECONDS:-20}"

@@ -16,5 +16,6 @@ include(${PROJECT_SOURCE_DIR}/cmake/ClickerTesting.cmake)
 
 add_subdirectory(unit)
 add_subdirectory(integration)
+add_subdirectory(fault)
 add_subdirectory(browser)
 add_subdirectory(bench)

@@ -6,6 +6,7 @@
 #include "server/language/language_gateway.hpp"
 #include "server/http/router.hpp"
 #include "server/net/listener.hpp"
+#include "server/net/open_files.hpp"
 #include "server/net/server_context.hpp"
 #include "server/practice/practice_routes.hpp"
 #include "server/researcher/researcher_area.hpp"
@@ -64,6 +65,57 @@ std::optional<int> parse_threads(const std::string& text)
     return value;
 }
 
+std::optional<std::size_t> parse_count(const std::string& text, std::size_t max)
+{
+    std::size_t value = 0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (ec != std::errc{} || end != text.data() + text.size() || value < 1 || value > max) {
+        return std::nullopt;
+    }
+    return value;
+}
+
+// The connection caps: from the open-file limit (raised to the hard limit
+// first), or the operator's --max-connections; nullopt after printing why
+// an option is wrong.
+std::optional<net::ConnectionPolicy> connection_policy(const cli::ParsedArgs& args, const net::DescriptorBudget& budget)
+{
+    net::ConnectionPolicy policy;
+    policy.max_connections = budget.max_connections;
+    if (const auto text = args.get("max-connections")) {
+        const auto n = parse_count(*text, 1'000'000);
+        if (!n) {
+            std::cerr << "clicker serve: --max-connections must be a whole number from 1 to 1000000\n";
+            return std::nullopt;
+        }
+        if (*n > budget.max_connections) {
+            std::cerr << "clicker serve: warning: --max-connections " << *n << " is more than the open-file limit "
+                      << budget.open_files << " leaves for connections (" << budget.max_connections
+                      << "); when descriptors run out, new connections wait\n";
+        }
+        policy.max_connections = *n;
+    }
+    if (const auto text = args.get("connections-per-address")) {
+        const auto n = parse_count(*text, 1'000'000);
+        if (!n) {
+            std::cerr << "clicker serve: --connections-per-address must be a whole number from 1 to 1000000\n";
+            return std::nullopt;
+        }
+        policy.per_address = *n;
+    }
+    const auto proxies = args.all("trusted-proxy");
+    for (const auto& text : proxies.empty() ? std::vector<std::string>{"127.0.0.1", "::1"} : proxies) {
+        net::error_code ec;
+        const auto address = net::asio::ip::make_address(text, ec);
+        if (ec) {
+            std::cerr << "clicker serve: --trusted-proxy must be an IP address, e.g. 127.0.0.1 (got '" << text << "')\n";
+            return std::nullopt;
+        }
+        policy.trusted_proxies.push_back(address);
+    }
+    return policy;
+}
+
 int serve(const cli::ParsedArgs& args)
 {
     const auto root = find_resource_root();
@@ -85,6 +137,12 @@ int serve(const cli::ParsedArgs& args)
     const std::filesystem::path study_dir =
         args.has("study") ? std::filesystem::path(*args.get("study")) : *root / "studies" / "need-for-speed";
     const std::filesystem::path db_file = args.get_or("db", "data/clicker.sqlite");
+    // Before anything opens a file: the connection cap follows the open-file limit.
+    const net::DescriptorBudget descriptors = net::raise_open_file_limit();
+    const auto policy = connection_policy(args, descriptors);
+    if (!policy) {
+        return 2;
+    }
 
     study::StudyLoad loaded = study::load_study(study_dir);
     if (!loaded.study) {
@@ -111,6 +169,7 @@ int serve(const cli::ParsedArgs& args)
     context.web_root = web_root;
     context.db_file = db_file;
     context.study = std::move(*loaded.study);
+    context.connections.configure(*policy);
     std::unique_ptr<storage::Writer> writer;
     try {
         writer = std::make_unique<storage::Writer>(db_file, write_queue_capacity);
@@ -158,6 +217,12 @@ int serve(const cli::ParsedArgs& args)
               << "  researcher URL:  " << base << "/researcher/\n"
               << "  health:          " << base << "/healthz\n"
               << "  database:        " << std::filesystem::absolute(db_file).string() << "\n"
+              << "  connections:     at most " << policy->max_connections << ", " << policy->per_address
+              << " per client address (open-file limit " << descriptors.open_files
+              << (descriptors.open_files > descriptors.soft_before
+                      ? ", raised from " + std::to_string(descriptors.soft_before)
+                      : std::string())
+              << ")\n"
               << "listening on " << base << "/" << std::endl;
 
     net::asio::signal_set signals(ioc, SIGINT, SIGTERM);
@@ -195,6 +260,14 @@ Command serve_command()
                 {"listen", "HOST:PORT", "the address to listen on; port 0 picks a free port (default: 127.0.0.1:8080)"},
                 {"web", "DIR", "the static front end (default: the shipped web/)"},
                 {"threads", "N", "I/O threads (default: 2)"},
+                {"max-connections", "N",
+                 "open connections at most (default: what the open-file limit leaves, which serve raises to the hard "
+                 "limit first)"},
+                {"connections-per-address", "N", "open connections of one client address at most (default: 64)"},
+                {"trusted-proxy", "ADDRESS",
+                 "a reverse proxy whose clients all arrive from its address, so the per-address cap does not apply "
+                 "to it; repeat for several (default: 127.0.0.1 and ::1)",
+                 true},
             },
             {},
             {}},

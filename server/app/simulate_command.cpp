@@ -15,6 +15,7 @@
 
 #include <charconv>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 
@@ -112,6 +113,15 @@ int run_connected(const cli::ParsedArgs& args, simulate::SimulationConfig& confi
         }
         options->arrivals_per_second = *r;
     }
+    if (const auto name = args.get("researcher")) {
+        const char* password = std::getenv("CLICKER_RESEARCHER_PASSWORD");
+        if (password == nullptr || *password == '\0') {
+            std::cerr << "clicker simulate: --researcher needs the password in CLICKER_RESEARCHER_PASSWORD\n";
+            return 2;
+        }
+        options->researcher = *name;
+        options->password = password;
+    }
     simulate::NetworkSimulationResult result;
     try {
         result = simulate::run_network_simulation(config, *options, terminal ? std::function<void(int, int)>(draw_bar) : nullptr);
@@ -144,12 +154,17 @@ int run_connected(const cli::ParsedArgs& args, simulate::SimulationConfig& confi
     std::cout << "step lateness seen by the pages (fixed-speed blocks, against each block's most punctual step): "
               << l.count << " steps, p50 " << ms(l.p50) << " ms, p95 " << ms(l.p95) << " ms, p99 " << ms(l.p99)
               << " ms, max " << ms(l.max) << " ms\n";
-    const auto& s = result.server_lateness;
-    std::cout << "server send lateness (/healthz, due to sent): " << s.steps << " steps, p50 " << bucket(s.p50_le_us)
-              << ", p99 " << bucket(s.p99_le_us) << "\n";
-    std::cout << "server: " << run.write_jobs << " write jobs in " << run.transactions << " transactions, "
-              << result.server_failed_writes << " failed writes, " << result.server_rejected_messages
-              << " rejected messages\n";
+    if (result.server_side) {
+        const auto& s = result.server_lateness;
+        std::cout << "server send lateness (health report, due to sent): " << s.steps << " steps, p50 "
+                  << bucket(s.p50_le_us) << ", p99 " << bucket(s.p99_le_us) << "\n";
+        std::cout << "server: " << run.write_jobs << " write jobs in " << run.transactions << " transactions, "
+                  << result.server_failed_writes << " failed writes, " << result.server_rejected_messages
+                  << " rejected messages\n";
+    } else {
+        std::cout << "server: not read (its health report needs a researcher: --researcher NAME with the password "
+                     "in CLICKER_RESEARCHER_PASSWORD)\n";
+    }
     std::cout << "failures:";
     if (load.failures.empty()) {
         std::cout << " none";
@@ -275,6 +290,7 @@ Command simulate_command()
                              {"speed", "MODE", "\"virtual\" (the default; --connect runs in real time)"},
                              {"connect", "ws://HOST:PORT", "run in real time against clicker serve at HOST:PORT (its database, its study: give --study the same folder)"},
                              {"rate", "P", "with --connect: participants arriving per second, Poisson (default 1 / arrival_seconds of the trainers, 0.5)"},
+                             {"researcher", "NAME", "with --connect: sign in as this researcher (password in CLICKER_RESEARCHER_PASSWORD) to check the server's study and report its writer and lateness"},
                              {"trainers", "FILE", "a JSON file with the simulated trainers' settings (docs/SIMULATE.md)"},
                              {"table", "", "also print the metrics per condition and environment (Cleanup blocks) and per learner (chase, Sokoban); not with --connect"},
                              {"quiet", "", "no progress bar"},

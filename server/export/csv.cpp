@@ -23,9 +23,80 @@ std::string csv_field(std::string_view text)
     return quoted;
 }
 
+namespace {
+
+// The code point at `at` of UTF-8 text and its length in bytes; 0xFFFD and
+// one byte for a malformed sequence (which is then no formula character).
+std::pair<char32_t, std::size_t> code_point_at(std::string_view text, std::size_t at)
+{
+    const auto byte = [&](std::size_t i) { return static_cast<unsigned char>(text[i]); };
+    const unsigned char b0 = byte(at);
+    if (b0 < 0x80) {
+        return {b0, 1};
+    }
+    const std::size_t length = b0 >= 0xF0 ? 4 : b0 >= 0xE0 ? 3 : b0 >= 0xC0 ? 2 : 0;
+    if (length == 0 || at + length > text.size()) {
+        return {0xFFFD, 1};
+    }
+    char32_t cp = b0 & (0x7F >> length);
+    for (std::size_t i = 1; i < length; ++i) {
+        if ((byte(at + i) & 0xC0) != 0x80) {
+            return {0xFFFD, 1};
+        }
+        cp = (cp << 6) | (byte(at + i) & 0x3F);
+    }
+    return {cp, length};
+}
+
+// Characters a spreadsheet skips or that hide what follows: spaces, and
+// the invisible format characters (zero-width space, joiners, the bidi
+// overrides such as U+202E, the byte-order mark).
+bool invisible_or_space(char32_t c)
+{
+    return c == ' ' || c == 0xA0 || c == 0x3000 || (c >= 0x200B && c <= 0x200F) || (c >= 0x202A && c <= 0x202E) ||
+           (c >= 0x2060 && c <= 0x2064) || (c >= 0x2066 && c <= 0x2069) || c == 0xFEFF;
+}
+
+// = + - @ and their fullwidth and small forms, which some spreadsheets
+// also read as the start of a formula.
+bool formula_start(char32_t c)
+{
+    return c == '=' || c == '+' || c == '-' || c == '@' || c == 0xFF1D || c == 0xFF0B || c == 0xFF0D || c == 0xFF20 ||
+           c == 0xFE66 || c == 0xFE62 || c == 0xFE63 || c == 0xFE6B;
+}
+
+} // namespace
+
+bool needs_apostrophe(std::string_view text)
+{
+    if (text.empty()) {
+        return false;
+    }
+    const char first = text.front();
+    if (first == '\t' || first == '\r' || first == '\n' || first == '\'') {
+        return true;
+    }
+    // The common case, one comparison: plain text that starts with a letter or digit.
+    if (static_cast<unsigned char>(first) < 0x80 && first != ' ' && !formula_start(static_cast<unsigned char>(first))) {
+        return false;
+    }
+    // A formula character after any run of spaces and invisible characters.
+    for (std::size_t at = 0; at < text.size();) {
+        const auto [cp, length] = code_point_at(text, at);
+        if (formula_start(cp)) {
+            return true;
+        }
+        if (!invisible_or_space(cp)) {
+            return false;
+        }
+        at += length;
+    }
+    return false;
+}
+
 std::string neutralise_text(std::string_view text)
 {
-    if (!text.empty() && std::string_view("=+-@\t\r\n'").find(text.front()) != std::string_view::npos) {
+    if (needs_apostrophe(text)) {
         return "'" + std::string(text);
     }
     return std::string(text);
@@ -77,7 +148,7 @@ void append_cell(std::string& out, const Cell& cell)
         out += "\"\"";
         return;
     }
-    const bool apostrophe = std::string_view("=+-@\t\r\n'").find(text.front()) != std::string_view::npos;
+    const bool apostrophe = needs_apostrophe(text);
     bool quote = false;
     for (const char c : text) {
         if (needs_quote[static_cast<unsigned char>(c)]) {

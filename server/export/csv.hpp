@@ -20,11 +20,15 @@ using Cell = std::variant<Null, std::int64_t, double, std::string>;
 [[nodiscard]] std::string csv_field(std::string_view text);
 
 // OWASP CSV injection: a text cell that begins with = + - @ tab CR or LF
-// would be read as a formula by a spreadsheet. Such text gets one leading
-// apostrophe (a spreadsheet then shows it as text); so that the rule can be
-// undone without ambiguity, text that itself begins with an apostrophe gets
-// one too. Reading back: strip one leading apostrophe from a text cell
-// (parse_csv does). Numbers are never touched: they are not text cells.
+// would be read as a formula by a spreadsheet, and so would one where such
+// a character (or its fullwidth form, e.g. U+FF1D) follows leading spaces or
+// invisible characters (zero-width space, U+202E and the other bidi
+// controls). Such text gets one leading apostrophe (a spreadsheet then shows
+// it as text); so that the rule can be undone without ambiguity, text that
+// itself begins with an apostrophe gets one too. Reading back: strip one
+// leading apostrophe from a text cell (parse_csv does). Numbers are never
+// touched: they are not text cells.
+[[nodiscard]] bool needs_apostrophe(std::string_view text);
 [[nodiscard]] std::string neutralise_text(std::string_view text);
 // The inverse of neutralise_text.
 [[nodiscard]] std::string restore_text(std::string_view field);

@@ -3,5 +3,6 @@ target_sources(clicker_server_core PRIVATE
   assignment.cpp
   colour_plates.cpp
   flow_engine.cpp
+  plate_digits.cpp
   submission.cpp
 )

@@ -567,7 +567,19 @@ void FlowEngine::submit(const std::string& token, int index, const json& body, R
         return;
     }
     const auto p = it->second;
-    const int attempt = body.is_object() ? body.value("attempt", p->attempt) : p->attempt;
+    // The page echoes the attempt its view showed: a whole number no larger
+    // than the current one (an earlier one names a submission already
+    // accepted). Anything else is refused before it can reach a row.
+    int attempt = p->attempt;
+    if (body.is_object() && body.contains("attempt")) {
+        const json& a = body["attempt"];
+        if (!a.is_number_integer() || (a.is_number_unsigned() ? a.get<std::uint64_t>() > static_cast<std::uint64_t>(p->attempt)
+                                                               : a.get<std::int64_t>() < 0 || a.get<std::int64_t>() > p->attempt)) {
+            reply({422, {{"errors", json::array({{{"item", "attempt"}, {"message", "'attempt' must be the attempt the page was shown"}}})}}, ""});
+            return;
+        }
+        attempt = static_cast<int>(a.get<std::int64_t>());
+    }
     if (const auto done = p->accepted.find({index, attempt}); done != p->accepted.end()) {
         reply({200, {{"accepted", true}, {"duplicate", true}, {"outcome", done->second}, {"view", view_of(*p)}}, ""});
         return;
@@ -577,7 +589,7 @@ void FlowEngine::submit(const std::string& token, int index, const json& body, R
         return;
     }
     const auto* phase = current_phase(*p);
-    if (p->finished() || !phase || index != p->current) {
+    if (p->finished() || !phase || index != p->current || attempt != p->attempt) {
         reply({409, {{"error", "not the current phase"}, {"view", view_of(*p)}}, ""});
         return;
     }

@@ -158,7 +158,11 @@ void check_survey(const json& items, const study::Study& s, const json& body, Su
             continue;
         }
         json row{{"item", id}, {"type", type}, {"value", clean}, {"wording", item.value("label", "")}};
-        if (!other.empty() && other.size() <= 500) {
+        // Free text only where the item offers "other" and it was chosen:
+        // anything else the page could not have asked for.
+        const bool chose_other = clean == "other" ||
+                                 (clean.is_array() && std::find(clean.begin(), clean.end(), json("other")) != clean.end());
+        if (has_other && chose_other && !other.empty() && other.size() <= 500) {
             row["other"] = other;
         }
         if (item.contains("attention_check")) {

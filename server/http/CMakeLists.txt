@@ -2,6 +2,8 @@
 target_sources(clicker_server_core PRIVATE
   cookies.cpp
   file_response.cpp
+  health.cpp
+  origin.cpp
   responses.cpp
   route_table.cpp
   router.cpp

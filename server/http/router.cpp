@@ -1,15 +1,13 @@
 #include "server/http/router.hpp"
 
 #include "server/http/file_response.hpp"
+#include "server/http/health.hpp"
 #include "server/http/responses.hpp"
 #include "server/http/static_files.hpp"
 #include "server/http/study_files.hpp"
 #include "server/net/server_context.hpp"
-#include "server/storage/writer.hpp"
 
-#include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
-
 
 namespace clicker::web {
 
@@ -17,32 +15,12 @@ namespace http = boost::beast::http;
 
 namespace {
 
+// Public: the status only (health.hpp says where the rest is).
 http::message_generator healthz(net::ServerContext& ctx, Request&& req)
 {
-    const auto stats = ctx.writer->stats();
-    const bool db_ok = ctx.writer->healthy();
-    const auto uptime = std::chrono::duration<double>(std::chrono::steady_clock::now() - ctx.started).count();
-    nlohmann::json body{
-        {"status", db_ok ? "ok" : "degraded"},
-        {"version", CLICKER_VERSION},
-        {"study", ctx.study.name},
-        {"uptime_s", uptime},
-        {"connections", ctx.counters.open_connections.load()},
-        {"sessions_started", ctx.counters.sessions_started.load()},
-        {"messages_rejected", ctx.counters.messages_rejected.load()},
-        {"db",
-         {{"status", db_ok ? "ok" : "failing"},
-          {"committed_jobs", stats.committed_jobs},
-          {"failed_jobs", stats.failed_jobs},
-          {"transactions", stats.transactions},
-          {"queued", stats.queued}}},
-        {"training",
-         {{"live_sessions", ctx.training_sessions.size()},
-          {"plans_cached", ctx.plans.size()},
-          {"step_lateness", ctx.step_lateness.to_json()}}},
-    };
-    return text_response(db_ok ? http::status::ok : http::status::service_unavailable, req.version(),
-                         req.keep_alive(), body.dump() + "\n", "application/json");
+    const bool ok = healthy(ctx);
+    return text_response(ok ? http::status::ok : http::status::service_unavailable, req.version(), req.keep_alive(),
+                         ok ? "{\"status\":\"ok\"}\n" : "{\"status\":\"degraded\"}\n", "application/json");
 }
 
 http::message_generator static_file(net::ServerContext& ctx, Request&& req)

@@ -1,7 +1,12 @@
 #pragma once
-// Accepts TCP connections; each gets its own strand and an HttpSession.
+// Accepts TCP connections; each gets its own strand and an HttpSession, once
+// the ConnectionTable admits it. After an accept error (out of descriptors,
+// above all) it closes some idle connections and waits a moment before it
+// tries again, rather than failing in a tight loop; that log line and the
+// refusals are rate-limited.
 
 #include "server/net/beast.hpp"
+#include "server/net/log_throttle.hpp"
 
 #include <memory>
 
@@ -20,10 +25,14 @@ public:
 private:
     void do_accept();
     void on_accept(error_code ec, tcp::socket socket);
+    void admit(tcp::socket socket);
 
     asio::io_context& ioc_;
     tcp::acceptor acceptor_;
+    asio::steady_timer backoff_;
     ServerContext& context_;
+    LogThrottle accept_errors_;
+    LogThrottle refusals_;
 };
 
 } // namespace clicker::net

@@ -5,6 +5,8 @@
 
 #include "server/http/route_table.hpp"
 #include "server/net/beast.hpp"
+#include "server/net/connection_table.hpp"
+#include "server/net/participant_rates.hpp"
 #include "server/session/id_source.hpp"
 #include "server/session/lateness_histogram.hpp"
 #include "server/session/session_registry.hpp"
@@ -43,6 +45,11 @@ struct ServerContext {
     web::RouteTable routes; // filled before the listener starts, read-only after
     std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
     ServerCounters counters;
+    // Open connections by address, with their caps (net/connection_table.hpp;
+    // clicker serve configures it before listening), and every participant's
+    // WebSocket rates (shared by their connections).
+    ConnectionTable connections{counters.open_connections};
+    ParticipantRates participant_rates;
     // Live training (server/session): the sessions by participant block, the
     // shared planning precompute with its pool, the step-lateness histogram
     // for /healthz, and the executor whose strands the sessions run on.

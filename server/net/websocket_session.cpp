@@ -3,6 +3,7 @@
 #include "server/flow/training_gateway.hpp"
 #include "server/http/cookies.hpp"
 #include "server/net/limits.hpp"
+#include "server/net/participant_rates.hpp"
 #include "server/net/server_context.hpp"
 #include "server/protocol/server_message.hpp"
 #include "server/session/asio_scheduler.hpp"
@@ -49,18 +50,13 @@ private:
 
 } // namespace
 
-WebSocketSession::WebSocketSession(tcp::socket&& socket, ServerContext& context)
-    : ws_(std::move(socket)), context_(context), tokens_(limits::ws_message_burst),
-      last_refill_(std::chrono::steady_clock::now())
+WebSocketSession::WebSocketSession(tcp::socket&& socket, ServerContext& context, ConnectionSlot slot)
+    : ws_(std::move(socket)), context_(context), slot_(std::move(slot))
 {
-    ++context_.counters.open_connections;
+    slot_.busy();
 }
 
-WebSocketSession::~WebSocketSession()
-{
-    --context_.counters.open_connections;
-    detach();
-}
+WebSocketSession::~WebSocketSession() { detach(); }
 
 void WebSocketSession::run(web::Request request)
 {
@@ -95,6 +91,15 @@ void WebSocketSession::on_accept(error_code ec)
         close(static_cast<websocket::close_code>(session::close_code::no_training),
               token_.empty() ? "no participant: open the study link first"
                              : "no training block is open for you now; reload the study page");
+        return;
+    }
+    // The rates belong to the participant, not to this connection, and a
+    // reconnect faster than the page's back-off is refused with 1013 (try
+    // again later), which the page answers by backing off further.
+    rate_ = context_.participant_rates.attach(assignment->participant_id, std::chrono::steady_clock::now());
+    if (!rate_) {
+        ++context_.counters.messages_rejected;
+        close(websocket::close_code::try_again_later, "reconnecting too fast; wait a moment");
         return;
     }
     session::SessionServices services{context_.writer,          context_.training_gateway, &context_.plans,
@@ -140,7 +145,7 @@ void WebSocketSession::on_read(error_code ec, std::size_t)
         detach();
         return;
     }
-    if (!take_rate_token()) {
+    if (!rate_ || !rate_->take_message(std::chrono::steady_clock::now())) {
         ++context_.counters.messages_rejected;
         return close(websocket::close_code::policy_error, "message rate limit exceeded");
     }
@@ -150,20 +155,6 @@ void WebSocketSession::on_read(error_code ec, std::size_t)
         training_->receive(peer_.get(), std::move(text));
     }
     do_read();
-}
-
-bool WebSocketSession::take_rate_token()
-{
-    // A token bucket: a sustained rate with a burst allowance.
-    const auto now = std::chrono::steady_clock::now();
-    const double elapsed = std::chrono::duration<double>(now - last_refill_).count();
-    last_refill_ = now;
-    tokens_ = std::min(limits::ws_message_burst, tokens_ + elapsed * limits::ws_messages_per_second);
-    if (tokens_ < 1.0) {
-        return false;
-    }
-    tokens_ -= 1.0;
-    return true;
 }
 
 void WebSocketSession::send(std::shared_ptr<const std::string> message)

@@ -1,5 +1,6 @@
 #pragma once
-// One WebSocket connection: limits (message size, rate, timeouts), one read
+// One WebSocket connection: limits (message size, the participant's rates,
+// timeouts), one read
 // and one write in flight, a bounded outbound queue. The upgrade names the
 // participant by the `clicker_participant` cookie; the study engine says
 // which training block is theirs, and the connection attaches to that
@@ -7,6 +8,7 @@
 // on its own strand.
 
 #include "server/net/beast.hpp"
+#include "server/net/connection_table.hpp"
 #include "server/net/outbox.hpp"
 #include "server/http/request.hpp"
 
@@ -24,10 +26,11 @@ class Peer;
 namespace clicker::net {
 
 struct ServerContext;
+class ParticipantRate;
 
 class WebSocketSession : public Outbox, public std::enable_shared_from_this<WebSocketSession> {
 public:
-    WebSocketSession(tcp::socket&& socket, ServerContext& context);
+    WebSocketSession(tcp::socket&& socket, ServerContext& context, ConnectionSlot slot);
     ~WebSocketSession() override;
     WebSocketSession(const WebSocketSession&) = delete;
     WebSocketSession& operator=(const WebSocketSession&) = delete;
@@ -43,14 +46,16 @@ private:
     void on_read(error_code ec, std::size_t bytes);
     void do_write();
     void on_write(error_code ec, std::size_t bytes);
-    bool take_rate_token();
     void abort_connection();
     void detach();
 
     websocket::stream<beast::tcp_stream> ws_;
     beast::flat_buffer buffer_;
     ServerContext& context_;
+    ConnectionSlot slot_;
     std::string token_;
+    // The participant's message rate, shared with their other connections.
+    std::shared_ptr<ParticipantRate> rate_;
     std::shared_ptr<session::TrainingSession> training_;
     std::shared_ptr<session::Peer> peer_;
     std::deque<std::shared_ptr<const std::string>> outbound_;
@@ -58,8 +63,6 @@ private:
     bool writing_ = false;
     bool closing_ = false;
     std::optional<websocket::close_reason> pending_close_;
-    double tokens_;
-    std::chrono::steady_clock::time_point last_refill_;
 };
 
 } // namespace clicker::net

@@ -7,6 +7,7 @@ target_sources(clicker_server_core PRIVATE
   export_jobs.cpp
   live_participants.cpp
   plot_data.cpp
+  private_temp_dir.cpp
   protected_files.cpp
   request_auth.cpp
   researcher_routes.cpp

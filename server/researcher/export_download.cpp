@@ -25,11 +25,11 @@ exporting::ExportOptions export_options(const ResearcherArea& area, const std::o
     return options;
 }
 
-TempExport write_export_to_temp(const ResearcherArea& area, const exporting::ExportFile& file,
+TempExport write_export_to_temp(ResearcherArea& area, const exporting::ExportFile& file,
                                 const std::optional<std::string>& study, const RowProgress& progress)
 {
     TempExport out;
-    out.path = std::filesystem::temp_directory_path() / ("clicker-export-" + auth::random_token() + ".csv");
+    out.path = area.export_files.create_file(auth::random_token() + ".csv");
     try {
         auto db = storage::open_database(area.db_file, storage::Access::read_only);
         std::ofstream stream(out.path, std::ios::binary | std::ios::trunc);

@@ -27,7 +27,8 @@ struct TempExport {
 };
 using RowProgress = std::function<void(std::size_t rows_done, std::size_t rows_total)>;
 
-[[nodiscard]] TempExport write_export_to_temp(const ResearcherArea& area, const exporting::ExportFile& file,
+// The file is 0600 in the area's private directory (private_temp_dir.hpp).
+[[nodiscard]] TempExport write_export_to_temp(ResearcherArea& area, const exporting::ExportFile& file,
                                               const std::optional<std::string>& study, const RowProgress& progress = {});
 
 // Answers with the CSV at `path` as an attachment named `name` and removes

@@ -2,6 +2,7 @@
 
 #include "server/auth/random_token.hpp"
 #include "server/http/cookies.hpp"
+#include "server/http/origin.hpp"
 
 #include <chrono>
 
@@ -38,17 +39,7 @@ bool csrf_matches(const web::Request& request, const auth::SignInSession& sessio
     return !header.empty() && auth::constant_time_equal(std::string_view(header.data(), header.size()), session.csrf_token);
 }
 
-bool same_origin(const web::Request& request)
-{
-    const auto origin = request[http::field::origin];
-    if (origin.empty()) {
-        return true; // same-origin fetches from old browsers; CSRF token still required
-    }
-    const auto host = request[http::field::host];
-    const std::string_view o(origin.data(), origin.size());
-    const std::string_view h(host.data(), host.size());
-    return o == "http://" + std::string(h) || o == "https://" + std::string(h);
-}
+bool same_origin(const web::Request& request) { return web::same_origin(request); }
 
 bool over_tls(const web::Request& request) { return request["X-Forwarded-Proto"] == "https"; }
 

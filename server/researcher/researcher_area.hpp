@@ -1,13 +1,18 @@
 #pragma once
 // What the researcher routes share: the signed-in sessions, the sign-in rate
-// limit, the study this server runs, the export jobs, the plot cache and a
-// small worker pool for everything slow (password hashing, database reads,
-// exports), so no I/O thread ever waits. Owned by the route handlers
+// limits and refusal counts, the password-check thread, the study this
+// server runs, the export jobs, the plot cache and a small worker pool for
+// everything else that is slow (database reads, exports), so no I/O thread
+// ever waits. Owned by the route handlers
 // (shared_ptr), so it lives as long as the route table.
 
+#include "server/auth/hash_queue.hpp"
 #include "server/auth/sign_in_limiter.hpp"
+#include "server/auth/sign_in_refusals.hpp"
 #include "server/auth/sign_in_sessions.hpp"
 #include "server/researcher/export_jobs.hpp"
+#include "server/net/log_throttle.hpp"
+#include "server/researcher/private_temp_dir.hpp"
 #include "server/study/study.hpp"
 
 #include <boost/asio/thread_pool.hpp>
@@ -47,7 +52,14 @@ struct ResearcherArea {
     const study::Study* study = nullptr; // the served study (ServerContext owns it)
     storage::Writer* writer = nullptr;
     auth::SignInSessions sessions;
-    auth::SignInLimiter limiter;
+    auth::SignInLimiter limiter;                       // per (name, address): 3 a minute
+    auth::SignInLimiter address_limiter{20};           // per address, whatever the names: 20 a minute
+    auth::SignInRefusals refusals;                     // refused attempts: one summary row a minute
+    net::LogThrottle sign_in_log;                      // one line per wrong password, at most 5 per 10 s
+    // Password checks, on their own thread (never behind an export or the
+    // dashboard's reads on the pool, never more than four waiting).
+    auth::HashQueue hashing{4};
+    PrivateTempDir export_files{"clicker-exports"}; // before jobs: outlives the files they name
     ExportJobs jobs;
     PlotCache plots;
     // Two threads: one long export never starves the dashboard's reads.

@@ -4,6 +4,7 @@
 #include "server/auth/random_token.hpp"
 #include "server/auth/researcher_accounts.hpp"
 #include "server/export/study_export.hpp"
+#include "server/http/health.hpp"
 #include "server/http/responses.hpp"
 #include "server/http/static_files.hpp"
 #include "server/net/server_context.hpp"
@@ -48,11 +49,14 @@ const std::string& decoy_hash()
     return hash;
 }
 
+// A check that reached the password: one row each (their rate is bounded
+// by the password checks), and a log line, itself rate-limited.
 void record_attempt(ResearcherArea& area, const std::string& name, const std::string& address,
                     auth::SignInOutcome outcome)
 {
     if (outcome != auth::SignInOutcome::signed_in) {
-        spdlog::warn("researcher sign-in refused: name '{}' from {}: {}", name, address, auth::outcome_name(outcome));
+        area.sign_in_log.log(spdlog::level::warn, fmt::format("researcher sign-in refused: name '{}' from {}: {}", name,
+                                                              address, auth::outcome_name(outcome)));
     }
     const bool queued = area.writer->submit(storage::WriteJob{
         [name, address, outcome](SQLite::Database& db) { auth::record_sign_in(db, name, address, outcome, now_us()); },
@@ -66,29 +70,31 @@ void record_attempt(ResearcherArea& area, const std::string& name, const std::st
     }
 }
 
-void sign_in(const Area& area, RequestPtr req, Respond respond)
+// Writes the refusal summary of a finished window (or, with `flush`, of the
+// open one): one row and one log line however many attempts it counts.
+void write_refusals(ResearcherArea& area, bool flush)
 {
-    const auto body = nlohmann::json::parse(req->body(), nullptr, false);
-    if (!body.is_object() || !body.contains("name") || !body["name"].is_string() || !body.contains("password") ||
-        !body["password"].is_string()) {
-        respond(error_answer(*req, http::status::bad_request, "send JSON {\"name\": ..., \"password\": ...}"));
+    const auto summary = area.refusals.take(now_us(), flush);
+    if (!summary) {
         return;
     }
-    const std::string name = body["name"].get<std::string>();
-    const std::string password = body["password"].get<std::string>();
-    const std::string address = client_address(*req);
-    if (!auth::valid_researcher_name(name) || password.size() > auth::maximum_password_length) {
-        respond(error_answer(*req, http::status::unauthorized, "the name or the password is wrong"));
-        return;
-    }
-    if (!area->limiter.allow(name, address, auth::SignInLimiter::Clock::now())) {
-        record_attempt(*area, name, address, auth::SignInOutcome::rate_limited);
-        auto res = error_answer(*req, http::status::too_many_requests,
-                                "too many sign-in attempts for this name; wait a minute and try again");
-        res.set(http::field::retry_after, "60");
-        respond(std::move(res));
-        return;
-    }
+    spdlog::warn("researcher sign-in: {} attempts refused in {:.0f} s (rate limit or busy) from {} addresses, most ({}) "
+                 "from {}",
+                 summary->refused, static_cast<double>(summary->window_end_us - summary->window_start_us) / 1e6,
+                 summary->addresses, summary->top_address_refused, summary->top_address);
+    (void)area.writer->submit(storage::WriteJob{
+        [s = *summary](SQLite::Database& db) { auth::record_refusals(db, s); },
+        [](bool ok, const std::string& error) {
+            if (!ok) {
+                spdlog::error("recording refused sign-ins failed: {}", error);
+            }
+        }});
+}
+
+// On the password-check thread: the stored hash, the check, and the session.
+void check_password(const Area& area, RequestPtr req, Respond respond, const std::string& name,
+                    const std::string& password, const std::string& address)
+{
     std::optional<std::string> stored;
     try {
         auto db = storage::open_database(area->db_file, storage::Access::read_only);
@@ -134,6 +140,46 @@ void sign_in(const Area& area, RequestPtr req, Respond respond)
     if (!queued) {
         (void)area->sessions.end(issued->token);
         respond(error_answer(*req, http::status::service_unavailable, "the server is busy; try again"));
+    }
+}
+
+// On the I/O thread: everything cheap (the body, the rate limits) answers at
+// once; only an attempt within the limits waits for a password check.
+void sign_in(const Area& area, RequestPtr req, Respond respond)
+{
+    const auto body = nlohmann::json::parse(req->body(), nullptr, false);
+    if (!body.is_object() || !body.contains("name") || !body["name"].is_string() || !body.contains("password") ||
+        !body["password"].is_string()) {
+        respond(error_answer(*req, http::status::bad_request, "send JSON {\"name\": ..., \"password\": ...}"));
+        return;
+    }
+    std::string name = body["name"].get<std::string>();
+    std::string password = body["password"].get<std::string>();
+    std::string address = client_address(*req);
+    if (!auth::valid_researcher_name(name) || password.size() > auth::maximum_password_length) {
+        respond(error_answer(*req, http::status::unauthorized, "the name or the password is wrong"));
+        return;
+    }
+    const auto now = auth::SignInLimiter::Clock::now();
+    // '*' is no valid name, so the per-address count never meets a real name's.
+    if (!area->address_limiter.allow("*", address, now) || !area->limiter.allow(name, address, now)) {
+        area->refusals.record(name, address, now_us());
+        auto res = error_answer(*req, http::status::too_many_requests,
+                                "too many sign-in attempts for this name; wait a minute and try again");
+        res.set(http::field::retry_after, "60");
+        respond(std::move(res));
+        return;
+    }
+    const std::string key = address;
+    const bool queued = area->hashing.submit(
+        key, [area, req, respond, name = std::move(name), password = std::move(password), address = std::move(address)] {
+            check_password(area, req, respond, name, password, address);
+        });
+    if (!queued) {
+        area->refusals.record(body["name"].get<std::string>(), key, now_us());
+        auto res = error_answer(*req, http::status::service_unavailable, "the server is busy; try again in a moment");
+        res.set(http::field::retry_after, "1");
+        respond(std::move(res));
     }
 }
 
@@ -253,6 +299,9 @@ std::shared_ptr<ResearcherArea> add_researcher_routes(net::ServerContext& contex
     area->study = &context.study;
     area->writer = context.writer;
     load_sessions(*area);
+    // The refusal summaries are written from the password-check thread,
+    // which the area owns (so a raw pointer cannot outlive it).
+    area->hashing.start([raw = area.get()] { write_refusals(*raw, false); });
 
     auto& routes = context.routes;
     routes.add(web::Route{http::verb::post, "/api/researcher/sign-in", false,
@@ -262,8 +311,9 @@ std::shared_ptr<ResearcherArea> add_researcher_routes(net::ServerContext& contex
                                   respond(error_answer(*req, http::status::forbidden, "cross-site sign-in refused"));
                                   return;
                               }
-                              // Hashing takes a tenth of a second: never on an I/O thread.
-                              on_pool(area, req, respond, [area, req, respond] { sign_in(area, req, respond); });
+                              // The limits answer here; the password check (a tenth of a
+                              // second or more) runs on its own thread (area->hashing).
+                              sign_in(area, req, respond);
                           }});
     routes.add(web::Route{http::verb::post, "/api/researcher/sign-out", false,
                           guarded(area, [](const Area& a, RequestPtr req, const auth::SignInSession& s, Respond respond) {
@@ -273,6 +323,11 @@ std::shared_ptr<ResearcherArea> add_researcher_routes(net::ServerContext& contex
                           guarded(area, [](const Area&, RequestPtr req, const auth::SignInSession& s, Respond respond) {
                               respond(json_answer(*req, http::status::ok,
                                                   {{"researcher", s.researcher}, {"csrf_token", s.csrf_token}}));
+                          })});
+    // The full health report (/healthz tells strangers only the status).
+    routes.add(web::Route{http::verb::get, "/api/researcher/health", false,
+                          guarded(area, [&context](const Area&, RequestPtr req, const auth::SignInSession&, Respond r) {
+                              r(json_answer(*req, http::status::ok, web::health_report(context)));
                           })});
     add_dashboard_routes(routes, area);
     routes.add(web::Route{http::verb::get, "/api/researcher/export/", true, guarded(area, download)});
@@ -293,6 +348,11 @@ std::shared_ptr<ResearcherArea> add_researcher_routes(net::ServerContext& contex
     return area;
 }
 
-void stop_researcher_area(ResearcherArea& area) { area.pool.join(); }
+void stop_researcher_area(ResearcherArea& area)
+{
+    area.hashing.stop();
+    area.pool.join();
+    write_refusals(area, true); // before the writer stops: the last window's summary
+}
 
 } // namespace clicker::researcher

@@ -913,6 +913,12 @@ void TrainingSession::on_suggest(const protocol::SuggestMessage& m, std::int64_t
 
 void TrainingSession::on_rendered(const protocol::RenderedMessage& m, std::int64_t received_us)
 {
+    // Only a step this session sent can have been drawn.
+    const bool sent = m.step < completed_ || (open_.sent_us > 0 && m.step <= open_.index);
+    if (!sent) {
+        send(protocol::error_message("step " + std::to_string(m.step) + " was never sent"));
+        return;
+    }
     store(
         [id = id_, m, received_us](SQLite::Database& db) {
             storage::Prepared s(db, "INSERT OR IGNORE INTO training_renders (session_id, step_index, frame_time_ms, "

@@ -15,6 +15,7 @@ target_sources(clicker_server_core PRIVATE
   network_simulation.cpp
   network_transport.cpp
   page_answers.cpp
+  plate_reader.cpp
   practice_driver.cpp
   simulated_page.cpp
   simulated_participant.cpp

@@ -37,6 +37,8 @@ void HttpExchange::on_connect(net::error_code ec)
     if (ec) {
         return fail("connect", ec);
     }
+    net::error_code ignored;
+    stream_.socket().set_option(net::tcp::no_delay(true), ignored); // as a browser's request goes out at once
     net::http::async_write(stream_, request_,
                            net::beast::bind_front_handler(&HttpExchange::on_write, shared_from_this()));
 }

@@ -2,7 +2,7 @@
 // One HTTP request of a simulated page on its own TCP connection (its own
 // strand), with one deadline for connect, write and read together. A fresh
 // connection per request keeps the client simple: the server closes idle
-// keep-alive connections after 30 s, shorter than many of a participant's
+// keep-alive connections after 10 s, shorter than many of a participant's
 // pauses, and a retried POST on a stale connection could submit twice.
 
 #include "server/net/beast.hpp"

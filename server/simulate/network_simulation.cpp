@@ -28,9 +28,10 @@ namespace {
 
 constexpr std::chrono::seconds health_timeout{10};
 
-json get_health(asio::io_context& ioc, const WsTarget& server)
+// One request on its own connection, waited for.
+http::response<http::string_body> exchange(asio::io_context& ioc, const WsTarget& server,
+                                           http::request<http::string_body> req)
 {
-    http::request<http::string_body> req{http::verb::get, "/healthz", 11};
     req.set(http::field::host, server.host);
     req.set(http::field::user_agent, "clicker-simulate");
     req.keep_alive(false);
@@ -45,14 +46,43 @@ json get_health(asio::io_context& ioc, const WsTarget& server)
     if (!res) {
         throw std::runtime_error("cannot reach clicker serve at " + server.host + ": " + error);
     }
-    auto j = json::parse(res->body(), nullptr, false);
-    if (!j.is_object()) {
-        throw std::runtime_error("http://" + server.host + "/healthz did not answer JSON: is it clicker serve?");
+    return std::move(*res);
+}
+
+// Signs in as a researcher; returns the session cookie ("name=value").
+std::string sign_in(asio::io_context& ioc, const WsTarget& server, const NetworkOptions& options)
+{
+    http::request<http::string_body> req{http::verb::post, "/api/researcher/sign-in", 11};
+    req.set(http::field::content_type, "application/json");
+    req.body() = json{{"name", options.researcher}, {"password", options.password}}.dump();
+    const auto res = exchange(ioc, server, std::move(req));
+    const std::string set_cookie(res[http::field::set_cookie]);
+    if (res.result() != http::status::ok || set_cookie.empty()) {
+        throw std::runtime_error("signing in as researcher '" + options.researcher + "' failed (" +
+                                 std::to_string(res.result_int()) + "): " + res.body());
+    }
+    return set_cookie.substr(0, set_cookie.find(';'));
+}
+
+// The full health report with a researcher's cookie; without one, the public
+// /healthz (only its status: it proves the server answers).
+json get_health(asio::io_context& ioc, const WsTarget& server, const std::string& cookie)
+{
+    const std::string target = cookie.empty() ? "/healthz" : "/api/researcher/health";
+    http::request<http::string_body> req{http::verb::get, target, 11};
+    if (!cookie.empty()) {
+        req.set(http::field::cookie, cookie);
+    }
+    const auto res = exchange(ioc, server, std::move(req));
+    auto j = json::parse(res.body(), nullptr, false);
+    if (!j.is_object() || !j.contains("status")) {
+        throw std::runtime_error("http://" + server.host + target +
+                                 " did not answer JSON: is it clicker serve?");
     }
     return j;
 }
 
-// A counter in /healthz's answer, or 0 (json::value would throw on a wrong type).
+// A counter in the health report, or 0 (json::value would throw on a wrong type).
 std::int64_t counter(const json& j, const json::json_pointer& at)
 {
     return j.contains(at) && j[at].is_number_integer() ? j[at].get<std::int64_t>() : 0;
@@ -192,11 +222,13 @@ NetworkSimulationResult run_network_simulation(const SimulationConfig& config, c
     std::vector<std::unique_ptr<session::Timer>> arrivals;
     IoThreads io(ioc, options.threads);
 
-    const json health_before = get_health(ioc, server);
+    const std::string cookie = options.researcher.empty() ? std::string() : sign_in(ioc, server, options);
+    const json health_before = get_health(ioc, server, cookie);
+    result.server_side = !cookie.empty();
     const std::string server_study = health_before.contains("study") && health_before["study"].is_string()
                                          ? health_before["study"].get<std::string>()
                                          : std::string();
-    if (server_study != study.name) {
+    if (result.server_side && server_study != study.name) {
         throw std::runtime_error("the server runs the study \"" + server_study + "\", not \"" + study.name +
                                  "\" (" + config.study_dir.string() + "); give --study the server's study folder");
     }
@@ -243,7 +275,7 @@ NetworkSimulationResult run_network_simulation(const SimulationConfig& config, c
         std::unique_lock lock(mutex);
         all_done.wait(lock, [&] { return finished == config.participants; });
     }
-    const json health_after = get_health(ioc, server);
+    const json health_after = get_health(ioc, server, cookie);
     io.drain();
     arrivals.clear();
     people.clear();

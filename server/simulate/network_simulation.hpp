@@ -20,13 +20,19 @@ struct NetworkOptions {
     std::string port;
     double arrivals_per_second = 0.5; // Poisson arrivals at this rate
     int threads = 2;                  // client I/O threads
+    // A researcher account of the server: with it the run signs in and reads
+    // the full health report (/api/researcher/health: the study's name, the
+    // writer, the server's own lateness) before and after; without it only
+    // the public /healthz status, so the server's side is not reported.
+    std::string researcher;
+    std::string password;
 };
 
 // "ws://HOST:PORT" (an optional trailing "/"), or nullopt.
 [[nodiscard]] std::optional<NetworkOptions> parse_connect_url(const std::string& url);
 
 // The server's own step send lateness (due -> handed to the connection)
-// over the run, from the difference of /healthz's histograms before and after.
+// over the run, from the difference of the health report's histograms before and after.
 struct ServerLateness {
     std::int64_t steps = 0;
     std::int64_t p50_le_us = 0; // the bucket bounds holding the median and the 99th percentile;
@@ -35,17 +41,18 @@ struct ServerLateness {
 
 struct NetworkSimulationResult {
     // virtual_seconds is real time here; write_jobs and transactions are the
-    // server's writer over the run (from /healthz); cell_fill is left empty
-    // (the dashboard shows it).
+    // server's writer over the run (from its health report); cell_fill is
+    // left empty (the dashboard shows it).
     SimulationResult run;
     LoadReport load;
+    bool server_side = false;                  // the health report was read (NetworkOptions::researcher)
     ServerLateness server_lateness;
-    std::int64_t server_rejected_messages = 0; // /healthz messages_rejected over the run (rate limits, refusals)
-    std::int64_t server_failed_writes = 0;     // /healthz db.failed_jobs over the run
+    std::int64_t server_rejected_messages = 0; // messages_rejected over the run (rate limits, refusals)
+    std::int64_t server_failed_writes = 0;     // db.failed_jobs over the run
 };
 
 // Throws std::runtime_error for a study that does not load, a server that
-// cannot be reached, or a server running another study.
+// cannot be reached, a refused sign-in, or a server running another study.
 [[nodiscard]] NetworkSimulationResult run_network_simulation(const SimulationConfig& config, const NetworkOptions& options,
                                                              const std::function<void(int done, int total)>& progress = {});
 

@@ -1,5 +1,7 @@
 #include "server/simulate/page_answers.hpp"
 
+#include "server/simulate/plate_reader.hpp"
+
 #include <array>
 #include <random>
 #include <string>
@@ -90,7 +92,9 @@ json colour_answers(const json& phase, bool sees, learner::Rng& rng)
     const json plates = phase.value("params", json::object()).value("plates", json::object());
     for (const auto& p : plates.value("plates", json::array())) {
         const json choices = p.value("choices", json::array());
-        std::string a = std::to_string(p.value("digit", -1));
+        // The page is not told the digit: the simulated eye reads the dots.
+        const auto seen = read_plate(p);
+        std::string a = seen ? std::to_string(*seen) : std::string("nothing");
         // Someone who cannot see the red-green figures answers "nothing" or guesses.
         if (!sees && p.value("kind", "") != "control" && !choices.empty()) {
             a = choices[pick(choices.size(), rng)].get<std::string>();

@@ -51,6 +51,10 @@ void WsTrainingLink::on_connect(net::error_code ec)
         stats_.add_failure("websocket connect");
         return finish(abnormal_close, "connect: " + ec.message());
     }
+    // As a browser does: small frames (a pong, a render ack) go out at once,
+    // not after the server's delayed ACK (Nagle).
+    net::error_code ignored;
+    net::beast::get_lowest_layer(ws_).socket().set_option(net::tcp::no_delay(true), ignored);
     // From here the WebSocket's own timeouts apply, not the TCP stream's.
     net::beast::get_lowest_layer(ws_).expires_never();
     websocket::stream_base::timeout timeouts{};

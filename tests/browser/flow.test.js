@@ -13,6 +13,7 @@ import assert from 'node:assert/strict';
 import { join } from 'node:path';
 import { readFileSync } from 'node:fs';
 import { freshDir, startServer, launchBrowser, exportTable } from './harness.js';
+import { readPlate } from './plate_reader.js';
 
 const studyDir = join(process.env.CLICKER_SOURCE_DIR ?? '.', 'tests/browser/studies/flow-basic');
 const webDir = join(process.env.CLICKER_SOURCE_DIR ?? '.', 'web');
@@ -128,7 +129,7 @@ async function consent(page, agree) {
   await page.keyboard.press('Space');
 }
 
-// Answers the colour page right (from the digits the page draws and the
+// Answers the colour page right (the plates read from their dots, plate_reader.js, and the
 // task colours' rgb) or, with `fail`, "nothing" everywhere.
 async function colourCheck(page, { fail = false } = {}) {
   await phaseShown(page, 'colour_vision');
@@ -138,7 +139,7 @@ async function colourCheck(page, { fail = false } = {}) {
   const params = view.phase.params;
   const byRgb = new Map(params.task_colours.map((c) => [c.rgb, c.value]));
   const questions = [
-    ...params.plates.plates.map((p) => ({ id: p.id, choices: p.choices, right: String(p.digit) })),
+    ...params.plates.plates.map((p) => ({ id: p.id, choices: p.choices, right: readPlate(p) })),
     ...params.plates.swatches.map((s) => ({ id: s.id, choices: s.choices, right: byRgb.get(s.rgb) })),
   ];
   assert.equal(questions.length, 5, 'one control plate, two red-green plates, two colours');

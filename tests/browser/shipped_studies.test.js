@@ -1,9 +1,8 @@
 // Each shipped study (studies/need-for-speed, studies/learning-from-nothing,
 // studies/action-assignment) in chromium, from a Prolific link through every
 // page up to the first training block, with real clicks and keys only:
-// consent, the colour check (answered from the plate data the View carries:
-// the page must draw each plate's digit, so the View holds it, as in
-// flow.test.js), surveys filled with a valid answer per item (attention
+// consent, the colour check (read from the plates' dots as a person would,
+// plate_reader.js: the View holds no digit), surveys filled with a valid answer per item (attention
 // checks as their wording asks), instructions, the tutorial, verification
 // (oracle feedback: Reward for moves that bring the dog closer to the blue
 // room, Punish for the others), the practice phases (a breadth-first
@@ -15,6 +14,7 @@ import assert from 'node:assert/strict';
 import { join, resolve } from 'node:path';
 import { randomUUID } from 'node:crypto';
 import { freshDir, startServer, launchBrowser, exportTable } from './harness.js';
+import { readPlate } from './plate_reader.js';
 import { recordPressSteps, stepAtPress } from './trainer_helpers.js';
 
 const source = process.env.CLICKER_SOURCE_DIR ?? '.';
@@ -40,7 +40,7 @@ async function colourCheck(page, phase) {
   const params = phase.params;
   const byRgb = new Map(params.task_colours.map((c) => [c.rgb, c.value]));
   const questions = [
-    ...params.plates.plates.map((p) => ({ id: p.id, choices: p.choices, right: String(p.digit) })),
+    ...params.plates.plates.map((p) => ({ id: p.id, choices: p.choices, right: readPlate(p) })),
     ...params.plates.swatches.map((s) => ({ id: s.id, choices: s.choices, right: byRgb.get(s.rgb) })),
   ];
   assert.ok(params.plates.plates.length >= 2, 'the colour check has plates');

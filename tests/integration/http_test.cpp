@@ -18,15 +18,14 @@ protected:
 };
 ServerProcess* Http::server_ = nullptr;
 
-TEST_F(Http, HealthzReportsStatusVersionAndDatabase)
+TEST_F(Http, HealthzReportsTheStatusOnly)
 {
+    // The version, the writer and the counters are for signed-in researchers
+    // (/api/researcher/health; tests/fault/low_findings_test.cpp).
     const auto res = http_get(server_->port(), "/healthz");
     EXPECT_EQ(res.result(), http::status::ok);
     EXPECT_EQ(res[http::field::content_type], "application/json");
-    const auto body = nlohmann::json::parse(res.body());
-    EXPECT_EQ(body["status"], "ok");
-    EXPECT_EQ(body["version"], CLICKER_VERSION);
-    EXPECT_EQ(body["db"]["status"], "ok");
+    EXPECT_EQ(nlohmann::json::parse(res.body()), nlohmann::json({{"status", "ok"}}));
 }
 
 TEST_F(Http, ServesThePageWithSecurityHeaders)

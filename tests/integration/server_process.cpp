@@ -6,7 +6,10 @@
 #include <array>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <stdexcept>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -20,7 +23,7 @@ using tcp = asio::ip::tcp;
 namespace {
 
 // fork + exec with stdout (and stderr) on a pipe; returns the pid and the read end.
-std::pair<pid_t, int> spawn(const std::vector<std::string>& args)
+std::pair<pid_t, int> spawn(const std::vector<std::string>& args, std::optional<unsigned long> open_files = {})
 {
     int fds[2];
     if (::pipe(fds) != 0) {
@@ -32,6 +35,12 @@ std::pair<pid_t, int> spawn(const std::vector<std::string>& args)
         ::dup2(fds[1], STDERR_FILENO);
         ::close(fds[0]);
         ::close(fds[1]);
+        if (open_files) {
+            const rlimit limit{*open_files, *open_files};
+            if (::setrlimit(RLIMIT_NOFILE, &limit) != 0) {
+                std::_Exit(126);
+            }
+        }
         std::vector<char*> argv;
         std::vector<std::string> copy(args);
         for (auto& a : copy) {
@@ -58,12 +67,45 @@ std::filesystem::path temp_dir(const std::string& tag)
     return dir;
 }
 
-ServerProcess::ServerProcess(std::filesystem::path db_file, std::vector<std::string> extra_args, const std::string& listen)
-    : db_file_(std::move(db_file))
+std::string clicker_binary()
 {
-    std::vector<std::string> args{CLICKER_BINARY, "serve", "--listen", listen, "--db", db_file_.string()};
-    args.insert(args.end(), extra_args.begin(), extra_args.end());
-    auto [pid, fd] = spawn(args);
+    const char* other = std::getenv("CLICKER_SERVE_BINARY");
+    return other != nullptr && *other != '\0' ? std::string(other) : std::string(CLICKER_BINARY);
+}
+
+void ServerOutput::append(const char* data, std::size_t n)
+{
+    constexpr std::size_t kept = 256 * 1024;
+    std::lock_guard lock(mutex_);
+    bytes_ += n;
+    tail_.append(data, n);
+    if (tail_.size() > 2 * kept) {
+        tail_.erase(0, tail_.size() - kept);
+    }
+}
+
+std::size_t ServerOutput::bytes() const
+{
+    std::lock_guard lock(mutex_);
+    return bytes_;
+}
+
+std::string ServerOutput::tail() const
+{
+    std::lock_guard lock(mutex_);
+    return tail_;
+}
+
+ServerProcess::ServerProcess(std::filesystem::path db_file, std::vector<std::string> extra_args, const std::string& listen)
+    : ServerProcess(std::move(db_file), ServerOptions{std::move(extra_args), listen, std::nullopt})
+{
+}
+
+ServerProcess::ServerProcess(std::filesystem::path db_file, ServerOptions options) : db_file_(std::move(db_file))
+{
+    std::vector<std::string> args{clicker_binary(), "serve", "--listen", options.listen, "--db", db_file_.string()};
+    args.insert(args.end(), options.args.begin(), options.args.end());
+    auto [pid, fd] = spawn(args, options.open_files);
     pid_ = pid;
     // Read stdout until the "listening on http://127.0.0.1:PORT/" line.
     FILE* out = ::fdopen(fd, "r");
@@ -72,6 +114,7 @@ ServerProcess::ServerProcess(std::filesystem::path db_file, std::vector<std::str
     while (std::fgets(line.data(), static_cast<int>(line.size()), out) != nullptr) {
         const std::string text(line.data());
         seen += text;
+        output_->append(text.data(), text.size());
         const std::string marker = "listening on http://127.0.0.1:";
         if (auto at = text.find(marker); at != std::string::npos) {
             port_ = static_cast<unsigned short>(std::stoi(text.substr(at + marker.size())));
@@ -82,10 +125,12 @@ ServerProcess::ServerProcess(std::filesystem::path db_file, std::vector<std::str
         stop();
         throw std::runtime_error("clicker serve did not start:\n" + seen);
     }
-    // Keep draining the pipe so the server never blocks on a full stdout.
-    std::thread([out] {
-        std::array<char, 512> buf{};
+    // Keep draining the pipe so the server never blocks on a full stdout;
+    // what it prints is counted (a flood must not grow the log).
+    std::thread([out, log = output_] {
+        std::array<char, 4096> buf{};
         while (std::fgets(buf.data(), static_cast<int>(buf.size()), out) != nullptr) {
+            log->append(buf.data(), std::strlen(buf.data()));
         }
         std::fclose(out);
     }).detach();
@@ -118,7 +163,7 @@ void ServerProcess::kill_hard()
 
 CommandResult run_clicker(const std::vector<std::string>& args)
 {
-    std::vector<std::string> argv{CLICKER_BINARY};
+    std::vector<std::string> argv{clicker_binary()};
     argv.insert(argv.end(), args.begin(), args.end());
     auto [pid, fd] = spawn(argv);
     CommandResult result;

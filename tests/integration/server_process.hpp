@@ -9,11 +9,35 @@
 
 #include <chrono>
 #include <filesystem>
+#include <memory>
+#include <mutex>
+#include <optional>
 #include <string>
 #include <sys/types.h>
 #include <vector>
 
 namespace clicker::testing {
+
+// How to start a server beyond its database.
+struct ServerOptions {
+    std::vector<std::string> args;         // after --listen and --db
+    std::string listen = "127.0.0.1:0";    // a fixed address, to restart a server where its clients expect it
+    std::optional<unsigned long> open_files; // RLIMIT_NOFILE (soft and hard) of the child, as systemd's default would
+};
+
+// What the server printed (stdout and stderr together): every byte counted,
+// the last 256 KiB kept. Thread-safe (a thread drains the pipe).
+class ServerOutput {
+public:
+    void append(const char* data, std::size_t n);
+    [[nodiscard]] std::size_t bytes() const;
+    [[nodiscard]] std::string tail() const;
+
+private:
+    mutable std::mutex mutex_;
+    std::size_t bytes_ = 0;
+    std::string tail_;
+};
 
 class ServerProcess {
 public:
@@ -21,12 +45,15 @@ public:
     // fixed address, to restart a server where its clients expect it.
     explicit ServerProcess(std::filesystem::path db_file, std::vector<std::string> extra_args = {},
                            const std::string& listen = "127.0.0.1:0");
+    ServerProcess(std::filesystem::path db_file, ServerOptions options);
     ~ServerProcess();
     ServerProcess(const ServerProcess&) = delete;
     ServerProcess& operator=(const ServerProcess&) = delete;
 
     [[nodiscard]] unsigned short port() const { return port_; }
+    [[nodiscard]] pid_t pid() const { return pid_; }
     [[nodiscard]] const std::filesystem::path& db_file() const { return db_file_; }
+    [[nodiscard]] const ServerOutput& output() const { return *output_; }
     // Sends SIGTERM and waits; returns the exit status.
     int stop();
     // SIGKILL, as a crash or `kill -9` would: nothing is flushed or closed.
@@ -36,7 +63,12 @@ private:
     std::filesystem::path db_file_;
     pid_t pid_ = -1;
     unsigned short port_ = 0;
+    std::shared_ptr<ServerOutput> output_ = std::make_shared<ServerOutput>();
 };
+
+// The clicker binary the tests run: CLICKER_SERVE_BINARY when set (to run a
+// suite against another build, e.g. an older commit's), else this build's.
+[[nodiscard]] std::string clicker_binary();
 
 // Runs a clicker subcommand to completion; returns its exit code and output.
 struct CommandResult {

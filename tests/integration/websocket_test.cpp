@@ -30,19 +30,3 @@ TEST(WebSocket, WithoutAParticipantTheUpgradeIsClosedWithAReason)
 }
 
 } // namespace
-
-namespace {
-
-TEST(WebSocket, HealthzReportsTheStepLatenessHistogram)
-{
-    const auto dir = temp_dir("ws");
-    ServerProcess server(dir / "db.sqlite");
-    const auto res = http_get(server.port(), "/healthz");
-    const auto body = nlohmann::json::parse(res.body());
-    ASSERT_TRUE(body.contains("training"));
-    EXPECT_EQ(body["training"]["live_sessions"], 0);
-    EXPECT_EQ(body["training"]["step_lateness"]["count"], 0);
-    EXPECT_EQ(body["training"]["step_lateness"]["buckets"].size(), 10U);
-}
-
-} // namespace

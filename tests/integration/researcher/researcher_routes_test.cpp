@@ -68,6 +68,7 @@ std::string cookie_of(const http::response<http::string_body>& res)
 
 const std::vector<std::pair<http::verb, std::string>> guarded_routes{
     {http::verb::get, "/api/researcher/session"},
+    {http::verb::get, "/api/researcher/health"},
     {http::verb::get, "/api/researcher/dashboard"},
     {http::verb::get, "/api/researcher/export/steps.csv"},
     {http::verb::get, "/api/researcher/export/codebook.csv"},
@@ -171,7 +172,7 @@ TEST(ResearcherRoutes, SignInCookieCsrfAndSignOut)
               http::status::unauthorized);
 }
 
-TEST(ResearcherRoutes, SignInIsLimitedToThreeAttemptsPerMinuteAndFailuresAreLogged)
+TEST(ResearcherRoutes, SignInIsLimitedToThreeAttemptsPerMinuteAndFailuresAreRecorded)
 {
     const auto dir = clicker::testing::temp_dir("researcher");
     const auto db_file = prepared_db(dir);
@@ -201,9 +202,11 @@ TEST(ResearcherRoutes, SignInIsLimitedToThreeAttemptsPerMinuteAndFailuresAreLogg
         counts[q.getColumn(0).getString()] = q.getColumn(1).getInt();
     }
     EXPECT_EQ(counts["wrong_password"], 3);
-    EXPECT_EQ(counts["rate_limited"], 1);
     EXPECT_EQ(counts["unknown_user"], 1);
     EXPECT_EQ(counts.count("signed_in"), 0u);
+    // The refused attempt is counted, not written: one summary row for the window.
+    EXPECT_EQ(counts.count("rate_limited"), 0u);
+    EXPECT_EQ(db.execAndGet("SELECT SUM(refused) FROM researcher_sign_in_refusals").getInt(), 1);
 }
 
 TEST(ResearcherRoutes, AdminAddUserReadsThePasswordFromStdin)

@@ -70,6 +70,24 @@ TEST(Csv, RoundTripOfHostileText)
     EXPECT_EQ(parsed[1], fields);
 }
 
+TEST(Csv, FormulaStartsBehindSpacesAndInvisibleCharactersAreNeutralisedToo)
+{
+    // Fullwidth and small forms, and = + - @ after spaces, a no-break space,
+    // a zero-width space, U+202E (right-to-left override) or a byte-order mark.
+    for (const std::string text : {"\xEF\xBC\x9D" "1+1", "\xEF\xBC\x8B" "1", "\xEF\xBC\x8D" "1", "\xEF\xBC\xA0" "x",
+                                   "\xEF\xB9\xA6" "1", " =1+1", "   +1", "\xC2\xA0" "=1", "\xE2\x80\x8B" "=1",
+                                   "\xE2\x80\xAE" "=1", "\xEF\xBB\xBF" "@x", " \xE2\x80\x8B \xEF\xBC\x9D" "1"}) {
+        EXPECT_TRUE(needs_apostrophe(text)) << text;
+        EXPECT_EQ(csv_cell(Cell{text}).substr(0, 1), text.find_first_of(",\"") == std::string::npos ? "'" : "\"");
+        EXPECT_EQ(restore_text(neutralise_text(text)), text);
+    }
+    // Text that merely contains them, or starts with something else after a space, is left alone.
+    for (const std::string text : {"a=1", " hello", "1+1", "\xE2\x80\x8B" "a", "\xC3\xA9t\xC3\xA9", "  ", "\xFF=1"}) {
+        EXPECT_FALSE(needs_apostrophe(text)) << text;
+        EXPECT_EQ(csv_cell(Cell{text}), text);
+    }
+}
+
 TEST(Csv, RoundTripOfRandomBytes)
 {
     std::mt19937_64 rng(42);

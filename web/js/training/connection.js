@@ -26,15 +26,13 @@ export class Connection extends EventTarget {
   open() {
     const socket = new WebSocket(this.url);
     this.#socket = socket;
-    socket.addEventListener('open', () => {
-      this.#attempt = 0;
-      this.#emit('open', {});
-    });
+    socket.addEventListener('open', () => this.#emit('open', {}));
     socket.addEventListener('close', (event) => {
       clearInterval(this.#resendTimer);
       this.#emit('close', { code: event.code, reason: event.reason });
       // 1000: the block ended; 4xxx: the server refused for good (no
-      // assignment, the session was abandoned): do not retry those.
+      // assignment, the session was abandoned); 1008: a rate limit: do not
+      // retry those. 1013 (reconnecting too fast) is retried, later.
       if (!this.#finished && event.code !== 1000 && event.code < 4000 && event.code !== 1008) {
         const delay = RECONNECT_DELAYS_MS[Math.min(this.#attempt, RECONNECT_DELAYS_MS.length - 1)];
         this.#attempt += 1;
@@ -103,6 +101,10 @@ export class Connection extends EventTarget {
     if (m.type === 'ack' && this.#pending.delete(m.seq)) {
       this.acknowledged += 1;
     }
+    // The back-off starts again only once the server took the connection
+    // (its welcome), not when the socket opened: a refusal (1013, too fast)
+    // comes after the open, and must make the page wait longer.
+    if (m.type === 'welcome') this.#attempt = 0;
     if (m.type === 'ping') {
       // Answer at once with our clock: the server estimates offset and RTT.
       this.sendPlain('pong', { id: m.id, t: performance.now() });

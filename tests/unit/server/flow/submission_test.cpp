@@ -106,6 +106,19 @@ TEST(Submission, ColourPlatesAreSeededAndCheckedOnTheServer)
     }
     EXPECT_EQ(controls, 1);
     const json pub = flow::public_plates(a);
-    EXPECT_FALSE(pub["plates"][0].contains("answer"));
+    EXPECT_EQ(pub, flow::public_plates(a)); // the same dots every time
+    ASSERT_EQ(pub["plates"].size(), a["plates"].size());
+    for (const auto& p : pub["plates"]) {
+        // Dots and colours only: neither the digit nor which colours draw it.
+        for (const char* key : {"answer", "digit", "layout_seed", "figure", "ground", "palette", "jitter"}) {
+            EXPECT_FALSE(p.contains(key)) << key;
+        }
+        EXPECT_GT(p["dots"].size(), 400u);
+        EXPECT_LE(p["dots"].size(), 900u);
+        for (const auto& d : p["dots"]) {
+            ASSERT_EQ(d.size(), 4u);
+            EXPECT_LT(d[3].get<std::size_t>(), p["colours"].size());
+        }
+    }
     EXPECT_FALSE(pub["swatches"][0].contains("answer"));
 }
