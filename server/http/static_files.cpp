@@ -72,8 +72,13 @@ ResolvedFile resolve_static_path(const std::filesystem::path& canonical_root, st
     if (relative.empty() || relative.back() == '/') {
         relative += "index.html";
     }
+    // canonical, not weakly_canonical: the file must exist, and every
+    // component is resolved on disk. (weakly_canonical stops at the first
+    // missing component and normalises the rest lexically, so
+    // "/missing/../link" kept a symlink that leaves the root unresolved:
+    // found by tests/fuzz/fuzz_static_path.)
     std::error_code ec;
-    const std::filesystem::path candidate = std::filesystem::weakly_canonical(canonical_root / relative, ec);
+    const std::filesystem::path candidate = std::filesystem::canonical(canonical_root / relative, ec);
     if (ec || !is_within(canonical_root, candidate)) {
         return {Resolution::not_found, {}};
     }

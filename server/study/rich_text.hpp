@@ -16,7 +16,13 @@
 
 namespace clicker::study {
 
+// `text` must be valid UTF-8 (the loader refuses a text file that is not,
+// is_valid_utf8): the nodes carry its bytes, and the JSON sent to the page
+// cannot hold anything else.
 [[nodiscard]] nlohmann::json parse_rich_text(std::string_view text);
+
+// Strict UTF-8 (no overlong forms, no surrogates, nothing above U+10FFFF), as JSON requires.
+[[nodiscard]] bool is_valid_utf8(std::string_view text);
 
 // The image files a text names, to check they exist.
 [[nodiscard]] std::vector<std::string> rich_text_images(const nlohmann::json& nodes);

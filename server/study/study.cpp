@@ -3,6 +3,7 @@
 #include "server/study/checker.hpp"
 #include "server/study/flow_resolver.hpp"
 #include "server/study/phase_check.hpp"
+#include "server/study/rich_text.hpp"
 
 #include <fstream>
 #include <set>
@@ -456,6 +457,10 @@ StudyLoad load_study(const std::filesystem::path& folder)
         const auto content = read_file(folder / file);
         if (!content) {
             c.fail("/", "cannot read the text file '" + file + "' in " + folder.string());
+            continue;
+        }
+        if (!is_valid_utf8(*content)) {
+            c.fail("/", "the text file '" + file + "' is not UTF-8 text; save it as UTF-8");
             continue;
         }
         study.texts[file] = *content;

@@ -32,7 +32,7 @@ add_link_options(-fsanitize=fuzzer,address,undefined)
 
 # The study loader and its checker: study/ and what its phase checks read
 # (block specs, practice and language blocks, the domains' layouts).
-add_library(fuzz_study STATIC
+add_library(fuzz_study_sources STATIC
   ${CLICKER_ROOT}/learner/cleanup/cleanup_world.cpp
   ${CLICKER_ROOT}/learner/cleanup/layout_json.cpp
   ${CLICKER_ROOT}/learner/language/ibm2.cpp
@@ -55,8 +55,8 @@ add_library(fuzz_study STATIC
   ${CLICKER_ROOT}/server/study/study.cpp
   ${CLICKER_ROOT}/server/study/substitution.cpp
   ${CLICKER_ROOT}/server/training/block_spec.cpp)
-target_include_directories(fuzz_study PUBLIC ${CLICKER_ROOT})
-target_link_libraries(fuzz_study PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen)
+target_include_directories(fuzz_study_sources PUBLIC ${CLICKER_ROOT})
+target_link_libraries(fuzz_study_sources PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen)
 
 function(clicker_fuzz_target name)
   cmake_parse_arguments(F "" "" "SOURCES;LIBS" ${ARGN})
@@ -71,4 +71,4 @@ clicker_fuzz_target(fuzz_query_string SOURCES ${CLICKER_ROOT}/server/participant
 clicker_fuzz_target(fuzz_cookie SOURCES ${CLICKER_ROOT}/server/http/cookies.cpp)
 clicker_fuzz_target(fuzz_static_path SOURCES ${CLICKER_ROOT}/server/http/static_files.cpp)
 clicker_fuzz_target(fuzz_rich_text SOURCES ${CLICKER_ROOT}/server/study/rich_text.cpp)
-clicker_fuzz_target(fuzz_study LIBS fuzz_study)
+clicker_fuzz_target(fuzz_study LIBS fuzz_study_sources)

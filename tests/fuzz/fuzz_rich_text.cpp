@@ -1,6 +1,7 @@
 // The rich-text parser of study text files (study::parse_rich_text): never
-// throws, every node is one the page knows, and the result serialises to
-// JSON the way the server sends it.
+// throws, every node is one the page knows, and the result of a valid UTF-8
+// text serialises to JSON the way the server sends it (the loader refuses
+// a text file that is not UTF-8; found by this target).
 #include "fuzz_check.hpp"
 #include "server/study/rich_text.hpp"
 
@@ -49,7 +50,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         }
     }
     (void)clicker::study::rich_text_images(nodes);
-    // The flow view is sent with json::dump, which throws on invalid UTF-8.
-    (void)nodes.dump();
+    // The flow view is sent with json::dump, which throws on invalid UTF-8:
+    // what the loader lets through (valid UTF-8) must serialise.
+    if (clicker::study::is_valid_utf8(text)) {
+        (void)nodes.dump();
+    }
     return 0;
 }

@@ -75,7 +75,16 @@ TEST_F(StaticFiles, RejectsBackslashNulAndBadEscapes)
     EXPECT_EQ(status("/" + std::string(2000, 'a')), Resolution::bad_request);
 }
 
-TEST_F(StaticFiles, RefusesSymlinksOutOfTheRoot) { EXPECT_EQ(status("/escape.txt"), Resolution::not_found); }
+TEST_F(StaticFiles, RefusesSymlinksOutOfTheRoot)
+{
+    EXPECT_EQ(status("/escape.txt"), Resolution::not_found);
+    // Through a folder that does not exist and back: every component is
+    // resolved on disk, so the link is still followed out and refused
+    // (tests/fuzz/fuzz_static_path found this with weakly_canonical).
+    EXPECT_EQ(status("/missing/../escape.txt"), Resolution::not_found);
+    EXPECT_EQ(status("/.web.%2f..%2fescape.txt"), Resolution::not_found);
+    EXPECT_EQ(status("/missing/../alias.js"), Resolution::not_found);
+}
 
 TEST_F(StaticFiles, MissingFilesAndFoldersAreNotFound)
 {

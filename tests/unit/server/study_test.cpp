@@ -23,6 +23,17 @@ TEST(RichText, ParagraphsListsHeadingsEmphasisAndImages)
     EXPECT_EQ(rich_text_images(nodes), std::vector<std::string>{"img/dog.png"});
 }
 
+TEST(RichText, TextMustBeUtf8)
+{
+    // What the page is sent is JSON, which holds only UTF-8: the loader
+    // refuses a text file that is not (tests/fuzz/fuzz_rich_text found the
+    // flow view failing on one).
+    EXPECT_TRUE(is_valid_utf8("plain, \xC3\xA9t\xC3\xA9, \xE2\x9C\x94, \xF0\x9F\x90\x95"));
+    for (const std::string bad : {"\xFF", "\xC3", "\xC0\xAF", "\xE0\x80\xAF", "\xED\xA0\x80", "\xF4\x90\x80\x80", "a\x80"}) {
+        EXPECT_FALSE(is_valid_utf8(bad)) << bad;
+    }
+}
+
 TEST(RichText, MarkupIsNeverInterpreted)
 {
     const json nodes = parse_rich_text("<script>alert(1)</script> *unclosed");

@@ -119,3 +119,12 @@ TEST(StudyCheck, SurveyItemsAreChecked)
     EXPECT_EQ(errors[0].path, "/phases/1/items/5/attention_check/expect");
     EXPECT_EQ(errors[1].path, "/phases/1/items/6/scale");
 }
+
+TEST(StudyCheck, ATextFileThatIsNotUtf8IsRefusedByName)
+{
+    const auto folder = study_folder_with(shipped().dump());
+    std::ofstream(folder / "texts" / "consent.md", std::ios::binary | std::ios::trunc) << "Caf\xE9 (Latin-1)\n";
+    const auto errors = load_study(folder).errors;
+    EXPECT_NE(describe(errors).find("the text file 'texts/consent.md' is not UTF-8 text"), std::string::npos)
+        << describe(errors);
+}
