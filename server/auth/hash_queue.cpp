@@ -57,6 +57,9 @@ void HashQueue::run(std::function<void()> tick, std::chrono::milliseconds tick_e
         }
         auto [key, work] = std::move(queue_.front());
         queue_.pop_front();
+        // The key is free once its check starts: the check answers the
+        // client, whose next attempt must not find it still taken.
+        keys_.erase(key);
         lock.unlock();
         try {
             work();
@@ -64,7 +67,6 @@ void HashQueue::run(std::function<void()> tick, std::chrono::milliseconds tick_e
             // The work answers its own errors; nothing may end this thread.
         }
         lock.lock();
-        keys_.erase(key);
     }
 }
 

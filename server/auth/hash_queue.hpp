@@ -1,7 +1,8 @@
 #pragma once
 // Password checks (Argon2id, 0.1-0.3 s of a core and 64 MiB each) on their
-// own thread with a small bounded queue holding at most one check per client
-// address: a flood from one address holds one place, and a flood from many
+// own thread with a small bounded queue holding at most one waiting check per
+// client address: a flood from one address holds one place (and the check
+// running), and a flood from many
 // is refused at once (503) rather than queued for seconds, so a real
 // sign-in never waits behind more than `capacity` checks. The thread also
 // runs `tick` every `tick_every` (the sign-in refusal summary). Thread-safe.
@@ -31,7 +32,7 @@ public:
     void stop();
 
     // Queues `work` for `key` (the client address); false when the queue is
-    // full, `key` already has a check queued or running, or it is stopped.
+    // full, `key` already has a check waiting, or it is stopped.
     [[nodiscard]] bool submit(const std::string& key, std::function<void()> work);
 
 private:
@@ -41,7 +42,7 @@ private:
     std::mutex mutex_;
     std::condition_variable wake_;
     std::deque<std::pair<std::string, std::function<void()>>> queue_;
-    std::set<std::string> keys_; // queued or running
+    std::set<std::string> keys_; // waiting
     bool stopping_ = false;
     std::thread thread_;
 };

@@ -2,15 +2,21 @@
 // study run in real time against a real `clicker serve` (127.0.0.1, an
 // ephemeral port, a real SQLite file) and complete; the server's database
 // holds their participants, training sessions, steps and presses, and the
-// summary's counts match those rows. The options that make no sense against
+// summary's counts match those rows; signed in as a researcher, the run
+// reports the server's own side from its health report. The options that make no sense against
 // a server are refused.
 #include "server_process.hpp"
+
+#include "server/auth/password_hash.hpp"
+#include "server/auth/researcher_accounts.hpp"
+#include "server/storage/database.hpp"
 
 #include <SQLiteCpp/Database.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <cstdlib>
 #include <fstream>
 #include <future>
 #include <memory>
@@ -65,12 +71,23 @@ TEST(SimulateConnect, FiveParticipantsCompleteInRealTimeAgainstARunningServer)
 {
     const auto dir = temp_dir("simulate-connect");
     const auto study = fast_study(dir);
+    {
+        // A researcher account: the run reads the server's health report with it.
+        auto db = clicker::storage::open_database(dir / "server.sqlite", clicker::storage::Access::read_write);
+        clicker::auth::add_researcher(*db, "loadtest", clicker::auth::hash_password("a long enough password"), 1);
+    }
     ServerProcess server(dir / "server.sqlite", {"--study", study.string()});
     const std::string url = "ws://127.0.0.1:" + std::to_string(server.port());
 
+    ::setenv("CLICKER_RESEARCHER_PASSWORD", "a long enough password", 1);
     const auto run = run_clicker({"simulate", "--study", study.string(), "--connect", url, "--participants", "5",
-                                  "--rate", "5", "--seed", "7", "--trainers", fast_trainers(dir).string(), "--quiet"});
+                                  "--rate", "5", "--seed", "7", "--trainers", fast_trainers(dir).string(), "--quiet",
+                                  "--researcher", "loadtest"});
+    ::unsetenv("CLICKER_RESEARCHER_PASSWORD");
     ASSERT_EQ(run.exit_code, 0) << run.output;
+    // The server's side, from its health report (signed in), over the run.
+    EXPECT_GT(number_after(run.output, R"(server send lateness \(health report, due to sent\): )"), 0) << run.output;
+    EXPECT_GT(number_after(run.output, "server: "), 0) << run.output; // write jobs
     EXPECT_NE(run.output.find("outcomes: completed=5\n"), std::string::npos) << run.output;
     EXPECT_NE(run.output.find("failures: none"), std::string::npos) << run.output;
     EXPECT_NE(run.output.find(" 0 protocol errors"), std::string::npos) << run.output;
@@ -141,6 +158,8 @@ TEST(SimulateConnect, APageReconnectsAfterTheServerRestartsAndTheBlockCompletes)
     EXPECT_EQ(run.output.find("problem:"), std::string::npos) << run.output;
     EXPECT_GE(number_after(run.output, R"(WebSockets \()"), 1) << run.output; // reconnection attempts
     EXPECT_GE(number_after(run.output, R"(load: \d+ HTTP requests \([0-9.]+/s\), )"), 2) << run.output;
+    // Without --researcher the public /healthz says only that the server answers.
+    EXPECT_NE(run.output.find("server: not read"), std::string::npos) << run.output;
     EXPECT_EQ(server->stop(), 0);
 
     SQLite::Database db(db_file.string(), SQLite::OPEN_READONLY);

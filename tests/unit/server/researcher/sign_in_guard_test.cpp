@@ -57,23 +57,26 @@ TEST(HashQueue, OnePlacePerAddressAndABoundOnAll)
         released.wait();
         ++ran;
     };
+    // The first check takes the thread.
+    std::promise<void> started;
+    EXPECT_TRUE(queue.submit("192.0.2.1", [&] {
+        started.set_value();
+        blocking();
+    }));
+    started.get_future().wait();
+    // One more may wait for the same address, never two.
     EXPECT_TRUE(queue.submit("192.0.2.1", blocking));
-    EXPECT_FALSE(queue.submit("192.0.2.1", blocking)) << "one check per address at a time";
+    EXPECT_FALSE(queue.submit("192.0.2.1", blocking)) << "one waiting check per address";
+    // Others fill the queue (three waiting); then it refuses at once.
     EXPECT_TRUE(queue.submit("192.0.2.2", blocking));
     EXPECT_TRUE(queue.submit("192.0.2.3", blocking));
-    // The first may already run (it left the queue); either way the bound holds soon.
-    bool refused = false;
-    for (int i = 4; i < 10 && !refused; ++i) {
-        refused = !queue.submit("192.0.2." + std::to_string(i), blocking);
-    }
-    EXPECT_TRUE(refused) << "a full queue refuses at once";
+    EXPECT_FALSE(queue.submit("192.0.2.4", blocking)) << "a full queue refuses at once";
     release.set_value();
-    for (int i = 0; i < 200 && ran < 4; ++i) {
+    for (int i = 0; i < 500 && ran < 4; ++i) {
         std::this_thread::sleep_for(10ms);
     }
-    EXPECT_GE(ran.load(), 3);
-    // Done checks free their address.
-    std::this_thread::sleep_for(20ms);
+    EXPECT_EQ(ran.load(), 4);
+    // Started checks free their address.
     std::promise<void> done;
     EXPECT_TRUE(queue.submit("192.0.2.1", [&] { done.set_value(); }));
     EXPECT_EQ(done.get_future().wait_for(5s), std::future_status::ready);
