@@ -7,9 +7,11 @@
 #include <unistd.h>
 
 #include <array>
+#include <cstdlib>
 #include <fstream>
 #include <functional>
 #include <sstream>
+#include <stdexcept>
 
 namespace clicker::fault {
 
@@ -109,6 +111,15 @@ std::optional<double> healthz_seconds(unsigned short port, std::chrono::millisec
         return std::nullopt;
     }
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+}
+
+void add_researcher(const std::filesystem::path& db_file, const std::string& name, const std::string& password)
+{
+    const std::string command = "printf '%s\\n' '" + password + "' | " + clicker::testing::clicker_binary() +
+                                " admin add-user " + name + " --db '" + db_file.string() + "' > /dev/null 2>&1";
+    if (std::system(command.c_str()) != 0) {
+        throw std::runtime_error("clicker admin add-user " + name + " failed");
+    }
 }
 
 bool closed_by_peer(asio::io_context& ioc, tcp::socket& socket, std::chrono::milliseconds timeout)

@@ -10,6 +10,7 @@
 #include <boost/asio.hpp>
 
 #include <chrono>
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <sys/types.h>
@@ -39,6 +40,10 @@ std::size_t raise_own_open_file_limit();
 // the full answer, or nullopt when it did not answer 200 within `timeout`.
 [[nodiscard]] std::optional<double> healthz_seconds(unsigned short port, std::chrono::milliseconds timeout,
                                                     const std::string& source = "127.0.0.1");
+
+// A researcher account in `db_file` (created if missing), through `clicker
+// admin add-user` of the binary under test, so the schema is that binary's.
+void add_researcher(const std::filesystem::path& db_file, const std::string& name, const std::string& password);
 
 // Whether the server has closed `socket` (a read sees EOF or a reset)
 // within `timeout`.

@@ -8,10 +8,7 @@
 #include "fault_support.hpp"
 #include "study_walk.hpp"
 
-#include "server/auth/password_hash.hpp"
-#include "server/auth/researcher_accounts.hpp"
 #include "server/simulate/plate_reader.hpp"
-#include "server/storage/database.hpp"
 
 #include <SQLiteCpp/Database.h>
 #include <gtest/gtest.h>
@@ -127,10 +124,7 @@ TEST(LowFindings, HealthzTellsStrangersOnlyTheStatusAndResearchersEverything)
 {
     const auto dir = temp_dir("fault-low");
     const auto file = dir / "db.sqlite";
-    {
-        auto db = clicker::storage::open_database(file, clicker::storage::Access::read_write);
-        clicker::auth::add_researcher(*db, "alice", clicker::auth::hash_password("a long enough password"), 1);
-    }
+    clicker::fault::add_researcher(file, "alice", "a long enough password");
     ServerProcess server(file);
     const auto public_health = http_get(server.port(), "/healthz");
     EXPECT_EQ(public_health.result_int(), 200U);

@@ -7,10 +7,6 @@
 // with fresh names, a researcher elsewhere still signs in promptly.
 #include "fault_support.hpp"
 
-#include "server/auth/password_hash.hpp"
-#include "server/auth/researcher_accounts.hpp"
-#include "server/storage/database.hpp"
-
 #include <SQLiteCpp/Database.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -30,8 +26,7 @@ const std::string password = "a long enough password";
 std::filesystem::path db_with_alice(const std::filesystem::path& dir)
 {
     const auto file = dir / "db.sqlite";
-    auto db = clicker::storage::open_database(file, clicker::storage::Access::read_write);
-    clicker::auth::add_researcher(*db, "alice", clicker::auth::hash_password(password), 1);
+    add_researcher(file, "alice", password);
     return file;
 }
 
