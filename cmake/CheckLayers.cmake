@@ -6,7 +6,7 @@
 #    from the table is an error, so a new folder must be given its place.
 # (Globbing is fine here: this is a check, not a build.)
 set(layers
-  "clock protocol storage metrics cli auth http" # foundations: no other server/ folder
+  "clock logging protocol storage metrics cli auth http" # foundations: no other server/ folder
   "study"                                    # the study format; phase kinds as an interface
   "participants training export"             # recruitment links; agents and blocks; CSV files
   "flow"                                     # the participant flow at run time

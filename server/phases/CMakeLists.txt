@@ -7,6 +7,8 @@ target_sources(clicker_server_core PRIVATE
   completion.cpp
   consent.cpp
   instructions.cpp
+  plate_digits.cpp
+  plate_reader.cpp
   practice.cpp
   prompt.cpp
   simulated_text.cpp

@@ -5,6 +5,7 @@
 
 #include "server/phases/colour_plates.hpp"
 #include "server/phases/kinds.hpp"
+#include "server/phases/plate_reader.hpp"
 #include "server/phases/simulated_text.hpp"
 #include "server/phases/wording.hpp"
 
@@ -135,7 +136,9 @@ json colour_answers(const json& phase, bool sees, learner::Rng& rng)
     const json plates = phase.value("params", json::object()).value("plates", json::object());
     for (const auto& p : plates.value("plates", json::array())) {
         const json choices = p.value("choices", json::array());
-        std::string a = std::to_string(p.value("digit", -1));
+        // The page is not told the digit: the simulated eye reads the dots.
+        const auto seen = read_plate(p);
+        std::string a = seen ? std::to_string(*seen) : std::string("nothing");
         // Someone who cannot see the red-green figures answers "nothing" or guesses.
         if (!sees && p.value("kind", "") != "control" && !choices.empty()) {
             a = choices[simulated_pick(choices.size(), rng)].get<std::string>();

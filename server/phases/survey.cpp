@@ -245,7 +245,11 @@ void validate_items(const json& items, const Study& s, const json& body, study::
             continue;
         }
         json row{{"item", id}, {"type", type}, {"value", clean}, {"wording", item.value("label", "")}};
-        if (!other.empty() && other.size() <= 500) {
+        // Free text only where the item offers "other" and it was chosen:
+        // anything else the page could not have asked for.
+        const bool chose_other = clean == "other" ||
+                                 (clean.is_array() && std::find(clean.begin(), clean.end(), json("other")) != clean.end());
+        if (has_other && chose_other && !other.empty() && other.size() <= 500) {
             row["other"] = other;
         }
         if (item.contains("attention_check")) {

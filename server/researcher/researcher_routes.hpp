@@ -12,7 +12,10 @@
 
 #include "server/http/route_table.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <filesystem>
+#include <functional>
 #include <memory>
 
 namespace clicker::storage {
@@ -30,6 +33,7 @@ struct ResearcherSetup {
     std::filesystem::path web_root; // canonical
     const study::Study* study = nullptr;
     storage::Writer* writer = nullptr;
+    std::function<nlohmann::json()> health_report; // GET /api/researcher/health (net/health.hpp)
 };
 
 struct ResearcherArea;

@@ -821,6 +821,12 @@ void TrainingSession::on_suggest(const protocol::SuggestMessage& m, std::int64_t
 
 void TrainingSession::on_rendered(const protocol::RenderedMessage& m, std::int64_t received_us)
 {
+    // Only a step this session sent can have been drawn.
+    const bool sent = m.step < completed_ || (open_.sent_us > 0 && m.step <= open_.index);
+    if (!sent) {
+        send(protocol::error_message("step " + std::to_string(m.step) + " was never sent"));
+        return;
+    }
     store([row = rows::Render{id_, m.step, m.frame_time_ms, m.drawn_ms, received_us}](SQLite::Database& db) {
         rows::insert(db, row);
     });

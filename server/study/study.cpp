@@ -468,6 +468,10 @@ StudyLoad load_study(const std::filesystem::path& folder, const PhaseCatalog& ph
             c.fail("/", "cannot read the text file '" + file + "' in " + folder.string());
             continue;
         }
+        if (!is_valid_utf8(*content)) {
+            c.fail("/", "the text file '" + file + "' is not UTF-8 text; save it as UTF-8");
+            continue;
+        }
         study.texts[file] = *content;
     }
     if (!c.errors.empty()) {

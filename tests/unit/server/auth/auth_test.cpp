@@ -136,12 +136,11 @@ TEST(RequestAuth, CookieCsrfOriginAndAddress)
     req.set(boost::beast::http::field::origin, "https://evil.example");
     EXPECT_FALSE(researcher::same_origin(req));
 
+    // The connection resolves the client (http/client_address, its own
+    // tests); a forwarded header never reaches the limits itself.
     req.set("X-Clicker-Peer", "10.1.2.3");
     req.set("X-Forwarded-For", "6.6.6.6");
-    EXPECT_EQ(researcher::client_address(req), "10.1.2.3"); // not from the local proxy: ignored
-    req.set("X-Clicker-Peer", "127.0.0.1");
-    req.set("X-Forwarded-For", "6.6.6.6, 8.8.4.4");
-    EXPECT_EQ(researcher::client_address(req), "8.8.4.4");
+    EXPECT_EQ(researcher::client_address(req), "10.1.2.3");
 
     const auto cookie = researcher::session_set_cookie("tok", false);
     EXPECT_NE(cookie.find("HttpOnly"), std::string::npos);
