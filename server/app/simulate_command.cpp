@@ -68,7 +68,7 @@ void print_outcomes(const simulate::SimulationResult& result)
 void print_training(const simulate::SimulationResult& result)
 {
     std::cout << "training: " << result.steps << " steps, " << result.presses << " presses, "
-              << result.suggestions << " suggestions, " << result.protocol_errors << " protocol errors"
+              << result.suggestions << " suggestions, " << result.acknowledged << " acknowledged, " << result.protocol_errors << " protocol errors"
               << (result.first_protocol_error.empty() ? "" : " (the first: " + result.first_protocol_error + ")") << "\n";
     if (result.practice_inputs > 0) {
         std::cout << "practice: " << result.practice_inputs << " moves and answers\n";

@@ -303,10 +303,11 @@ void FlowEngine::start(const std::map<std::string, std::string>& query, const st
         missing.external_id = who.identity->external_id;
     }
     if (missing.token_digest.empty() && missing.external_id.empty()) {
-        return start_loaded(query, cookie_token, client, std::move(reply), std::move(lock));
+        return start_loaded(query, cookie_token, client, std::move(reply), std::move(lock), false);
     }
     // Not in memory: read them first. Reading costs a write job, so a client
-    // naming unknown people pays from its start budget as a new one would.
+    // naming unknown people pays from its start budget as a new one would
+    // (once: a new participant found missing is not charged again).
     if (!starts_.take(client, clock_())) {
         lock.unlock();
         reply({429, {{"error", "too many starts from your address; please wait a minute and try again"}}, ""});
@@ -314,12 +315,12 @@ void FlowEngine::start(const std::map<std::string, std::string>& query, const st
     }
     lock.unlock();
     load(std::move(missing), [this, query, cookie_token, client, reply = std::move(reply)]() mutable {
-        start_loaded(query, cookie_token, client, std::move(reply), Lock(mutex_));
+        start_loaded(query, cookie_token, client, std::move(reply), Lock(mutex_), true);
     });
 }
 
 void FlowEngine::start_loaded(const std::map<std::string, std::string>& query, const std::string& cookie_token,
-                              const std::string& client, ReplyFn reply, Lock lock)
+                              const std::string& client, ReplyFn reply, Lock lock, bool start_paid)
 {
     const participants::IdentityResult who = participants::identify(study_.recruitment, query);
     const bool landing_with_id = who.identity && !who.identity->external_id.empty();
@@ -375,7 +376,7 @@ void FlowEngine::start_loaded(const std::map<std::string, std::string>& query, c
             return resume(p, true, std::move(reply));
         }
     }
-    create(id, client, std::move(reply), std::move(lock));
+    create(id, client, std::move(reply), std::move(lock), start_paid);
 }
 
 void FlowEngine::resume(const std::shared_ptr<Participant>& p, bool new_browser, ReplyFn reply)
@@ -406,14 +407,15 @@ void FlowEngine::resume(const std::shared_ptr<Participant>& p, bool new_browser,
     });
 }
 
-void FlowEngine::create(const participants::Identity& id, const std::string& client, ReplyFn reply, Lock lock)
+void FlowEngine::create(const participants::Identity& id, const std::string& client, ReplyFn reply, Lock lock,
+                        bool start_paid)
 {
     if (registry_.unconsented() >= limits_.max_unconsented) {
         lock.unlock();
         reply({503, {{"error", "too many people are starting at once; please try again in a few minutes"}}, ""});
         return;
     }
-    if (!starts_.take(client, clock_())) {
+    if (!start_paid && !starts_.take(client, clock_())) {
         lock.unlock();
         reply({429, {{"error", "too many starts from your address; please wait a minute and try again"}}, ""});
         return;

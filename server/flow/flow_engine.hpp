@@ -109,9 +109,11 @@ private:
     // thread, in order with the writes), then calls `then` without the lock.
     void load(rows::Lookup lookup, std::function<void()> then);
     void start_loaded(const std::map<std::string, std::string>& query, const std::string& cookie_token,
-                      const std::string& client, ReplyFn reply, Lock lock);
+                      const std::string& client, ReplyFn reply, Lock lock, bool start_paid);
     void resume(const std::shared_ptr<Participant>& p, bool new_browser, ReplyFn reply);
-    void create(const participants::Identity& id, const std::string& client, ReplyFn reply, Lock lock);
+    // `start_paid`: the address's start was taken already (to read the id from the database).
+    void create(const participants::Identity& id, const std::string& client, ReplyFn reply, Lock lock,
+                bool start_paid);
     void submit_loaded(const std::shared_ptr<Participant>& p, int index, const nlohmann::json& body, ReplyFn reply,
                        Lock lock);
 

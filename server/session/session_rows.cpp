@@ -183,7 +183,7 @@ StoredSession read_session(SQLite::Database& db, const flow::TrainingAssignment&
 {
     StoredSession stored;
     SQLite::Statement s(db, "SELECT session_id, seed, block, ended_us IS NOT NULL, coalesce(stop_reason, ''), "
-                            "coalesce(passed, 0) FROM training_sessions WHERE participant_id = ? AND "
+                            "coalesce(passed, 0), coalesce(summary, '') FROM training_sessions WHERE participant_id = ? AND "
                             "phase_index = ? AND attempt = ?");
     s.bind(1, a.participant_id);
     s.bind(2, a.phase_index);
@@ -198,6 +198,7 @@ StoredSession read_session(SQLite::Database& db, const flow::TrainingAssignment&
     stored.ended = s.getColumn(3).getInt() != 0;
     stored.stop_reason = s.getColumn(4).getString();
     stored.passed = s.getColumn(5).getInt() != 0;
+    stored.summary = s.getColumn(6).getString();
     SQLite::Statement steps(db, "SELECT step_index, action, credited_value, interval_ms FROM training_steps "
                                 "WHERE session_id = ? ORDER BY step_index");
     steps.bind(1, stored.session_id);

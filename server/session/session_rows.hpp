@@ -148,6 +148,7 @@ struct StoredSession {
     bool ended = false;
     std::string stop_reason;
     bool passed = false;
+    std::string summary; // JSON, as training_finished reported it
     std::vector<StoredStep> steps;
     std::vector<std::pair<std::int64_t, Press>> feedback;                         // (credited_step, press)
     std::vector<std::tuple<std::int64_t, std::int64_t, std::string>> suggestions; // (credited_step, seq, action)

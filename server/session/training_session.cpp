@@ -57,7 +57,7 @@ json top_probabilities(const Eigen::VectorXd& p, const training::Agent& agent)
 // order of TrainingSession::State).
 constexpr std::array<std::array<bool, 6>, 6> allowed{{
     //            loading idle   stepping ending ended  failed
-    /* loading  */ {false, true,  false,   false, true,  true},
+    /* loading  */ {false, true,  false,   true,  false, true},
     /* idle     */ {false, false, true,    true,  false, true},
     /* stepping */ {false, true,  false,   true,  false, true},
     /* ending   */ {false, false, false,   false, true,  true},
@@ -175,8 +175,13 @@ void TrainingSession::on_loaded(std::shared_ptr<rows::StoredSession> stored)
         }
     }
     if (stored->ended) {
-        // Nothing to rebuild: a reconnect only hears how the block ended.
-        return enter(State::ended);
+        // Nothing to rebuild, but the end and the flow's advance are two
+        // commits: a crash between them left the flow on this block. Report
+        // the end again (the flow records it once), then a reconnect only
+        // hears how the block ended.
+        enter(State::ending);
+        const json summary = json::parse(stored->summary, nullptr, false);
+        return report_end({stop_reason_, passed_, summary.is_discarded() ? json::object() : summary}, 0);
     }
     if (!stored->found) {
         store([row = rows::NewSession{id_, assignment_, block_json_.dump(), seed_, now_us()}](SQLite::Database& db) {
@@ -665,37 +670,54 @@ void TrainingSession::end(const std::string& reason, bool passed)
         summary["clock"] = {{"rtt_us", best_clock_->first}, {"offset_ms", best_clock_->second}};
     }
     flow::TrainingOutcome outcome{reason, passed, summary};
-    auto finish = [self = shared_from_this()](bool ok) {
-        self->enter(State::ended);
-        if (!ok) {
-            spdlog::error("training session {}: the outcome was not stored", self->id_);
-        }
-        self->send(protocol::encode("ended", {{"stop_reason", self->stop_reason_}, {"passed", self->passed_}}));
-        if (self->peer_) {
-            self->peer_->close(close_code::ended, "the block has ended");
-            self->peer_.reset();
-        }
-        if (self->services_.registry) {
-            self->services_.registry->remove(self->key_, self.get());
-        }
-    };
     store(
         [row = rows::SessionEnd{id_, now_us(), reason, passed, summary.dump()}](SQLite::Database& db) {
             rows::update(db, row);
         },
-        [self = shared_from_this(), outcome, finish](bool ok) {
-            if (!ok || !self->services_.gateway) {
-                return finish(ok);
+        [self = shared_from_this(), outcome](bool ok) {
+            if (!ok) {
+                return self->finish_end(false);
             }
-            // The study engine records the outcome and advances the flow;
-            // the page hears "ended" only after that committed too. Its
-            // answer comes from the writer's completion (storage/writer.hpp),
-            // which virtual time already waits for.
-            self->services_.gateway->training_finished(self->assignment_, outcome, [self, finish](bool done_ok) mutable {
-                auto scheduler = self->scheduler_;
-                scheduler->post([self = std::move(self), finish, done_ok] { finish(done_ok); });
-            });
+            self->report_end(outcome, 0);
         });
+}
+
+void TrainingSession::report_end(const flow::TrainingOutcome& outcome, int tries)
+{
+    if (!services_.gateway) {
+        return finish_end(true);
+    }
+    // The study engine records the outcome and advances the flow; the page
+    // hears "ended" only after that committed too. Its answer comes from the
+    // writer's completion (storage/writer.hpp), which virtual time already
+    // waits for. A refusal is usually the participant's other commit in
+    // flight (or a failed write): ask again a few times before giving up.
+    services_.gateway->training_finished(assignment_, outcome, [self = shared_from_this(), outcome, tries](bool ok) {
+        auto scheduler = self->scheduler_;
+        scheduler->post([self, outcome, tries, ok] {
+            if (ok || tries + 1 >= max_end_reports) {
+                return self->finish_end(ok);
+            }
+            self->step_timer_->wait_until(self->scheduler_->now() + end_report_retry,
+                                          [self, outcome, tries] { self->report_end(outcome, tries + 1); });
+        });
+    });
+}
+
+void TrainingSession::finish_end(bool ok)
+{
+    enter(State::ended);
+    if (!ok) {
+        spdlog::error("training session {}: the outcome was not stored", id_);
+    }
+    send(protocol::encode("ended", {{"stop_reason", stop_reason_}, {"passed", passed_}}));
+    if (peer_) {
+        peer_->close(close_code::ended, "the block has ended");
+        peer_.reset();
+    }
+    if (services_.registry) {
+        services_.registry->remove(key_, this);
+    }
 }
 
 // ---- client events -----------------------------------------------------------------------

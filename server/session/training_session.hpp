@@ -169,6 +169,12 @@ private:
     void pause_window(const std::string& reason);
     void resume_window();
     void end(const std::string& reason, bool passed);
+    // Tells the flow how the block ended (try `tries` of max_end_reports),
+    // then finish_end: "ended" to the page, out of the registry.
+    void report_end(const flow::TrainingOutcome& outcome, int tries);
+    void finish_end(bool ok);
+    static constexpr int max_end_reports = 5;
+    static constexpr std::chrono::milliseconds end_report_retry{1000};
     void send_ping();
     void on_feedback(const protocol::FeedbackMessage& m, std::int64_t received_us);
     void on_suggest(const protocol::SuggestMessage& m, std::int64_t received_us);

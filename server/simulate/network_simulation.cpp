@@ -298,6 +298,7 @@ NetworkSimulationResult run_network_simulation(const SimulationConfig& config, c
         ++run.statuses[r.status.empty() ? "(none)" : r.status];
         run.steps += r.totals.steps;
         run.presses += r.totals.presses;
+        run.acknowledged += r.totals.acks;
         if (run.protocol_errors == 0 && r.totals.errors > 0) {
             run.first_protocol_error = r.totals.first_error;
         }

@@ -16,6 +16,11 @@ namespace {
 // slow has failed as far as a participant is concerned.
 constexpr std::chrono::seconds request_timeout{30};
 
+// A server that restarts is back within a few seconds; a participant asks
+// again about twice a second for up to 15 s before giving up.
+constexpr int connect_attempts = 30;
+constexpr std::chrono::milliseconds connect_retry_delay{500};
+
 const nlohmann::json* member(const nlohmann::json& j, const char* key)
 {
     if (!j.is_object()) {
@@ -36,24 +41,42 @@ NetworkTransport::NetworkTransport(net::asio::io_context& ioc, WsTarget server,
 void NetworkTransport::call(http::verb method, const std::string& target, const std::string& body,
                             const std::string& cookie, std::function<void(ApiResponse)> done)
 {
+    send(method, target, body, cookie, 0, std::move(done));
+}
+
+void NetworkTransport::send(http::verb method, const std::string& target, const std::string& body,
+                            const std::string& cookie, int attempt, std::function<void(ApiResponse)> done)
+{
     // One connection per request (see HttpExchange), so no keep-alive.
     auto req = api_request(method, target, body, cookie, server_.host, false);
     const auto started = std::chrono::steady_clock::now();
-    HttpExchange::run(ioc_, server_.endpoint, std::move(req), request_timeout,
-                      [this, started, what = std::string(http::to_string(method)) + " " + target,
-                       done = std::move(done)](std::optional<http::response<http::string_body>> res, std::string error) {
-                          if (!res) {
-                              stats_.add_failure("http " + error.substr(0, error.find(':')));
-                              // Status 0 and the reason as the body, so the participant's problem names it.
-                              return done(ApiResponse{0, {{"error", what + ": " + error}}, {}});
-                          }
-                          stats_.add_request(
-                              std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count());
-                          if (res->result_int() >= 400) {
-                              stats_.add_failure("http status " + std::to_string(res->result_int()));
-                          }
-                          done(api_response_of(*res));
-                      });
+    HttpExchange::run(
+        ioc_, server_.endpoint, std::move(req), request_timeout,
+        [this, started, method, target, body, cookie, attempt, done = std::move(done)](
+            std::optional<http::response<http::string_body>> res, std::string error) mutable {
+            if (!res) {
+                stats_.add_failure("http " + error.substr(0, error.find(':')));
+                // What a participant does with the page's "could not reach the
+                // server, try again" while a server restarts. Asking again is
+                // safe even if the first request reached the server: a
+                // submission already stored answers "duplicate".
+                if (attempt + 1 < connect_attempts) {
+                    auto timer = std::make_shared<net::asio::steady_timer>(ioc_, connect_retry_delay);
+                    timer->async_wait([this, timer, method, target, body, cookie, attempt,
+                                       done = std::move(done)](net::error_code) mutable {
+                        send(method, target, body, cookie, attempt + 1, std::move(done));
+                    });
+                    return;
+                }
+                // Status 0 and the reason as the body, so the participant's problem names it.
+                return done(ApiResponse{0, {{"error", std::string(http::to_string(method)) + " " + target + ": " + error}}, {}});
+            }
+            stats_.add_request(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count());
+            if (res->result_int() >= 400) {
+                stats_.add_failure("http status " + std::to_string(res->result_int()));
+            }
+            done(api_response_of(*res));
+        });
 }
 
 TrainingOpening NetworkTransport::open_training(const std::string& cookie, const nlohmann::json& phase)

@@ -31,6 +31,9 @@ public:
     [[nodiscard]] TrainingOpening open_training(const std::string& cookie, const nlohmann::json& phase) override;
 
 private:
+    void send(boost::beast::http::verb method, const std::string& target, const std::string& body,
+              const std::string& cookie, int attempt, std::function<void(ApiResponse)> done);
+
     net::asio::io_context& ioc_;
     WsTarget server_;
     std::shared_ptr<session::Scheduler> scheduler_;

@@ -11,9 +11,11 @@ using nlohmann::json;
 
 namespace {
 
-// web/js/training/connection.js's delays; a simulated page gives up after
-// the last (the real one keeps trying while the tab is open).
+// web/js/training/connection.js's delays, the last repeated; a simulated
+// page gives up after max_reconnects in a row without a welcome, about a
+// minute (the real one keeps trying while the tab is open).
 constexpr std::array<double, 5> reconnect_delays_s{0.25, 0.5, 1.0, 2.0, 4.0};
+constexpr int max_reconnects = 18;
 
 // The codes after which the real page reconnects: not the block's end, not
 // a refusal for good (4xxx), not a policy violation.
@@ -216,10 +218,11 @@ void SimulatedPage::finish(std::int64_t step)
 
 bool SimulatedPage::try_reconnect(int code)
 {
-    if (ended_ || !reconnect_ || !reconnects_after(code) || attempt_ >= static_cast<int>(reconnect_delays_s.size())) {
+    if (ended_ || !reconnect_ || !reconnects_after(code) || attempt_ >= max_reconnects) {
         return false;
     }
-    const double delay = reconnect_delays_s[static_cast<std::size_t>(attempt_++)];
+    const double delay = reconnect_delays_s[std::min<std::size_t>(static_cast<std::size_t>(attempt_++),
+                                                                  reconnect_delays_s.size() - 1)];
     after(delay, [this] {
         link_ = reconnect_();
         link_->open(shared_from_this());

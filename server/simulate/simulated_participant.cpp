@@ -173,7 +173,12 @@ void SimulatedParticipant::run_block(const json& phase)
                                                     }
                                                     sum.errors += r.errors;
                                                     sum.stop_reason = r.stop_reason;
-                                                    if (r.close_code != session::close_code::ended) {
+                                                    // As the real page: "ended" finishes the block whatever
+                                                    // the socket does next, and "no training open" (the flow
+                                                    // moved on while the page was away) reloads the flow.
+                                                    const bool heard_end = r.close_code == session::close_code::ended ||
+                                                                           !r.stop_reason.empty();
+                                                    if (!heard_end && r.close_code != session::close_code::no_training) {
                                                         return self->stop("the training socket closed with code " +
                                                                           std::to_string(r.close_code));
                                                     }

@@ -140,6 +140,7 @@ SimulationResult run_simulation(const SimulationConfig& config, const std::funct
         ++result.statuses[r.status.empty() ? "(none)" : r.status];
         result.steps += r.totals.steps;
         result.presses += r.totals.presses;
+        result.acknowledged += r.totals.acks;
         result.suggestions += r.totals.suggestions;
         result.practice_inputs += r.practice_inputs;
         if (result.protocol_errors == 0 && r.totals.errors > 0) {

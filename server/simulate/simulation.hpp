@@ -28,6 +28,7 @@ struct SimulationResult {
     std::int64_t steps = 0;
     std::int64_t presses = 0;
     std::int64_t suggestions = 0;      // SfAA action suggestions
+    std::int64_t acknowledged = 0;     // presses and suggestions the server acknowledged (stored)
     std::int64_t practice_inputs = 0;  // practice moves and answers
     std::int64_t protocol_errors = 0;  // `error` messages the server sent the pages
     std::string first_protocol_error;

@@ -5,6 +5,7 @@
 
 #include <SQLiteCpp/Database.h>
 #include <SQLiteCpp/Transaction.h>
+#include <sqlite3.h>
 
 #include <algorithm>
 #include <stdexcept>
@@ -13,6 +14,27 @@
 #include <vector>
 
 namespace clicker::storage {
+
+namespace {
+
+// SQLite's answers that are about the file, not about a job's rows.
+bool refused_by_the_file(const SQLite::Exception& e)
+{
+    switch (e.getErrorCode() & 0xff) {
+    case SQLITE_BUSY:
+    case SQLITE_LOCKED:
+    case SQLITE_FULL:
+    case SQLITE_IOERR:
+    case SQLITE_READONLY:
+    case SQLITE_CANTOPEN:
+    case SQLITE_PROTOCOL:
+        return true;
+    default:
+        return false;
+    }
+}
+
+} // namespace
 
 Writer::Writer(const std::filesystem::path& file, std::size_t queue_capacity, std::size_t max_batch, Commit commit,
                std::size_t commit_every)
@@ -139,6 +161,18 @@ void Writer::run_in_savepoints(std::deque<WriteJob>& batch)
         for (auto& job : batch) {
             outcomes.emplace_back(&job, std::string{});
         }
+    } catch (const SQLite::Exception& e) {
+        batch_ok = false;
+        if (refused_by_the_file(e)) {
+            // The file, the disk or another process refused the whole
+            // transaction: redoing each job alone would wait busy_timeout
+            // per job and fail the same way. The callers retry.
+            for (auto& job : batch) {
+                outcomes.emplace_back(&job, e.what());
+            }
+            record(outcomes, 1);
+            return;
+        }
     } catch (const std::exception&) {
         batch_ok = false;
     }
@@ -209,7 +243,7 @@ void Writer::throw_injected_fault() const
     // Read without the lock: set once before the first submit.
     if (fault_) {
         if (const auto message = fault_()) {
-            throw std::runtime_error(*message);
+            throw SQLite::Exception(*message, SQLITE_FULL);
         }
     }
 }
@@ -225,7 +259,11 @@ WriterStats Writer::stats() const
 bool Writer::healthy() const
 {
     std::lock_guard lock(mutex_);
-    return healthy_ && !commit_failed_;
+    // A batch that has run for seconds is waiting for the disk or for another
+    // process's lock: the rows behind it are not stored, so say so now
+    // rather than after busy_timeout.
+    const bool stalled = running_ && std::chrono::steady_clock::now() - batch_started_ > stall_limit;
+    return healthy_ && !commit_failed_ && !stalled;
 }
 
 void Writer::run()
@@ -253,6 +291,7 @@ void Writer::run()
             }
             queued_.store(queue_.size(), std::memory_order_release);
             running_ = true;
+            batch_started_ = std::chrono::steady_clock::now();
         }
         if (commit_ == Commit::long_transaction) {
             run_in_savepoints(batch);
@@ -283,6 +322,18 @@ void Writer::run_batch(std::deque<WriteJob>& batch)
         tx.commit();
         for (auto& job : batch) {
             outcomes.emplace_back(&job, std::string{});
+        }
+    } catch (const SQLite::Exception& e) {
+        batch_ok = false;
+        if (refused_by_the_file(e)) {
+            // The file, the disk or another process refused the whole
+            // transaction: redoing each job alone would wait busy_timeout
+            // per job and fail the same way. The callers retry.
+            for (auto& job : batch) {
+                outcomes.emplace_back(&job, e.what());
+            }
+            record(outcomes, 1);
+            return;
         }
     } catch (const std::exception&) {
         batch_ok = false;

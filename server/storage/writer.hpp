@@ -1,7 +1,8 @@
 #pragma once
 // The one writer of the SQLite file. Everything that stores data hands the
 // writer a job; a dedicated thread runs queued jobs in batched transactions,
-// so no I/O thread ever waits on the disk and SQLITE_BUSY cannot happen.
+// so no I/O thread ever waits on the disk. Only another process can make a
+// write wait (SQLITE_BUSY after busy_timeout): see run_batch.
 // A job's completion runs (on the writer thread) only after its transaction
 // committed; callers post from there back to their own strand.
 //
@@ -15,6 +16,7 @@
 #include "server/storage/prepared_statement.hpp"
 
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstddef>
 #include <deque>
@@ -91,7 +93,10 @@ public:
     void stop();
 
     [[nodiscard]] WriterStats stats() const;
+    // False while the last batch failed as a whole, a commit was lost, or a
+    // batch has waited longer than stall_limit.
     [[nodiscard]] bool healthy() const;
+    static constexpr std::chrono::milliseconds stall_limit{2000};
 
 private:
     void run();
@@ -119,6 +124,7 @@ private:
     std::deque<WriteJob> queue_;
     std::atomic<std::size_t> queued_{0}; // queue_.size(), read while spinning unlocked
     bool running_ = false; // a batch is taken and not yet recorded
+    std::chrono::steady_clock::time_point batch_started_{};
     bool stopping_ = false;
     bool healthy_ = true;
     WriterStats stats_;

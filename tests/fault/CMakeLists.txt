@@ -19,4 +19,6 @@ target_sources(fault_tests PRIVATE
   low_findings_test.cpp
   participant_rate_test.cpp
   sign_in_flood_test.cpp
-  slowloris_test.cpp)
+  slowloris_test.cpp
+  start_flood_test.cpp
+  storage_faults_test.cpp)

@@ -63,7 +63,7 @@ TEST(TrainingSessionStates, OnlyTheLoopsOwnMovesAreAllowed)
 {
     using session::TrainingSession;
     const std::vector<std::pair<State, State>> moves{
-        {State::loading, State::idle},     {State::loading, State::ended},  {State::loading, State::failed},
+        {State::loading, State::idle},     {State::loading, State::ending}, {State::loading, State::failed},
         {State::idle, State::stepping},    {State::idle, State::ending},    {State::idle, State::failed},
         {State::stepping, State::idle},    {State::stepping, State::ending}, {State::stepping, State::failed},
         {State::ending, State::ended},     {State::ending, State::failed}};

@@ -103,8 +103,8 @@ TEST_F(SessionStoreTest, TheDelayBetweenTriesGrowsToItsLimit)
 {
     auto shared = std::shared_ptr<session::VirtualScheduler>(&scheduler_, [](auto*) {});
     auto store = std::make_shared<session::SessionStore>(writer_.get(), shared, Mode::ordered, "test", &waiting_);
-    // Each try is a batch and its isolated retry: 2 failures a try.
-    failures_left_ = 2 * 12;
+    // A full disk fails a try's whole batch at once (no job-by-job redo).
+    failures_left_ = 12;
     const auto start = scheduler_.now();
     session::SteadyTime stored_at{};
     store->add(row(1), [&](bool) { stored_at = scheduler_.now(); });
