@@ -319,8 +319,10 @@ void TrainingSession::attach(std::shared_ptr<Peer> peer)
             self->peer_.reset();
             return;
         }
-        if (self->state_ == State::loading) {
-            return; // the welcome follows once the learner is ready
+        if (self->state_ == State::loading || (self->state_ == State::ending && !self->agent_)) {
+            // The welcome follows once the learner is ready; a rebuilt block
+            // that had ended has no learner, and its "ended" follows the report.
+            return;
         }
         self->send_welcome();
         if (self->store_->failing()) {
@@ -356,7 +358,9 @@ void TrainingSession::detach(const Peer* peer)
 void TrainingSession::receive(const Peer* peer, std::string text)
 {
     scheduler_->post([self = shared_from_this(), peer, text = std::move(text)] {
-        if (self->peer_.get() != peer || self->state_ == State::loading) {
+        // Loading, or a rebuilt ended block reporting its end (no learner): nothing to take yet.
+        if (self->peer_.get() != peer || self->state_ == State::loading ||
+            (self->state_ == State::ending && !self->agent_)) {
             return;
         }
         const std::int64_t received = self->now_us();

@@ -121,11 +121,12 @@ public: // the shared helpers of the test files use these too
     // one after another, never at once).
     std::shared_ptr<session::TrainingSession> make_session(const json& block, session::VirtualScheduler& s,
                                                            std::shared_ptr<session::Scheduler> runs_on,
-                                                           std::uint64_t seed = 42)
+                                                           std::uint64_t seed = 42,
+                                                           flow::TrainingGateway* gateway = nullptr)
     {
         flow::TrainingAssignment a{"participant-1", 3, "training", block, seed, 0};
         session::route_to_virtual_time(*writer_, s);
-        session::SessionServices services{writer_.get(), nullptr, &plans_, &resources(), nullptr, nullptr};
+        session::SessionServices services{writer_.get(), gateway, &plans_, &resources(), nullptr, nullptr};
         return std::make_shared<session::TrainingSession>(services, a, std::move(runs_on));
     }
 

@@ -310,6 +310,99 @@ TEST_F(TrainingSessionTest, TheFinishButtonEndsTheBlockAndClosesTheOpenWindow)
     EXPECT_EQ(stored_stop_reason(db()), "finish_button");
 }
 
+// The flow the session reports its end to; it answers when told to (as its
+// commit would), or at once.
+struct ReportedEnds final : flow::TrainingGateway {
+    std::optional<flow::TrainingAssignment> current_training(std::string_view) override { return std::nullopt; }
+    void training_finished(const flow::TrainingAssignment&, const flow::TrainingOutcome& outcome,
+                           std::function<void(bool)> done) override
+    {
+        reasons.push_back(outcome.stop_reason);
+        if (answer_at_once) {
+            done(true);
+        } else {
+            pending = std::move(done);
+        }
+    }
+    bool answer_at_once = true;
+    std::vector<std::string> reasons;
+    std::function<void(bool)> pending;
+};
+
+// The end of a block and the flow's advance are two commits. A kill between
+// them left the flow on a block that, rebuilt, only said "ended": the
+// participant could never go on. A rebuilt ended block reports its end again
+// (the flow records it once), and a page that connects meanwhile hears
+// "ended" once the report is back, never a welcome.
+TEST_F(TrainingSessionTest, ARebuiltEndedBlockReportsItsEndAgainBeforeSayingEnded)
+{
+    {
+        session::VirtualScheduler s;
+        ReportedEnds lost; // the "crash": the flow's commit never answers
+        lost.answer_at_once = false;
+        auto page = std::make_shared<ScriptedPage>(s);
+        auto session = make_session(scripted_block(1000, 50), s, std::shared_ptr<session::VirtualScheduler>(&s, [](auto*) {}),
+                                    42, &lost);
+        page->session = session;
+        session->start();
+        session->attach(page);
+        s.run(s.now() + milliseconds(1500));
+        page->send_after(milliseconds(0), {{"v", 1}, {"type", "finish"}, {"seq", 0}, {"step", 1}, {"t", 9.0}});
+        s.run(s.now() + milliseconds(100));
+        ASSERT_EQ(lost.reasons, (std::vector<std::string>{"finish_button"}));
+        EXPECT_TRUE(page->of_type("ended").empty()); // the page hears it only after the flow's commit
+        page->session.reset();
+        session->detach(page.get());
+        s.run(s.now());
+    }
+    ASSERT_EQ(stored_stop_reason(db()), "finish_button");
+    session::VirtualScheduler s2;
+    ReportedEnds flow;
+    flow.answer_at_once = false;
+    auto page = std::make_shared<ScriptedPage>(s2);
+    auto rebuilt = make_session(scripted_block(1000, 50), s2, std::shared_ptr<session::VirtualScheduler>(&s2, [](auto*) {}),
+                                42, &flow);
+    page->session = rebuilt;
+    rebuilt->start();
+    rebuilt->attach(page);
+    page->press_after(milliseconds(0), 1, 1);
+    s2.run(s2.now() + milliseconds(100));
+    EXPECT_EQ(flow.reasons, (std::vector<std::string>{"finish_button"}));
+    EXPECT_TRUE(page->of_type("welcome").empty());
+    EXPECT_TRUE(page->of_type("ended").empty());
+    ASSERT_TRUE(flow.pending);
+    flow.pending(true);
+    s2.run(s2.now() + milliseconds(100));
+    ASSERT_EQ(page->of_type("ended").size(), 1U);
+    EXPECT_EQ(page->of_type("ended")[0]["stop_reason"], "finish_button");
+    EXPECT_EQ(page->closed_with, session::close_code::ended);
+    EXPECT_TRUE(rebuilt->snapshot().ended);
+}
+
+// A refused report (the participant's other commit in flight) is asked again.
+TEST_F(TrainingSessionTest, ARefusedEndReportIsAskedAgain)
+{
+    struct RefusesTwice final : flow::TrainingGateway {
+        std::optional<flow::TrainingAssignment> current_training(std::string_view) override { return std::nullopt; }
+        void training_finished(const flow::TrainingAssignment&, const flow::TrainingOutcome&,
+                               std::function<void(bool)> done) override
+        {
+            done(++reports > 2);
+        }
+        int reports = 0;
+    } flow;
+    session::VirtualScheduler s;
+    auto page = std::make_shared<ScriptedPage>(s);
+    auto session =
+        make_session(scripted_block(1000, 3), s, std::shared_ptr<session::VirtualScheduler>(&s, [](auto*) {}), 42, &flow);
+    page->session = session;
+    session->start();
+    session->attach(page);
+    s.run();
+    EXPECT_EQ(flow.reports, 3);
+    EXPECT_EQ(page->of_type("ended").size(), 1U);
+}
+
 // A press that reaches the block after "Finish training" belongs to no
 // window: it is not credited, but it is stored, so no input is lost. (Its
 // ack would follow "ended", which closes the connection first.)
