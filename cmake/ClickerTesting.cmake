@@ -1,10 +1,11 @@
 # clicker_test_executable(NAME name LIBS lib ... LABELS label ...)
 # One GoogleTest executable per part of the tree: learner_tests (learner
-# units), server_tests (server units), integration_tests (real processes).
+# units), server_tests (server units), integration_tests (real processes),
+# fault_tests (the fault-and-abuse suite).
 # Each test folder adds its files with target_sources(<name> PRIVATE ...);
-# gtest_discover_tests makes every TEST its own CTest case. Three links
+# gtest_discover_tests makes every TEST its own CTest case. Four links
 # instead of one per folder, and one precompiled header each, keep the
-# build short (CONTRIBUTING.md, "Build and test time").
+# build short (docs/ARCHITECTURE.md, "Build and test time").
 include(GoogleTest)
 function(clicker_test_executable)
   cmake_parse_arguments(T "" "NAME" "LIBS;LABELS" ${ARGN})

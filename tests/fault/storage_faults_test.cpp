@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cstdlib>
 #include <fstream>
 #include <future>
 #include <regex>
@@ -279,4 +280,76 @@ TEST(StorageFaults, TwoHundredParticipantsSurviveTwentyKillsInARow)
                               count(db, "SELECT COUNT(*) FROM training_sessions WHERE stop_reason = 'finish_button'");
     EXPECT_GT(acknowledged, 0) << run.output;
     EXPECT_GE(stored_inputs, acknowledged) << run.output;
+}
+
+namespace {
+
+// `chattr +i` / `-i` on each file: immutable even for root (CI runs as
+// root, where file modes stop nothing). False where the file system or the
+// capabilities do not allow it.
+bool set_immutable(const std::vector<std::filesystem::path>& files, bool on)
+{
+    for (const auto& f : files) {
+        const std::string command = std::string("chattr ") + (on ? "+i " : "-i ") + "'" + f.string() + "' 2>/dev/null";
+        if (std::system(command.c_str()) != 0) {
+            return false;
+        }
+    }
+    return true;
+}
+
+} // namespace
+
+// The database file and its WAL made read-only under a running block (an
+// operator's mistake, a remount): as on a full disk, the block pauses, the
+// server says degraded, and it resumes with nothing lost once the files
+// are writable again.
+TEST(StorageFaults, ADatabaseMadeReadOnlyMidBlockPausesItUntilWritableAgain)
+{
+    const auto dir = temp_dir("fault-readonly");
+    const auto db_file = dir / "db.sqlite";
+    ServerProcess server(db_file, {"--study", one_block_study_at(dir, 150).string()});
+    const std::string cookie = walk_to_training(server.port());
+    boost::asio::io_context ioc;
+    WsClient page(ioc, server.port(), cookie);
+    ASSERT_FALSE(page.read_until_type("step", 20s).empty());
+    ASSERT_TRUE(wait_until([&] { return stored_steps(db_file) >= 2; }, 20s));
+    const std::vector<std::filesystem::path> files{db_file, db_file.string() + "-wal"};
+    if (!set_immutable(files, true)) {
+        set_immutable(files, false);
+        GTEST_SKIP() << "chattr +i is not allowed here (needs CAP_LINUX_IMMUTABLE on ext4 or similar)";
+    }
+    bool saving = false;
+    int steps_after = 0;
+    while (!saving) {
+        boost::beast::error_code ec;
+        const std::string text = page.read(10s, ec);
+        if (ec) {
+            set_immutable(files, false);
+            FAIL() << "no pause within 10 s of the file becoming read-only: " << ec.message();
+        }
+        const auto m = json::parse(text);
+        steps_after += m["type"] == "step";
+        saving = m["type"] == "paused" && m.value("reason", "") == "saving";
+    }
+    EXPECT_LE(steps_after, 3);
+    EXPECT_TRUE(wait_until([&] { return !reports_ok(server.port()); }, 5s));
+    std::this_thread::sleep_for(2s);
+    ASSERT_TRUE(set_immutable(files, false));
+    bool resumed = false;
+    while (!resumed) {
+        boost::beast::error_code ec;
+        const std::string text = page.read(20s, ec);
+        ASSERT_FALSE(ec) << "the block did not resume: " << ec.message();
+        const auto m = json::parse(text);
+        EXPECT_NE(m["type"], "step") << text;
+        resumed = m["type"] == "resumed";
+    }
+    EXPECT_FALSE(page.read_until_type("step", 10s).empty());
+    EXPECT_TRUE(wait_until([&] { return reports_ok(server.port()); }, 10s));
+    page.stream().close(boost::beast::websocket::close_code::normal);
+    EXPECT_EQ(server.stop(), 0);
+    SQLite::Database db(db_file.string(), SQLite::OPEN_READONLY);
+    EXPECT_EQ(count(db, "SELECT MAX(step_index) + 1 - COUNT(*) FROM training_steps"), 0);
+    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_pauses WHERE reason = 'saving'"), 1);
 }
