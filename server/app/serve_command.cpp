@@ -198,12 +198,14 @@ int serve(const cli::ParsedArgs& args)
         return 2;
     }
 
-    // Declared before the context: the training sessions it holds own timers
-    // and sockets of this io_context, so they must go first. (The other way
-    // round, a session still in its reconnect grace period at shutdown
-    // cancelled its timers on a destroyed reactor, and the server hung on
-    // SIGTERM.)
-    net::asio::io_context ioc(*threads);
+    // Declared before the context, and after a run never destroyed: its
+    // abandoned handlers own connections and training sessions that point
+    // into the context (the connection table, the host's counters), so
+    // destroying it after the context writes into freed memory, and
+    // destroying it first leaves the sessions' timers on a destroyed reactor
+    // (that hung SIGTERM once). The process exits right after.
+    auto ioc_storage = std::make_unique<net::asio::io_context>(*threads);
+    net::asio::io_context& ioc = *ioc_storage;
     net::ServerContext context;
     context.web_root = web_root;
     context.db_file = db_file;
@@ -283,8 +285,8 @@ int serve(const cli::ParsedArgs& args)
               << ")\n"
               << "listening on " << base << "/" << std::endl;
 
-    net::asio::signal_set signals(ioc, SIGINT, SIGTERM);
-    signals.async_wait([&](net::error_code, int) {
+    auto signals = std::make_unique<net::asio::signal_set>(ioc, SIGINT, SIGTERM);
+    signals->async_wait([&](net::error_code, int) {
         spdlog::info("stopping: finishing pending writes");
         ioc.stop();
     });
@@ -301,6 +303,8 @@ int serve(const cli::ParsedArgs& args)
     writer->stop();
     const auto stats = writer->stats();
     std::cout << "stopped; " << stats.committed_jobs << " writes committed, " << stats.failed_jobs << " failed\n";
+    static net::asio::io_context* const kept_until_exit = ioc_storage.release();
+    (void)kept_until_exit;
     return 0;
 }
 

@@ -6,6 +6,7 @@
 #include <array>
 #include <csignal>
 #include <cstdio>
+#include <thread>
 #include <cstdlib>
 #include <cstring>
 #include <stdexcept>
@@ -147,7 +148,13 @@ int ServerProcess::stop()
     int status = 0;
     ::waitpid(pid_, &status, 0);
     pid_ = -1;
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    if (code != 0) {
+        // What the server said last (a sanitizer report, an error), for the failing test's log.
+        std::this_thread::sleep_for(std::chrono::milliseconds(200));
+        std::fprintf(stderr, "clicker serve exited with %d; its output ends:\n%s\n", code, output_->tail().c_str());
+    }
+    return code;
 }
 
 void ServerProcess::kill_hard()
