@@ -161,18 +161,6 @@ void Writer::run_in_savepoints(std::deque<WriteJob>& batch)
         for (auto& job : batch) {
             outcomes.emplace_back(&job, std::string{});
         }
-    } catch (const SQLite::Exception& e) {
-        batch_ok = false;
-        if (refused_by_the_file(e)) {
-            // The file, the disk or another process refused the whole
-            // transaction: redoing each job alone would wait busy_timeout
-            // per job and fail the same way. The callers retry.
-            for (auto& job : batch) {
-                outcomes.emplace_back(&job, e.what());
-            }
-            record(outcomes, 1);
-            return;
-        }
     } catch (const std::exception&) {
         batch_ok = false;
     }
