@@ -11,7 +11,8 @@ set(CLICKER_MIGRATIONS
   0005_step_scoring.sql
   0006_practice.sql
   0007_language_models.sql
-  0008_inputs_after_end.sql)
+  0008_inputs_after_end.sql
+  0009_tutorial_and_finish.sql)
 list(TRANSFORM CLICKER_MIGRATIONS PREPEND ${PROJECT_SOURCE_DIR}/migrations/ OUTPUT_VARIABLE migration_files)
 set(embedded_migrations ${CMAKE_CURRENT_BINARY_DIR}/embedded_migrations.cpp)
 add_custom_command(

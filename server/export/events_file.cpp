@@ -21,7 +21,7 @@ std::vector<ColumnSpec> event_columns()
         {"at_us", T::integer, "us since the Unix epoch", "", "When the event happened (a pause: when it began)."},
         {"source", T::text, "", "flow, training", "flow: the study flow; training: a training block."},
         {"event", T::text, "",
-         "started, resumed, assigned, phase, abandoned, finished (flow); pause_hidden, pause_blur, "
+         "started, resumed, assigned, phase, abandoned, finished (flow); pause_hidden, pause_blur, pause_focus, pause_confirm, "
          "pause_disconnected (training)",
          "What happened. pause_disconnected is a lost connection the page came back from (a reconnect)."},
         {"phase_index", T::integer, "", ">= 0 or empty", "The flow position the event belongs to."},

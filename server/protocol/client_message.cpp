@@ -2,6 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -131,11 +133,17 @@ ClientMessage parse_pause(const json& obj)
     PauseMessage m;
     std::string error;
     const auto reason = obj.find("reason");
-    if (reason == obj.end() || !reason->is_string() ||
-        (reason->get_ref<const std::string&>() != "hidden" && reason->get_ref<const std::string&>() != "blur")) {
-        return ParseError{"'reason' must be \"hidden\" or \"blur\""};
+    static constexpr std::array<std::pair<std::string_view, PauseReason>, 4> reasons{
+        {{"hidden", PauseReason::hidden}, {"blur", PauseReason::blur}, {"focus", PauseReason::focus},
+         {"confirm", PauseReason::confirm}}};
+    const auto known = reason != obj.end() && reason->is_string()
+                           ? std::find_if(reasons.begin(), reasons.end(),
+                                          [&](const auto& r) { return r.first == reason->get_ref<const std::string&>(); })
+                           : reasons.end();
+    if (known == reasons.end()) {
+        return ParseError{"'reason' must be \"hidden\", \"blur\", \"focus\" or \"confirm\""};
     }
-    m.reason = reason->get_ref<const std::string&>() == "blur" ? PauseReason::blur : PauseReason::hidden;
+    m.reason = known->second;
     if (!read_time(obj, "t", m.client_time_ms, error)) {
         return ParseError{error};
     }
@@ -154,7 +162,16 @@ ClientMessage parse_resume(const json& obj)
 
 } // namespace
 
-std::string_view to_string(PauseReason r) { return r == PauseReason::blur ? "blur" : "hidden"; }
+std::string_view to_string(PauseReason r)
+{
+    switch (r) {
+    case PauseReason::hidden: return "hidden";
+    case PauseReason::blur: return "blur";
+    case PauseReason::focus: return "focus";
+    case PauseReason::confirm: return "confirm";
+    }
+    return "hidden";
+}
 
 std::string_view to_string(InputDevice d) { return d == InputDevice::key ? "key" : "button"; }
 

@@ -54,7 +54,9 @@ struct PongMessage {
     double client_time_ms = 0.0;
 };
 
-enum class PauseReason { hidden, blur };
+// hidden: the tab; blur: the window; focus: focus left the training area;
+// confirm: the page asks the participant to confirm "Finish training".
+enum class PauseReason { hidden, blur, focus, confirm };
 
 // The tab was hidden or lost focus; the block pauses until a resume.
 struct PauseMessage {

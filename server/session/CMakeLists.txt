@@ -11,6 +11,8 @@ target_sources(clicker_server_core PRIVATE
   state_json.cpp
   step_clock.cpp
   training_session.cpp
+  tutorial_rows.cpp
+  tutorial_script.cpp
   virtual_scheduler.cpp
   virtual_writes.cpp
 )

@@ -1,5 +1,6 @@
 #include "server/session/step_clock.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace clicker::session {
@@ -30,6 +31,15 @@ void StepClock::resume(SteadyTime now)
     paused_ = false;
     paused_total_ += now - paused_at_;
     deadline_ = now + remaining_;
+}
+
+void StepClock::close_sooner(SteadyTime now, Duration left)
+{
+    if (paused_) {
+        remaining_ = std::min(remaining_, left);
+    } else {
+        deadline_ = std::min(deadline_, now + left);
+    }
 }
 
 StepClock::Duration interval_duration(double seconds)

@@ -18,6 +18,9 @@ public:
     void start(SteadyTime scheduled, Duration interval);
     void pause(SteadyTime now);
     void resume(SteadyTime now);
+    // The open window closes `left` after `now` instead, if that is sooner
+    // (a tutorial step that waited for a press, once the press came).
+    void close_sooner(SteadyTime now, Duration left);
 
     [[nodiscard]] SteadyTime scheduled() const { return scheduled_; }
     // When the open window closes (and the next step is due).

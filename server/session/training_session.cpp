@@ -6,8 +6,10 @@
 #include "server/session/session_id.hpp"
 #include "server/session/session_registry.hpp"
 #include "server/session/state_json.hpp"
+#include "server/session/tutorial_rows.hpp"
 #include "server/storage/prepared_statement.hpp"
 #include "server/storage/writer.hpp"
+#include "server/study/rich_text.hpp"
 #include "server/study/study_resources.hpp"
 #include "server/training/make_agent.hpp"
 #include "server/training/plan_cache.hpp"
@@ -136,6 +138,7 @@ void TrainingSession::start()
                 stored->suggestions.emplace_back(sg.getColumn(0).getInt64(), sg.getColumn(1).getInt64(),
                                                  sg.getColumn(2).getString());
             }
+            stored->finish_seqs = finish_request_seqs(db, stored->session_id);
         },
         [self = shared_from_this(), stored](bool ok) {
             if (!ok) {
@@ -170,6 +173,9 @@ void TrainingSession::on_loaded(std::shared_ptr<Stored> stored)
                                                                                               parsed.errors[0].message));
     }
     spec_ = std::move(parsed.spec);
+    if (!spec_->tutorial_prompts.empty()) {
+        tutorial_.emplace(spec_->tutorial_prompts);
+    }
     if (spec_->domain == training::Domain::cleanup) {
         environment_ = services_.resources ? services_.resources->environment(spec_->environment) : nullptr;
         if (!environment_) {
@@ -211,6 +217,7 @@ void TrainingSession::on_loaded(std::shared_ptr<Stored> stored)
         seen_seqs_.insert(std::get<1>(sg));
         ++presses_;
     }
+    seen_seqs_.insert(stored->finish_seqs.begin(), stored->finish_seqs.end());
     auto steps = std::make_shared<std::vector<StoredStep>>(std::move(stored->steps));
     auto suggestions = std::make_shared<decltype(stored->suggestions)>(std::move(stored->suggestions));
     auto replay = [self = shared_from_this(), steps, suggestions](
@@ -233,7 +240,14 @@ void TrainingSession::on_loaded(std::shared_ptr<Stored> stored)
                                   s.action + ", replayed " + name + ")");
             }
             const std::int64_t window = self->window_of(std::llround(s.interval_ms * 1000.0));
+            // A tutorial's prompts follow the same steps again (no rows: they are stored).
+            const std::string before = self->tutorial_ ? self->agent_->state_key() : std::string();
+            const std::optional<bool> optimal = self->tutorial_ ? self->agent_->optimal(choice.action) : std::nullopt;
             self->agent_->apply(choice.action);
+            if (self->tutorial_) {
+                self->tutorial_->step_taken(
+                    {s.index, self->agent_->state_key() != before, optimal, self->agent_->at_target_goal()});
+            }
             if (self->action_input()) {
                 const int omega = self->credit_suggestion(s.index);
                 if (omega != s.credited) {
@@ -241,6 +255,9 @@ void TrainingSession::on_loaded(std::shared_ptr<Stored> stored)
                 }
             } else {
                 self->agent_->credit(static_cast<learner::Feedback>(s.credited));
+            }
+            if (self->tutorial_) {
+                self->tutorial_->window_closed(s.index, s.credited);
             }
             if (!self->goal_step_ && self->agent_->at_target_goal()) {
                 self->goal_step_ = s.index;
@@ -391,19 +408,8 @@ void TrainingSession::receive(const Peer* peer, std::string text)
                 self->resume_window();
             }
             self->maybe_begin();
-        } else if (std::holds_alternative<protocol::FinishMessage>(message)) {
-            if (self->ended_ || self->ending_) {
-                return;
-            }
-            if (!self->spec_->stop.finish_button) {
-                self->send(protocol::error_message("this block cannot be finished by the participant"));
-                return;
-            }
-            if (self->stepping_) {
-                self->close_step_only_ = true;
-                self->close_step();
-            }
-            self->end("finish_button", true);
+        } else if (const auto* fin = std::get_if<protocol::FinishMessage>(&message)) {
+            self->on_finish(*fin, received);
         }
     });
 }
@@ -415,19 +421,26 @@ void TrainingSession::send_welcome()
     if (!s.keys.finish.empty()) {
         keys["finish"] = s.keys.finish;
     }
-    json prompts = json::array();
-    for (const auto& p : s.tutorial_prompts) {
-        prompts.push_back({{"at_step", p.at_step}, {"text", p.text}});
-    }
     json block = {{"domain", training::domain_name(s.domain)},
                   {"command", s.command.empty() && environment_ ? environment_->command : s.command},
                   {"keys", keys},
                   {"labels", s.labels},
                   {"finish_allowed", s.stop.finish_button},
                   {"input", s.input == training::InputMode::action ? "action" : "feedback"},
-                  {"tutorial_prompts", prompts}};
+                  {"tutorial", tutorial_.has_value()}};
     if (s.stop.max_steps) {
         block["max_steps"] = *s.stop.max_steps;
+    }
+    if (s.stop.finish_button) {
+        json after = json::object();
+        if (s.stop.finish_after.steps > 0) {
+            after["steps"] = s.stop.finish_after.steps;
+        }
+        if (s.stop.finish_after.seconds > 0) {
+            after["seconds"] = s.stop.finish_after.seconds;
+        }
+        block["finish_after"] = after;
+        block["finish_available"] = finish_available(steps_shown());
     }
     json environment = agent_->environment_json();
     if (s.domain == training::Domain::chase) {
@@ -436,13 +449,23 @@ void TrainingSession::send_welcome()
     }
     const std::int64_t shown = stepping_ ? open_.index : completed_ - 1;
     const std::int64_t next_seq = seen_seqs_.empty() ? 0 : *seen_seqs_.rbegin() + 1;
-    send(protocol::encode("welcome", {{"session_id", id_},
-                                      {"resumed", resumed_ || completed_ > 0 || stepping_},
-                                      {"block", block},
-                                      {"environment", environment},
-                                      {"state", agent_->state_json()},
-                                      {"step", shown},
-                                      {"next_seq", next_seq}}));
+    json welcome = {{"session_id", id_},
+                    {"resumed", resumed_ || completed_ > 0 || stepping_},
+                    {"block", block},
+                    {"environment", environment},
+                    {"state", agent_->state_json()},
+                    {"step", shown},
+                    {"next_seq", next_seq}};
+    // A page that (re)connects mid-tutorial sees the open prompt, or the last words said.
+    if (tutorial_ && tutorial_->open()) {
+        welcome["prompt"] = prompt_json(*tutorial_->open());
+    } else if (tutorial_ && tutorial_->last_end()) {
+        const auto& e = *tutorial_->last_end();
+        const std::string& said = e.outcome == PromptOutcome::missed ? e.prompt->missed_text : e.prompt->done_text;
+        welcome["prompt_said"] = {{"id", e.prompt->id}, {"outcome", prompt_outcome_name(e.outcome)},
+                                  {"text", said.empty() ? json::array() : study::parse_rich_text(said)}};
+    }
+    send(protocol::encode("welcome", std::move(welcome)));
     send_ping();
 }
 
@@ -476,6 +499,16 @@ void TrainingSession::begin_step(SteadyTime scheduled)
     step.window_us = window_of(interval_us);
     agent_->apply(choice.action);
     step.action = agent_->action_name(choice.action);
+    const training::TutorialPrompt* prompt = nullptr;
+    if (tutorial_) {
+        prompt = tutorial_->step_taken(
+            {step.index, agent_->state_key() != step.state_before, step.optimal, agent_->at_target_goal()});
+        if (prompt && tutorial_->holds(step.index)) {
+            // The agent waits for the asked press (the window closes soon after it).
+            step.held = true;
+            step.window_us = std::max<std::int64_t>(step.window_us, std::int64_t{prompt->wait_s} * 1'000'000);
+        }
+    }
     if (action_input()) {
         // The suggestions for this action were given while the previous
         // step was on screen (Raza's Algorithm 2): they are all in.
@@ -485,6 +518,13 @@ void TrainingSession::begin_step(SteadyTime scheduled)
     step.state_after = message.contains("state") ? message["state"] : json(nullptr);
     message["index"] = step.index;
     message["action"] = step.action;
+    if (prompt) {
+        message["prompt"] = prompt_json(*prompt);
+        prompt_shown(*prompt, step.index);
+    }
+    if (s.stop.finish_button) {
+        message["finish_available"] = finish_available(step.index + 1);
+    }
     clock_.start(scheduled, std::chrono::microseconds(step.window_us));
     window_.open(step.index);
     if (const auto it = carried_.find(step.index); it != carried_.end()) {
@@ -556,6 +596,14 @@ void TrainingSession::close_step()
     }
     const std::int64_t closed = now_us();
     const std::int64_t paused = std::chrono::duration_cast<std::chrono::microseconds>(clock_.paused_for()).count();
+    if (open_.held) {
+        open_.window_us = std::max<std::int64_t>(1, closed - open_.scheduled_us - paused); // as long as it waited
+    }
+    if (tutorial_) {
+        if (const auto e = tutorial_->window_closed(open_.index, credited)) {
+            prompt_ended(*e);
+        }
+    }
     const json beliefs = agent_->beliefs();
     store(
         [id = id_, st = open_, credited, closed, paused, beliefs = beliefs.is_null() ? std::string() : beliefs.dump()](
@@ -816,6 +864,16 @@ void TrainingSession::on_feedback(const protocol::FeedbackMessage& m, std::int64
         if (open_.optimal) {
             correct = (m.value == 1) == *open_.optimal;
         }
+        if (tutorial_) {
+            if (const auto e = tutorial_->press(open_.index, m.value)) {
+                prompt_ended(*e);
+                // The press came: the agent goes on after its usual interval.
+                clock_.close_sooner(scheduler_->now(), std::chrono::microseconds(std::llround(open_.interval_ms * 1000.0)));
+                if (!clock_.paused()) {
+                    step_timer_->wait_until(clock_.deadline(), weakly([](TrainingSession& me) { me.close_step(); }));
+                }
+            }
+        }
     } else {
         carried_[credited].push_back(p); // not scored: its step is not taken yet
     }
@@ -845,6 +903,78 @@ void TrainingSession::on_feedback(const protocol::FeedbackMessage& m, std::int64
             self->send(ok ? protocol::ack_message(seq)
                           : protocol::error_message("feedback " + std::to_string(seq) + " was not stored; resend it"));
         });
+}
+
+bool TrainingSession::finish_available(std::int64_t shown) const
+{
+    const auto& min = spec_->stop.finish_after;
+    return shown >= min.steps && active_us_ >= std::llround(min.seconds * 1e6);
+}
+
+void TrainingSession::on_finish(const protocol::FinishMessage& m, std::int64_t received_us)
+{
+    if (seen_seqs_.contains(m.seq)) {
+        return ack_after_queue(m.seq);
+    }
+    if (ended_ || ending_) {
+        return; // the page hears "ended"
+    }
+    if (!spec_->stop.finish_button) {
+        send(protocol::error_message("this block cannot be finished by the participant"));
+        return;
+    }
+    seen_seqs_.insert(m.seq);
+    const bool accepted = finish_available(steps_shown());
+    const FinishRequestRow row{id_, m.seq, m.step, steps_shown(), static_cast<double>(active_us_) / 1000.0,
+                               accepted, m.client_time_ms, received_us};
+    store([row](SQLite::Database& db) { insert_finish_request(db, row); },
+          [self = shared_from_this(), seq = m.seq, accepted](bool ok) {
+              if (!ok) {
+                  return self->send(protocol::error_message("finish " + std::to_string(seq) + " was not stored; resend it"));
+              }
+              self->send(protocol::ack_message(seq));
+              if (!accepted) {
+                  self->send(protocol::encode("finish_refused", {{"seq", seq}}));
+              }
+          });
+    if (!accepted) {
+        return; // recorded; the block goes on
+    }
+    if (tutorial_) {
+        if (const auto e = tutorial_->finished(steps_shown() - 1)) {
+            prompt_ended(*e);
+        }
+    }
+    if (clock_.paused()) {
+        resume_window(); // the confirmation's pause ends here: store it
+    }
+    if (stepping_) {
+        close_step_only_ = true;
+        close_step();
+    }
+    end("finish_button", true);
+}
+
+json TrainingSession::prompt_json(const training::TutorialPrompt& p)
+{
+    return {{"id", p.id}, {"ask", training::prompt_ask_name(p.ask)}, {"text", study::parse_rich_text(p.text)}};
+}
+
+void TrainingSession::prompt_shown(const training::TutorialPrompt& p, std::int64_t index)
+{
+    store([row = PromptShownRow{id_, p.id, index, training::prompt_ask_name(p.ask), now_us()}](SQLite::Database& db) {
+        insert_prompt_shown(db, row);
+    });
+}
+
+void TrainingSession::prompt_ended(const PromptEnd& e)
+{
+    const std::string& said = e.outcome == PromptOutcome::missed ? e.prompt->missed_text : e.prompt->done_text;
+    send(protocol::encode("prompt_end", {{"id", e.prompt->id},
+                                         {"outcome", prompt_outcome_name(e.outcome)},
+                                         {"text", said.empty() ? json::array() : study::parse_rich_text(said)}}));
+    store([row = PromptEndedRow{id_, e.prompt->id, e.step, prompt_outcome_name(e.outcome), now_us()}](
+              SQLite::Database& db) { update_prompt_ended(db, row); });
 }
 
 void TrainingSession::on_suggest(const protocol::SuggestMessage& m, std::int64_t received_us)

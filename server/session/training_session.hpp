@@ -21,6 +21,7 @@
 #include "server/session/peer.hpp"
 #include "server/session/scheduler.hpp"
 #include "server/session/step_clock.hpp"
+#include "server/session/tutorial_script.hpp"
 #include "server/training/block_spec.hpp"
 #include "learner/cleanup/layout_json.hpp"
 #include "learner/planning/environment_plans.hpp"
@@ -125,6 +126,7 @@ private:
         std::vector<StoredStep> steps;
         std::vector<std::pair<std::int64_t, Press>> feedback; // (credited_step, press)
         std::vector<std::tuple<std::int64_t, std::int64_t, std::string>> suggestions; // (credited_step, seq, action)
+        std::set<std::int64_t> finish_seqs; // every stored "Finish training" press
         std::int64_t pause_count = 0;
     };
     struct OpenStep {
@@ -141,6 +143,7 @@ private:
         std::int64_t sent_us = 0;
         std::optional<bool> optimal;      // the action, for the target task
         std::optional<int> credited;      // set when the step is taken (action input), else at the close
+        bool held = false;                // a tutorial prompt holds the window for a press
     };
 
     void on_loaded(std::shared_ptr<Stored> stored);
@@ -156,6 +159,17 @@ private:
     void send_ping();
     void on_feedback(const protocol::FeedbackMessage& m, std::int64_t received_us);
     void on_suggest(const protocol::SuggestMessage& m, std::int64_t received_us);
+    // "Finish training": refused (and recorded) before the block's minimum.
+    void on_finish(const protocol::FinishMessage& m, std::int64_t received_us);
+    // Whether Finish is allowed once `shown` steps were shown (stop.finish_after).
+    [[nodiscard]] bool finish_available(std::int64_t shown) const;
+    [[nodiscard]] std::int64_t steps_shown() const { return stepping_ ? open_.index + 1 : completed_; }
+    // A tutorial prompt for the page: its id, what it asks and its words.
+    [[nodiscard]] static nlohmann::json prompt_json(const training::TutorialPrompt& p);
+    // A tutorial prompt ended: tell the page what was right, store how it ended.
+    void prompt_ended(const PromptEnd& e);
+    // A tutorial prompt starts with step `index`: store it.
+    void prompt_shown(const training::TutorialPrompt& p, std::int64_t index);
     // A client event seen before (or after the end): ack it once its row committed.
     void ack_after_queue(std::int64_t seq);
     // An input that came after the block stopped taking input: kept in
@@ -215,6 +229,7 @@ private:
     const learner::cleanup::Environment* environment_ = nullptr;
     std::unique_ptr<training::Agent> agent_;
     std::optional<training::Choice> pending_; // action input: the next action, chosen when the previous step was taken
+    std::optional<TutorialScript> tutorial_;  // a block with tutorial prompts
     std::shared_ptr<Peer> peer_;
 
     bool ready_ = false;

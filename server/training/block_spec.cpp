@@ -313,7 +313,83 @@ void parse_speed(const Reader& outer, const json& obj, learner::speed::SpeedMode
     }
 }
 
+// tutorial_prompts: [{id, when, after, text, ask, done_text, missed_text, wait_s, steps}]
+void parse_prompts(const Reader& outer, const json& list, std::vector<TutorialPrompt>& out,
+                   std::vector<study::StudyError>& errors)
+{
+    if (!list.is_array()) {
+        outer.fail("tutorial_prompts", "expected an array of prompts {id, when, text, ...}");
+        return;
+    }
+    std::set<std::string> ids;
+    for (std::size_t i = 0; i < list.size(); ++i) {
+        const Reader pr(errors, outer.at("tutorial_prompts/" + std::to_string(i)));
+        const json& item = list[i];
+        if (!item.is_object()) {
+            pr.fail("", "expected a prompt object {id, when, text, ...}");
+            continue;
+        }
+        pr.unknown_keys(item, {"id", "when", "after", "text", "ask", "done_text", "missed_text", "wait_s", "steps"});
+        TutorialPrompt prompt;
+        prompt.id = pr.text(item, "id", true).value_or("");
+        if (!prompt.id.empty() && !ids.insert(prompt.id).second) {
+            pr.fail("id", "another prompt already has this id");
+        }
+        if (auto w = choice<PromptWhen>(pr, item, "when",
+                                        {{"start", PromptWhen::start},
+                                         {"right_move", PromptWhen::right_move},
+                                         {"wrong_move", PromptWhen::wrong_move},
+                                         {"still", PromptWhen::still},
+                                         {"goal", PromptWhen::goal},
+                                         {"any", PromptWhen::any}},
+                                        std::nullopt)) {
+            prompt.when = *w;
+        }
+        if (const json* a = pr.find(item, "after")) {
+            if (!a->is_array()) {
+                pr.fail("after", "expected a list of earlier prompts' ids");
+            } else {
+                for (std::size_t k = 0; k < a->size(); ++k) {
+                    if (!(*a)[k].is_string() || !ids.contains((*a)[k].get<std::string>()) ||
+                        (*a)[k].get<std::string>() == prompt.id) {
+                        pr.fail("after/" + std::to_string(k), "expected the id of a prompt listed before this one");
+                    } else {
+                        prompt.after.push_back((*a)[k].get<std::string>());
+                    }
+                }
+            }
+        }
+        prompt.text = pr.text(item, "text", true).value_or("");
+        if (auto a = choice<PromptAsk>(pr, item, "ask",
+                                       {{"none", PromptAsk::none},
+                                        {"reward", PromptAsk::reward},
+                                        {"punish", PromptAsk::punish},
+                                        {"nothing", PromptAsk::nothing},
+                                        {"finish", PromptAsk::finish}},
+                                       PromptAsk::none)) {
+            prompt.ask = *a;
+        }
+        prompt.done_text = pr.text(item, "done_text", false).value_or("");
+        prompt.missed_text = pr.text(item, "missed_text", false).value_or("");
+        prompt.wait_s = pr.whole(item, "wait_s", 3, 600).value_or(prompt.wait_s);
+        prompt.steps = pr.whole(item, "steps", 1, 1000).value_or(prompt.steps);
+        out.push_back(std::move(prompt));
+    }
+}
+
 } // namespace
+
+const char* prompt_ask_name(PromptAsk a)
+{
+    switch (a) {
+    case PromptAsk::none: return "none";
+    case PromptAsk::reward: return "reward";
+    case PromptAsk::punish: return "punish";
+    case PromptAsk::nothing: return "nothing";
+    case PromptAsk::finish: return "finish";
+    }
+    return "none";
+}
 
 const char* domain_name(Domain d)
 {
@@ -392,8 +468,20 @@ BlockParse parse_block(const json& block, const std::string& json_path)
     }
     if (const json* s = r.object(block, "stop", true)) {
         const Reader sr(errors, r.at("stop"));
-        sr.unknown_keys(*s, {"finish_button", "max_steps", "time_limit_s", "learned"});
+        sr.unknown_keys(*s, {"finish_button", "finish_after", "max_steps", "time_limit_s", "learned"});
         spec.stop.finish_button = sr.boolean(*s, "finish_button").value_or(false);
+        if (const json* f = sr.object(*s, "finish_after", false)) {
+            const Reader fr(errors, sr.at("finish_after"));
+            fr.unknown_keys(*f, {"steps", "seconds"});
+            spec.stop.finish_after.steps = fr.whole(*f, "steps", 1, 100000).value_or(0);
+            spec.stop.finish_after.seconds = fr.number(*f, "seconds", 1.0, 86400.0).value_or(0.0);
+            if (!fr.find(*f, "steps") && !fr.find(*f, "seconds")) {
+                fr.fail("", "expected {\"steps\": N} and/or {\"seconds\": S}");
+            }
+            if (!spec.stop.finish_button) {
+                fr.fail("", "a minimum before \"Finish training\" needs \"finish_button\": true");
+            }
+        }
         spec.stop.max_steps = sr.whole(*s, "max_steps", 1, 100000);
         spec.stop.time_limit_s = sr.number(*s, "time_limit_s", 1.0, 86400.0);
         spec.stop.learned = sr.boolean(*s, "learned").value_or(false);
@@ -402,25 +490,7 @@ BlockParse parse_block(const json& block, const std::string& json_path)
         }
     }
     if (const json* p = r.find(block, "tutorial_prompts")) {
-        if (!p->is_array()) {
-            r.fail("tutorial_prompts", "expected an array of {at_step, text}");
-        } else {
-            for (std::size_t i = 0; i < p->size(); ++i) {
-                const Reader pr(errors, r.at("tutorial_prompts/" + std::to_string(i)));
-                if (!(*p)[i].is_object()) {
-                    pr.fail("", "expected an object {at_step, text}");
-                    continue;
-                }
-                pr.unknown_keys((*p)[i], {"at_step", "text"});
-                TutorialPrompt prompt;
-                if (!pr.find((*p)[i], "at_step")) {
-                    pr.fail("at_step", "missing; expected the step index at which the prompt appears");
-                }
-                prompt.at_step = pr.whole((*p)[i], "at_step", 0, 100000).value_or(0);
-                prompt.text = pr.text((*p)[i], "text", true).value_or("");
-                spec.tutorial_prompts.push_back(prompt);
-            }
-        }
+        parse_prompts(r, *p, spec.tutorial_prompts, errors);
     }
     if (const json* v = r.object(block, "verification", false)) {
         const Reader vr(errors, r.at("verification"));
@@ -448,6 +518,16 @@ BlockParse parse_block(const json& block, const std::string& json_path)
         spec.labels = *l;
     } else {
         spec.labels = json::object();
+    }
+    for (std::size_t i = 0; i < spec.tutorial_prompts.size(); ++i) {
+        const auto& p = spec.tutorial_prompts[i];
+        const std::string at = "tutorial_prompts/" + std::to_string(i) + "/ask";
+        if ((p.ask == PromptAsk::reward || p.ask == PromptAsk::punish) && spec.input != InputMode::feedback) {
+            r.fail(at, "a block with action suggestions has no Reward or Punish to ask for");
+        }
+        if (p.ask == PromptAsk::finish && !spec.stop.finish_button) {
+            r.fail(at, "asking for \"Finish training\" needs \"stop\": {\"finish_button\": true}");
+        }
     }
     if (spec.input == InputMode::action && spec.learner.kind != LearnerKind::q_sfaa) {
         r.fail("input", "action suggestion is the input of the q_sfaa learner only");

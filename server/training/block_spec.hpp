@@ -46,8 +46,16 @@ struct LearnerSpec {
     std::vector<std::string> script;                          // scripted: action names, cycled
 };
 
+// "Finish training" only once the block has run this long (both, when both
+// are set): a press before is recorded and refused.
+struct FinishMinimum {
+    int steps = 0;          // the step on screen is at least this (1-based)
+    double seconds = 0.0;   // at least this much stepping time (pauses excluded)
+};
+
 struct StopRules {
     bool finish_button = false;
+    FinishMinimum finish_after;
     std::optional<int> max_steps;
     std::optional<double> time_limit_s;
     bool learned = false; // the MAP task equals the target task
@@ -59,10 +67,27 @@ struct Keys {
     std::string finish; // empty: the button only
 };
 
+// A tutorial prompt (docs/STUDY_FORMAT.md, "Tutorial prompts"): shown with
+// the first step whose outcome matches `when`, once the prompts named in
+// `after` have ended and no other prompt is open; it stays until the
+// participant does what it asks (or its time runs out) and then says
+// `done_text` (or `missed_text`).
+enum class PromptWhen { start, right_move, wrong_move, still, goal, any };
+enum class PromptAsk { none, reward, punish, nothing, finish };
+
 struct TutorialPrompt {
-    int at_step = 0;
-    std::string text;
+    std::string id;
+    PromptWhen when = PromptWhen::any;
+    std::vector<std::string> after;
+    std::string text;         // the study's rich text (docs/STUDY_FORMAT.md, "Text files"), inline
+    PromptAsk ask = PromptAsk::none;
+    std::string done_text;    // said when the ask was met
+    std::string missed_text;  // said when its time ran out
+    int wait_s = 20;          // reward/punish: how long the agent waits for the press
+    int steps = 3;            // none/nothing: how many steps the prompt stays
 };
+
+[[nodiscard]] const char* prompt_ask_name(PromptAsk a);
 
 struct VerificationRule {
     // Passed when the agent reaches the target task's goal within this many
