@@ -2,7 +2,10 @@
 
 #include "server/study/seeds.hpp"
 
+#include <algorithm>
+#include <array>
 #include <random>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -31,29 +34,47 @@ const std::vector<Palette> red_green_palettes{
     {"red-green-4", {"#b8865a", "#c39263", "#ad7c52"}, {"#86a86a", "#93b374", "#7b9d60"}},
 };
 
+// The digits a plate may show, and for each the digits a reader may take it
+// for when dots break its strokes (closed loops and shared curves: 3, 5, 6,
+// 8, 9 and 0 among themselves; 1, 4, 7; 2, 3, 7). A plate's wrong choices
+// are never among its digit's confusions, so a misreading by shape cannot
+// land on another offered answer; 0 and 1 (a thin stroke) are not shown.
+constexpr std::array<int, 8> plate_digits{2, 3, 4, 5, 6, 7, 8, 9};
+
+bool confusable(int a, int b)
+{
+    static const std::set<std::pair<int, int>> pairs{{0, 6}, {0, 8}, {0, 9}, {1, 4}, {1, 7}, {2, 3}, {2, 7},
+                                                     {3, 5}, {3, 6}, {3, 8}, {3, 9}, {4, 9}, {5, 6}, {5, 8},
+                                                     {5, 9}, {6, 8}, {6, 9}, {8, 9}};
+    return pairs.contains({std::min(a, b), std::max(a, b)});
+}
+
+// The digit, two digits it cannot be mistaken for, in a random order, and
+// "nothing / can't tell" always last.
 std::vector<std::string> choices_for(int digit, std::mt19937_64& rng, const std::string& nothing)
 {
-    std::vector<std::string> c{std::to_string(digit)};
-    while (c.size() < 3) {
-        const std::string d = std::to_string(static_cast<int>(rng() % 9) + 1);
-        bool dup = false;
-        for (const auto& x : c) {
-            dup = dup || x == d;
-        }
-        if (!dup) {
-            c.push_back(d);
+    std::vector<int> others;
+    for (const int d : plate_digits) {
+        if (d != digit && !confusable(d, digit)) {
+            others.push_back(d);
         }
     }
-    c.push_back(nothing);
+    std::vector<std::string> c{std::to_string(digit)};
+    for (int k = 0; k < 2 && !others.empty(); ++k) {
+        const std::size_t at = static_cast<std::size_t>(rng() % others.size());
+        c.push_back(std::to_string(others[at]));
+        others.erase(others.begin() + static_cast<std::ptrdiff_t>(at));
+    }
     for (std::size_t k = c.size(); k > 1; --k) {
         std::swap(c[k - 1], c[static_cast<std::size_t>(rng() % k)]);
     }
+    c.push_back(nothing);
     return c;
 }
 
 json plate(const std::string& id, const char* kind, const Palette& p, std::mt19937_64& rng)
 {
-    const int digit = static_cast<int>(rng() % 9) + 1;
+    const int digit = plate_digits[static_cast<std::size_t>(rng() % plate_digits.size())];
     return {{"id", id},
             {"kind", kind},
             {"palette", p.name},
@@ -88,10 +109,10 @@ json generate_plates(std::uint64_t seed, int red_green_plates, const json& task_
         for (const auto& col : task_colours) {
             c.push_back(col.value("value", ""));
         }
-        c.push_back("nothing");
         for (std::size_t k = c.size(); k > 1; --k) {
             std::swap(c[k - 1], c[static_cast<std::size_t>(rng() % k)]);
         }
+        c.push_back("nothing"); // always last, as on the plates
         swatches.push_back({{"id", "colour-" + std::to_string(i + 1)},
                             {"rgb", task_colours[i].value("rgb", "#000000")},
                             {"choices", c},

@@ -1,5 +1,6 @@
 #include "server/flow/submission.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -10,6 +11,13 @@ namespace {
 using nlohmann::json;
 
 std::string text_of(const study::Study& s, const std::string& key) { return s.strings.value(key, key); }
+
+// An optional string (docs/STUDY_FORMAT.md, "Strings") with its English fall-back.
+std::string text_or(const study::Study& s, const std::string& key, const std::string& fallback)
+{
+    const auto it = s.strings.find(key);
+    return it != s.strings.end() && it->is_string() && !it->get<std::string>().empty() ? it->get<std::string>() : fallback;
+}
 
 std::string fill(std::string t, const std::string& key, const std::string& value)
 {
@@ -51,6 +59,46 @@ void common_fields(const json& body, json& result)
     result["paste_events"] = pastes;
 }
 
+// show_if {item, any_of}: the item is asked only while that earlier item's
+// answer (a value, or any of a list's) is one of any_of.
+bool asked(const json& item, const json& answers)
+{
+    const auto rule = item.find("show_if");
+    if (rule == item.end() || !rule->is_object()) {
+        return true;
+    }
+    const std::string on = rule->value("item", "");
+    const json any_of = rule->value("any_of", json::array());
+    if (!answers.contains(on)) {
+        return false;
+    }
+    const json& given = answers[on];
+    const json list = given.is_array() ? given : json::array({given});
+    return std::any_of(list.begin(), list.end(),
+                       [&](const json& v) { return std::find(any_of.begin(), any_of.end(), v) != any_of.end(); });
+}
+
+// The rules of choice answers beyond their values: an exclusive option
+// ("None of these") stands alone, and the "other" text comes only with the
+// "other" choice. Returns the problem, or an empty string.
+std::string choice_rule_problem(const json& item, const json& clean, const std::string& other, const study::Study& s)
+{
+    const json chosen = clean.is_array() ? clean : (clean.is_string() ? json::array({clean}) : json::array());
+    for (const auto& o : item.value("options", json::array())) {
+        const bool picked = std::find(chosen.begin(), chosen.end(), o.value("value", json())) != chosen.end();
+        if (o.value("exclusive", false) && picked && chosen.size() > 1) {
+            return fill(text_or(s, "exclusive_choice", "\"{option}\" cannot be chosen together with other answers."),
+                        "option", o.value("label", ""));
+        }
+    }
+    const bool with_other = std::find(chosen.begin(), chosen.end(), json("other")) != chosen.end();
+    if (!other.empty() && !with_other) {
+        return fill(text_or(s, "other_without_choice", "A description is kept only with \"{option}\": choose it, or clear the text."),
+                    "option", item.contains("other") ? item["other"].value("label", "") : std::string());
+    }
+    return {};
+}
+
 void check_survey(const json& items, const study::Study& s, const json& body, SubmissionCheck& out)
 {
     const json answers = body.value("answers", json::object());
@@ -73,6 +121,13 @@ void check_survey(const json& items, const study::Study& s, const json& body, Su
             other = others[id].get<std::string>();
         }
         auto error = [&](const std::string& message) { out.errors.push_back({{"item", id}, {"message", message}}); };
+        if (!asked(item, answers)) {
+            // Not shown to the participant (its show_if does not hold): no answer, no row.
+            if (v || !other.empty()) {
+                error(text_or(s, "not_asked", "This question was not asked: please leave it empty."));
+            }
+            continue;
+        }
         std::set<std::string> values;
         for (const auto& o : item.value("options", json::array())) {
             values.insert(o.value("value", ""));
@@ -151,6 +206,12 @@ void check_survey(const json& items, const study::Study& s, const json& body, Su
             }
             if (v && !v->get<std::string>().empty()) {
                 clean = *v;
+            }
+        }
+        if (type == "single" || type == "multiple") {
+            if (const std::string problem = choice_rule_problem(item, clean, other, s); !problem.empty()) {
+                error(problem);
+                continue;
             }
         }
         if (required && clean.is_null()) {

@@ -61,4 +61,14 @@ AnswerOutcome FeedbackPractice::answer(const PracticeAnswer& a)
     return {item, correct, streak_};
 }
 
+const char* move_result(const learner::sokoban::World& world, const learner::sokoban::PracticeStep& step)
+{
+    if (step.next_state == step.state) {
+        return "blocked";
+    }
+    const auto before = world.box(step.state);
+    const auto after = world.box(step.next_state);
+    return before.x != after.x || before.y != after.y ? "pushed" : "moved";
+}
+
 } // namespace clicker::practice

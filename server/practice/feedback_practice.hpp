@@ -38,6 +38,10 @@ struct AnswerOutcome {
     int streak = 0;    // consecutive correct answers, this one included
 };
 
+// What the item's move did, for the page's words: "blocked" (a wall, or the
+// box against a wall: nothing moved), "pushed" (the box moved) or "moved".
+[[nodiscard]] const char* move_result(const learner::sokoban::World& world, const learner::sokoban::PracticeStep& step);
+
 class FeedbackPractice {
 public:
     FeedbackPractice(std::shared_ptr<const learner::sokoban::World> world, PracticeMethod method, int required_streak,

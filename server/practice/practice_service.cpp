@@ -294,6 +294,7 @@ json PracticeService::view_of(const Entry& e) const
                            {"cycle", item.cycle},
                            {"state", state_json(w, item.step.state)},
                            {"action", sokoban::action_name(item.step.action)},
+                           {"result", move_result(w, item.step)},
                            {"next_state", state_json(w, item.step.next_state)}}}};
     }
     return v;

@@ -1,5 +1,6 @@
 #include "server/simulate/page_answers.hpp"
 
+#include <algorithm>
 #include <array>
 #include <random>
 #include <string>
@@ -28,11 +29,35 @@ std::string some_text(std::size_t max_length, learner::Rng& rng)
     return out.substr(0, max_length);
 }
 
+// Whether the page shows the item (show_if: an earlier answer is one of any_of).
+bool shown(const json& item, const json& answers)
+{
+    if (!item.contains("show_if")) {
+        return true;
+    }
+    const json& rule = item["show_if"];
+    const std::string on = rule.value("item", "");
+    if (!answers.contains(on)) {
+        return false;
+    }
+    const json any_of = rule.value("any_of", json::array());
+    const json given = answers[on].is_array() ? answers[on] : json::array({answers[on]});
+    for (const auto& v : given) {
+        if (std::find(any_of.begin(), any_of.end(), v) != any_of.end()) {
+            return true;
+        }
+    }
+    return false;
+}
+
 void answer_item(const json& item, json& answers, json& other, learner::Rng& rng)
 {
     const std::string id = item.value("id", "");
     const std::string type = item.value("type", "");
     const bool required = item.value("required", true);
+    if (!shown(item, answers)) {
+        return; // the page hides it, so nobody answers it
+    }
     // Optional items are left out now and then, as people do.
     if (!required && std::bernoulli_distribution(0.5)(rng)) {
         return;
@@ -72,6 +97,18 @@ void answer_item(const json& item, json& answers, json& other, learner::Rng& rng
         }
         if (chosen.empty() && !options.empty()) {
             chosen.push_back(options[pick(options.size(), rng)].value("value", ""));
+        }
+        // The page unticks the others when an exclusive one ("None of these")
+        // is ticked last, and that one when another is: keep what is left.
+        for (const auto& o : options) {
+            const json value = o.value("value", "");
+            if (o.value("exclusive", false) && chosen.size() > 1 &&
+                std::find(chosen.begin(), chosen.end(), value) != chosen.end()) {
+                chosen.erase(std::remove(chosen.begin(), chosen.end(), value), chosen.end());
+            }
+        }
+        if (std::find(chosen.begin(), chosen.end(), json("other")) == chosen.end()) {
+            other.erase(id);
         }
         answers[id] = chosen;
     } else if (type == "number") {

@@ -109,6 +109,8 @@ void SimulatedPage::send(std::string text)
         ended_ = true;
         result_.stop_reason = m.value("stop_reason", "");
         result_.passed = m.value("passed", false);
+    } else if (type == "finish_refused") {
+        finishing_ = false; // pressed again at a later step
     } else if (type == "error") {
         if (result_.errors++ == 0) {
             result_.first_error = m.value("reason", "");
@@ -171,7 +173,9 @@ void SimulatedPage::on_step(const json& m)
         return;
     }
     progress_ = judge.progress(progress_, JudgedStep{before, action, next, right && *right != behaviour_.inverted});
-    if (progress_ >= behaviour_.finish_progress || result_.steps >= behaviour_.patience_steps) {
+    // Like the page, Finish is pressed only once the block's minimum is met.
+    const bool available = m.value("finish_available", true);
+    if (available && (progress_ >= behaviour_.finish_progress || result_.steps >= behaviour_.patience_steps)) {
         finishing_ = true;
         after(behaviour_.delay.sample(rng_), [this, index] { finish(index); });
     }

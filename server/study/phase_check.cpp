@@ -8,6 +8,7 @@
 #define CLICKER_HAS_BLOCK_CHECK 1
 #endif
 
+#include <map>
 #include <regex>
 
 namespace clicker::study {
@@ -28,6 +29,7 @@ bool is_colour(const std::string& s) { return std::regex_match(s, std::regex("#[
 
 void check_options(Checker& c, const json& item, const std::string& path, std::set<std::string>& values)
 {
+    const bool multiple = item.value("type", "") == "multiple";
     const json* options = c.field(item, path, "options", Kind::array, "a list of {\"value\", \"label\"}");
     if (!options) {
         return;
@@ -44,25 +46,60 @@ void check_options(Checker& c, const json& item, const std::string& path, std::s
         }
         const json* v = c.field(o, here, "value", Kind::string, "the stored value (text)");
         c.field(o, here, "label", Kind::string, "the label participants see");
+        // "None of these": chosen alone (the page clears the others, the server refuses both).
+        const json* exclusive = c.field(o, here, "exclusive", Kind::boolean, "true or false", false);
+        if (exclusive && exclusive->get<bool>() && !multiple) {
+            c.fail(here + "/exclusive", "only options of a \"multiple\" item can be exclusive (a single choice is one answer anyway)");
+        }
         if (v && !values.insert(v->get<std::string>()).second) {
             c.fail(here + "/value", "duplicate option value '" + v->get<std::string>() + "'");
         }
     }
 }
 
-void check_item(Checker& c, const json& item, const std::string& path, const Study& study)
+// show_if {item, any_of}: the item is asked only while an earlier choice
+// item's answer is one of any_of (e.g. no "why" after "No preference").
+void check_show_if(Checker& c, const json& item, const std::string& path,
+                   const std::map<std::string, std::set<std::string>>& earlier)
+{
+    const json* rule = c.field(item, path, "show_if", Kind::object, "{\"item\": id, \"any_of\": [values]}", false);
+    if (!rule) {
+        return;
+    }
+    const std::string here = path + "/show_if";
+    const json* on = c.field(*rule, here, "item", Kind::string, "the id of an earlier choice item on this page");
+    const json* any_of = c.field(*rule, here, "any_of", Kind::array, "the answers of that item that show this one");
+    const auto it = on ? earlier.find(on->get<std::string>()) : earlier.end();
+    if (on && it == earlier.end()) {
+        c.fail(here + "/item", "expected the id of an earlier likert, single or multiple item on this page");
+        return;
+    }
+    if (any_of && it != earlier.end()) {
+        if (any_of->empty()) {
+            c.fail(here + "/any_of", "expected at least one answer");
+        }
+        for (std::size_t i = 0; i < any_of->size(); ++i) {
+            const json& v = (*any_of)[i];
+            if (!v.is_string() || !it->second.contains(v.get<std::string>())) {
+                c.fail(here + "/any_of/" + std::to_string(i), "expected one of the values of '" + it->first + "'");
+            }
+        }
+    }
+}
+
+std::set<std::string> check_item(Checker& c, const json& item, const std::string& path, const Study& study)
 {
     static const std::set<std::string> types{"likert", "single", "multiple", "number", "short_text", "long_text"};
     const json* type = c.field(item, path, "type", Kind::string, "one of likert, single, multiple, number, short_text, long_text");
     c.field(item, path, "label", Kind::string, "the question participants see");
     c.field(item, path, "required", Kind::boolean, "true or false", false);
     if (!type) {
-        return;
+        return {};
     }
     const std::string t = type->get<std::string>();
     if (!types.count(t)) {
         c.fail(path + "/type", "unknown item type '" + t + "'; expected one of likert, single, multiple, number, short_text, long_text");
-        return;
+        return {};
     }
     std::set<std::string> values;
     if (t == "likert") {
@@ -84,6 +121,7 @@ void check_item(Checker& c, const json& item, const std::string& path, const Stu
         check_options(c, item, path, values);
         if (const json* other = c.field(item, path, "other", Kind::object, "{\"label\": ...}", false)) {
             c.field(*other, path + "/other", "label", Kind::string, "the label of the free-text option");
+            values.insert("other");
         }
     } else if (t == "number") {
         const json* min = c.field(item, path, "min", Kind::number, "the smallest accepted number");
@@ -107,6 +145,7 @@ void check_item(Checker& c, const json& item, const std::string& path, const Stu
             c.fail(path + "/attention_check", "attention checks are likert or single-choice items");
         }
     }
+    return t == "likert" || t == "single" || t == "multiple" ? values : std::set<std::string>{};
 }
 
 void check_survey(Checker& c, const json& p, const std::string& path, const Study& study, std::set<std::string>& files)
@@ -121,6 +160,7 @@ void check_survey(Checker& c, const json& p, const std::string& path, const Stud
         c.fail(path + "/items", "expected a non-empty list of items");
     }
     std::set<std::string> ids;
+    std::map<std::string, std::set<std::string>> choices; // earlier choice items' values, for show_if
     for (std::size_t i = 0; i < items->size(); ++i) {
         const std::string here = path + "/items/" + std::to_string(i);
         const json& item = (*items)[i];
@@ -133,7 +173,11 @@ void check_survey(Checker& c, const json& p, const std::string& path, const Stud
                 c.fail(here + "/id", "duplicate item id '" + id->get<std::string>() + "'");
             }
         }
-        check_item(c, item, here, study);
+        check_show_if(c, item, here, choices);
+        auto values = check_item(c, item, here, study);
+        if (!values.empty() && item.contains("id") && item["id"].is_string()) {
+            choices[item["id"].get<std::string>()] = std::move(values);
+        }
     }
 }
 
