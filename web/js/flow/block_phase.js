@@ -9,9 +9,8 @@ export function blockPhaseModule(run, id) {
   return {
     render(ctx) {
       const area = el('div', { class: `${id}-phase`, id: `${id}-root` });
-      // The runner builds its own heading; this one is for the shell's focus.
-      const heading = el('h2', { class: 'visually-hidden', id: 'phase-title', tabindex: '-1', text: ctx.view.study?.title ?? '' });
-      ctx.root.append(heading, area);
+      ctx.root.append(area);
+      // The runner builds the page's heading (h1#phase-title) at once.
       run(area, ctx.phase).then(
         () => {
           document.body.dataset.blockEnded = 'true';

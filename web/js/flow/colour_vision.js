@@ -4,7 +4,7 @@
 // the server's; failing answers with the screened-out page.
 import { el, fill, domId } from './dom.js';
 import { loadDraft, saveDraft } from './drafts.js';
-import { richTextBlock } from './rich_text.js';
+import { richTextBlock, takeTitle } from './rich_text.js';
 import { phaseSection, SubmitLine } from './page_parts.js';
 import { drawPlate } from './plates.js';
 
@@ -46,8 +46,9 @@ export function render(ctx) {
   const swatches = p.plates?.swatches ?? [];
   const colourNames = new Map((p.task_colours ?? []).map((c) => [c.value, c.label]));
   const draft = loadDraft(ctx.phase) ?? {};
-  const { section } = phaseSection(ctx, p.title ?? '');
-  if (Array.isArray(p.intro) && p.intro.length) section.append(richTextBlock(p.intro, 'rich-text'));
+  const intro = takeTitle(p.title, p.intro);
+  const { section } = phaseSection(ctx, intro.title);
+  if (intro.nodes.length) section.append(richTextBlock(intro.nodes, 'rich-text'));
   const form = el('form', { class: 'survey colour-vision', id: 'colour-form', novalidate: true });
   const questions = [];
   const keep = () => saveDraft(ctx.phase, { answers: Object.fromEntries(questions.map((q) => [q.id, q.value()])) });
@@ -55,7 +56,10 @@ export function render(ctx) {
 
   plates.forEach((plate, i) => {
     const name = plateLabel(p.plate_label, i + 1, plates.length, ctx.t);
-    const canvas = el('canvas', { class: 'plate', width: '320', height: '320', role: 'img', 'aria-label': name });
+    // 440 CSS px on wide screens (smaller ones scale it down), drawn at the
+    // screen's pixel ratio so the dots stay round and sharp.
+    const side = String(Math.round(440 * Math.min(2, Math.max(1, window.devicePixelRatio || 1))));
+    const canvas = el('canvas', { class: 'plate', width: side, height: side, role: 'img', 'aria-label': name });
     drawPlate(canvas, plate);
     const q = question(plate.id, `${name}: ${p.plate_question ?? ''}`, canvas, plate.choices ?? [],
       nothing((c) => c), draft.answers?.[plate.id], keep);
@@ -63,7 +67,10 @@ export function render(ctx) {
     form.append(q.node);
   });
   swatches.forEach((swatch, i) => {
-    const box = el('div', { class: 'swatch', role: 'img', 'aria-label': String(i + 1) });
+    // Named by its place, not its colour: naming the colour would answer the
+    // question for anyone reading the name (WCAG 1.1.1's exception for tests).
+    const box = el('div', { class: 'swatch', role: 'img',
+      'aria-label': fill(ctx.t('swatch_name'), { n: i + 1, count: swatches.length }) });
     box.style.setProperty('--swatch', /^#[0-9a-f]{6}$/i.test(swatch.rgb ?? '') ? swatch.rgb : '#000000');
     const q = question(swatch.id, `${p.colour_question ?? ''} (${i + 1}/${swatches.length})`, box, swatch.choices ?? [],
       nothing((c) => colourNames.get(c) ?? c), draft.answers?.[swatch.id], keep);

@@ -2,7 +2,7 @@
 // submits. The page shown survives a reload (the draft keeps its number).
 import { el } from './dom.js';
 import { loadDraft, saveDraft } from './drafts.js';
-import { renderRichText } from './rich_text.js';
+import { renderRichText, takeTitle } from './rich_text.js';
 import { phaseSection, SubmitLine } from './page_parts.js';
 
 export function render(ctx) {
@@ -17,7 +17,10 @@ export function render(ctx) {
   let page = Math.min(Math.max(Number(loadDraft(ctx.phase)?.page) || 0, 0), pages.length - 1);
 
   const show = () => {
-    body.replaceChildren(renderRichText(pages[page]));
+    // Each page may name itself by its leading heading (the phase title otherwise).
+    const shown = takeTitle(p.title, pages[page]);
+    heading.textContent = shown.title;
+    body.replaceChildren(renderRichText(shown.nodes));
     counter.textContent = pages.length > 1 ? `${page + 1} / ${pages.length}` : '';
     back.hidden = page === 0;
     next.textContent = page === pages.length - 1 ? ctx.t('continue') : ctx.t('next');

@@ -18,10 +18,26 @@ function isHttpsUrl(text) {
   }
 }
 
+// The code with a Copy button (the clipboard API needs a secure context:
+// where it is missing or refused, the code is selected for Ctrl+C instead).
 function codeBlock(ctx, code) {
+  const shown = el('p', { class: 'code', id: 'completion-code', 'aria-labelledby': 'code-label', text: code });
+  const copy = el('button', { type: 'button', class: 'secondary', id: 'copy-code', text: ctx.t('copy_code') });
+  const status = el('p', { class: 'copy-status', id: 'copy-status', role: 'status', 'aria-live': 'polite' });
+  copy.addEventListener('click', async () => {
+    try {
+      await navigator.clipboard.writeText(code);
+      status.textContent = ctx.t('code_copied');
+    } catch {
+      const range = document.createRange();
+      range.selectNodeContents(shown);
+      window.getSelection()?.removeAllRanges();
+      window.getSelection()?.addRange(range);
+    }
+  });
   return el('div', { class: 'completion-code' },
     el('p', { class: 'code-label', id: 'code-label', text: ctx.t('code_label') }),
-    el('p', { class: 'code', id: 'completion-code', 'aria-labelledby': 'code-label', text: code }));
+    el('div', { class: 'code-line' }, shown, copy), status);
 }
 
 function redirect(ctx, target) {

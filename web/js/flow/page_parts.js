@@ -1,11 +1,12 @@
-// Pieces every phase page shares: the titled section whose heading takes
-// focus when the page appears (keyboard and screen-reader users start at
-// the top), and the submit line that says "saving", then either goes on or
-// states the failure in the study's words and lets the participant retry.
+// Pieces every phase page shares: the titled section whose heading (the
+// page's only h1) takes focus when the page appears (keyboard and
+// screen-reader users start at the top), and the submit line that says
+// "saving", then either goes on or states the failure in the study's words
+// and lets the participant retry.
 import { el } from './dom.js';
 
 export function phaseSection(ctx, title) {
-  const heading = el('h2', { class: 'phase-title', id: 'phase-title', tabindex: '-1', text: title || '' });
+  const heading = el('h1', { class: 'phase-title', id: 'phase-title', tabindex: '-1', text: title || '' });
   const section = el('section', { class: `phase phase-${ctx.phase.type}`, 'aria-labelledby': 'phase-title' }, heading);
   return { section, heading };
 }

@@ -30,16 +30,18 @@ function shade(hex, delta) {
   return `rgb(${move(r)}, ${move(g)}, ${move(b)})`;
 }
 
+// The digit's mask: a bold face filling most of the plate, so each stroke
+// is several dots wide while the counters (the holes of 6, 8, 9) stay open.
 function digitMask(size, digit) {
   const mask = document.createElement('canvas');
   mask.width = size;
   mask.height = size;
-  const g = mask.getContext('2d');
+  const g = mask.getContext('2d', { willReadFrequently: true });
   g.fillStyle = '#000';
   g.textAlign = 'center';
   g.textBaseline = 'middle';
-  g.font = `bold ${Math.round(size * 0.62)}px sans-serif`;
-  g.fillText(String(digit), size / 2, size / 2 + size * 0.03);
+  g.font = `bold ${Math.round(size * 0.72)}px "DejaVu Sans", Arial, sans-serif`;
+  g.fillText(String(digit), size / 2, size / 2 + size * 0.035);
   const data = g.getImageData(0, 0, size, size).data;
   return (x, y) => {
     const xi = Math.min(size - 1, Math.max(0, Math.round(x)));
@@ -48,6 +50,35 @@ function digitMask(size, digit) {
   };
 }
 
+// Dots packed without overlap; a coarse grid keeps the overlap test local.
+function packer(size, maxRadius) {
+  const cell = maxRadius * 2 + 2;
+  const columns = Math.ceil(size / cell) + 1;
+  const grid = new Map();
+  return {
+    fits(x, y, r) {
+      const cx = Math.floor(x / cell);
+      const cy = Math.floor(y / cell);
+      for (let i = cx - 1; i <= cx + 1; i += 1) {
+        for (let j = cy - 1; j <= cy + 1; j += 1) {
+          for (const d of grid.get(j * columns + i) ?? []) {
+            if ((d.x - x) ** 2 + (d.y - y) ** 2 < (d.r + r + 1) ** 2) return false;
+          }
+        }
+      }
+      return true;
+    },
+    add(dot) {
+      const key = Math.floor(dot.y / cell) * columns + Math.floor(dot.x / cell);
+      if (!grid.has(key)) grid.set(key, []);
+      grid.get(key).push(dot);
+    },
+  };
+}
+
+// Draws the plate into the canvas's backing store (its width in device
+// pixels); the layout is in units of the plate, so any size gives the same
+// picture.
 export function drawPlate(canvas, plate) {
   const size = canvas.width;
   const g = canvas.getContext('2d');
@@ -58,16 +89,20 @@ export function drawPlate(canvas, plate) {
   const jitter = Number(plate.jitter) || 0;
   const figure = plate.figure?.length ? plate.figure : ['#000000'];
   const ground = plate.ground?.length ? plate.ground : ['#ffffff'];
-  const dots = [];
+  const minR = size * 0.005;
+  const maxR = size * 0.014;
+  const dots = packer(size, maxR);
   g.clearRect(0, 0, size, size);
-  for (let tries = 0; tries < 6000 && dots.length < 900; tries += 1) {
-    const r = size * (0.008 + random() * 0.018);
+  let placed = 0;
+  for (let tries = 0; tries < 30000 && placed < 3200; tries += 1) {
+    const r = minR + random() * (maxR - minR);
     const angle = random() * Math.PI * 2;
     const distance = Math.sqrt(random()) * (radius - r);
     const x = centre + Math.cos(angle) * distance;
     const y = centre + Math.sin(angle) * distance;
-    if (dots.some((d) => (d.x - x) ** 2 + (d.y - y) ** 2 < (d.r + r + 1) ** 2)) continue;
-    dots.push({ x, y, r });
+    if (!dots.fits(x, y, r)) continue;
+    dots.add({ x, y, r });
+    placed += 1;
     const palette = onFigure(x, y) ? figure : ground;
     const colour = palette[Math.floor(random() * palette.length)];
     g.fillStyle = shade(colour, (random() * 2 - 1) * jitter);

@@ -1,6 +1,8 @@
 // Renders the server's rich-text nodes (server/study/rich_text.hpp:
 // paragraphs, headings, lists, emphasis, images from the study folder) with
-// createElement/textContent. Headings sit one level below the phase title.
+// createElement/textContent. A page has one h1, its title (page_parts.js);
+// a text's headings sit below it, the text's highest level as h2, the next
+// as h3, so the hierarchy never skips a level.
 import { el } from './dom.js';
 
 // Study images are served from the study folder at /study/<path>
@@ -9,7 +11,11 @@ export function studyFileUrl(src) {
   return `/study/${String(src).split('/').map(encodeURIComponent).join('/')}`;
 }
 
-function inline(runs) {
+const isHeading = (node) => node?.kind === 'h1' || node?.kind === 'h2';
+const plainText = (node) => (node?.inline ?? []).map((run) => run.text ?? '').join('');
+
+// Inline runs (plain, *em*, **strong**) as DOM nodes.
+export function inline(runs) {
   const frag = document.createDocumentFragment();
   for (const run of runs ?? []) {
     const text = run.text ?? '';
@@ -21,16 +27,19 @@ function inline(runs) {
 }
 
 export function renderRichText(nodes) {
+  const list = Array.isArray(nodes) ? nodes : [];
+  const top = list.some((n) => n.kind === 'h1') ? 'h1' : 'h2';
+  const level = (kind) => (kind === top ? 'h2' : 'h3');
   const frag = document.createDocumentFragment();
-  for (const node of Array.isArray(nodes) ? nodes : []) {
+  for (const node of list) {
     switch (node.kind) {
-      case 'h1': frag.append(el('h3', {}, inline(node.inline))); break;
-      case 'h2': frag.append(el('h4', {}, inline(node.inline))); break;
+      case 'h1':
+      case 'h2': frag.append(el(level(node.kind), {}, inline(node.inline))); break;
       case 'ul':
       case 'ol': {
-        const list = el(node.kind);
-        for (const item of node.items ?? []) list.append(el('li', {}, inline(item)));
-        frag.append(list);
+        const items = el(node.kind);
+        for (const item of node.items ?? []) items.append(el('li', {}, inline(item)));
+        frag.append(items);
         break;
       }
       case 'img':
@@ -48,14 +57,14 @@ export function richTextBlock(nodes, className = 'rich-text') {
   return box;
 }
 
-// A page without a title of its own takes its text's leading heading as the
-// title (so there is always exactly one h2, and no empty heading).
+// The page's title and the text below it. A text that opens with a heading
+// names its own page (it is the more specific title, e.g. "Training: first
+// dog" under the phase title "Training"); otherwise the phase's title is
+// used. Either way the heading is shown once, as the page's h1.
 export function takeTitle(title, nodes) {
   const list = Array.isArray(nodes) ? nodes : [];
-  if (title) return { title, nodes: list };
-  const first = list[0];
-  if (first && (first.kind === 'h1' || first.kind === 'h2')) {
-    return { title: (first.inline ?? []).map((run) => run.text ?? '').join(''), nodes: list.slice(1) };
+  if (isHeading(list[0]) && plainText(list[0]).trim()) {
+    return { title: plainText(list[0]), nodes: list.slice(1) };
   }
-  return { title: '', nodes: list };
+  return { title: title ?? '', nodes: list };
 }

@@ -139,7 +139,7 @@ export class Shell {
   // A page with one message (and a retry button when `retry` is given).
   showMessage(kind, text, retry) {
     document.body.dataset.phase = kind;
-    const heading = el('h2', { class: 'phase-title', id: 'phase-title', tabindex: '-1', text });
+    const heading = el('h1', { class: 'phase-title', id: 'phase-title', tabindex: '-1', text });
     const section = el('section', { class: `phase message message-${kind}`, 'aria-labelledby': 'phase-title' }, heading);
     if (retry) {
       const button = el('button', { type: 'button', class: 'primary', text: this.t('retry') });

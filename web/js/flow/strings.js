@@ -10,6 +10,10 @@ const fallbacks = {
   link_refused: 'This study link cannot be used. Please open the link from the study page again.',
   no_participant: 'Your session was not found. Please open the study link again.',
   plate_of: '{n} of {count}',
+  exclusive_choice: '"{option}" cannot be chosen together with other answers.',
+  copy_code: 'Copy the code',
+  code_copied: 'The code is copied.',
+  swatch_name: 'Colour square {n} of {count}',
   // Required keys, used here only before any wording arrived (a network failure on the first load).
   loading: 'Loading…',
   save_failed: 'The connection failed. Please check your connection and try again.',

@@ -40,47 +40,64 @@ function choiceList(item, f, kind, options, onChange) {
   return { list, inputs };
 }
 
-// The "Other (text)" field: typing in it also picks the "other" choice.
-function otherField(item, f, t, otherInput, onChange) {
+// The "Other (text)" field: shown, and in the tab order, only while the
+// "other" choice is picked (its text is stored only with that choice).
+function otherField(item, f, t, otherInput) {
   const id = `${f.base}-other-text`;
   const text = el('input', { type: 'text', id, class: 'other-text', maxlength: '500', autocomplete: 'off' });
-  text.addEventListener('input', () => {
-    if (text.value !== '' && !otherInput.checked) {
-      otherInput.checked = true;
-    }
-    onChange();
-  });
   const box = el('div', { class: 'other-box' }, el('label', { for: id, text: t('other_text_label') }), text);
-  return { text, box };
+  const sync = () => { box.hidden = !otherInput.checked; };
+  return { text, box, sync };
 }
 
 function choiceItem(item, t, onChange, kind) {
   const f = frame(item, t, true);
   const options = [...(item.options ?? [])];
   if (item.other) options.push({ value: 'other', label: item.other.label ?? '' });
-  const { list, inputs } = choiceList(item, f, kind, options, onChange);
-  f.node.append(list);
   let other = null;
+  const { list, inputs } = choiceList(item, f, kind, options, () => {
+    other?.sync();
+    onChange();
+  });
+  // An exclusive option ("None of these") clears the others and the others
+  // clear it, so a checkbox answer never holds both.
+  if (kind === 'checkbox') {
+    options.forEach((option, i) => {
+      inputs[i].addEventListener('change', () => {
+        if (!inputs[i].checked) return;
+        inputs.forEach((input, j) => {
+          if (j !== i && (option.exclusive || options[j].exclusive)) input.checked = false;
+        });
+        other?.sync();
+        onChange(); // the draft keeps the answer as it now stands
+      });
+    });
+  }
+  f.node.append(list);
   if (item.other) {
-    other = otherField(item, f, t, inputs[inputs.length - 1], onChange);
+    other = otherField(item, f, t, inputs[inputs.length - 1]);
     f.node.append(other.box);
+    other.sync();
   }
   f.node.append(f.error);
   return {
     id: item.id,
     node: f.node,
     showError: f.showError,
-    focus: () => (inputs.find((i) => i.checked) ?? inputs[0])?.focus(),
+    focus: () => (other && other.text.getAttribute('aria-invalid') === 'true' && !other.box.hidden
+      ? other.text : (inputs.find((i) => i.checked) ?? inputs[0]))?.focus(),
     textInputs: other ? [other.text] : [],
     read: () => {
       const chosen = inputs.filter((i) => i.checked).map((i) => i.value);
       const value = kind === 'radio' ? (chosen[0] ?? null) : (chosen.length ? chosen : null);
-      return { value, other: other ? other.text.value.trim() : '' };
+      const withOther = other && chosen.includes('other');
+      return { value, other: withOther ? other.text.value.trim() : '' };
     },
     restore: (value, otherText) => {
       const wanted = new Set(Array.isArray(value) ? value : [value]);
       for (const input of inputs) input.checked = wanted.has(input.value);
       if (other && typeof otherText === 'string') other.text.value = otherText;
+      other?.sync();
     },
   };
 }
@@ -138,6 +155,17 @@ export function buildItem(item, t, onChange) {
   }
 }
 
+// Whether an item is asked, given the answers so far: an item with
+// `show_if: {item, any_of}` is asked only while that earlier item's answer
+// (a value, or one of a list's) is one of `any_of`.
+export function isAsked(item, valueOf) {
+  const rule = item.show_if;
+  if (!rule) return true;
+  const value = valueOf(rule.item);
+  const given = Array.isArray(value) ? value : [value];
+  return given.some((v) => v !== null && (rule.any_of ?? []).includes(v));
+}
+
 // The page's own check, the same rules as the server's (server/flow/submission.cpp).
 export function checkItem(item, answer, t, fill) {
   const { value, other } = answer;
@@ -151,6 +179,8 @@ export function checkItem(item, answer, t, fill) {
     if (new TextEncoder().encode(value).length > max) return fill(t('too_long'), { max });
   }
   const picked = Array.isArray(value) ? value : [value];
+  const exclusive = (item.options ?? []).find((o) => o.exclusive && picked.includes(o.value));
+  if (exclusive && picked.length > 1) return fill(t('exclusive_choice'), { option: exclusive.label ?? '' });
   if (item.other && picked.includes('other') && !other) return t('required');
   if (required && (value === null || (typeof value === 'string' && value.trim() === ''))) {
     return item.type === 'likert' || item.type === 'single' ? t('choose_one') : t('required');

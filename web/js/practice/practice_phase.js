@@ -16,7 +16,9 @@
 // labels and texts); the defaults below are generic fall-backs only.
 import { SokobanRenderer } from '../training/sokoban_renderer.js';
 import { PracticeClient, PracticeError } from './practice_client.js';
-import { renderRichText } from '../flow/rich_text.js';
+import { renderRichText, takeTitle } from '../flow/rich_text.js';
+import { fill } from '../flow/dom.js';
+import { PICTURE_WORDS, sokobanText } from '../training/picture_text.js';
 
 const DEFAULT_LABELS = {
   start: 'Start',
@@ -29,7 +31,11 @@ const DEFAULT_LABELS = {
   reward: 'Positive', punish: 'Negative',
   streak: 'Correct in a row',
   correct: 'Correct.', wrong: 'Not correct.',
-  agent_moved: 'The agent moved:',
+  agent_moved: 'The agent moved {action}.',
+  agent_pushed: 'The agent moved {action} and pushed the box.',
+  agent_blocked: 'The agent tried to move {action}, but the way is blocked: it stayed where it was.',
+  input_paused: 'Keys are paused until the next move is shown.',
+  next_game: 'A new game starts in a moment.',
   suggest: 'Which way should the agent move?',
   rate: 'Was that a good move?',
   control_keys: 'Use the arrow keys or the arrow buttons.',
@@ -39,6 +45,7 @@ const DEFAULT_LABELS = {
   passed: 'Practice complete.',
   failed: 'Something went wrong. Please reload the page.',
   board: 'The game board',
+  ...PICTURE_WORDS,
 };
 
 const MOVES = [
@@ -49,7 +56,7 @@ const MOVES = [
 ];
 const MOVE_BY_KEY = Object.fromEntries(MOVES.map((m) => [m.key, m.move]));
 
-const RESULT_SHOW_MS = 700; // how long a won or lost board stays before the next game
+const RESULT_SHOW_MS = 1500; // how long a won or lost board stays before the next game (or the end)
 const FEEDBACK_SHOW_MS = 900; // how long an answer's verdict stays before the next item
 const MOVE_MS = 140;
 const ACTION_MS = 500;
@@ -82,6 +89,7 @@ function buildArrowPad(labels) {
   for (const { move, icon } of MOVES) {
     const button = el('button', { type: 'button', class: `practice-arrow ${move}`, 'data-move': move });
     button.append(el('span', { class: 'practice-icon', 'aria-hidden': 'true' }, icon), el('span', {}, labels[move]));
+    button.setAttribute('aria-keyshortcuts', MOVES.find((m) => m.move === move).key);
     buttons[move] = button;
     pad.append(button);
   }
@@ -98,9 +106,11 @@ export function runPracticePhase(root, phase) {
   const labels = { ...DEFAULT_LABELS, ...(params.block?.labels ?? {}) };
   return new Promise((resolve, reject) => {
     const ui = {};
-    ui.heading = el('h2', { class: 'practice-title', tabindex: '-1' }, params.title ?? '');
+    // One heading: the intro's own leading heading is the page's title (or the phase's title).
+    const intro = takeTitle(params.title, params.intro);
+    ui.heading = el('h1', { class: 'practice-title', id: 'phase-title', tabindex: '-1' }, intro.title);
     ui.intro = el('div', { class: 'practice-intro' });
-    ui.intro.append(renderRichText(params.intro));
+    ui.intro.append(renderRichText(intro.nodes));
     ui.start = el('button', { type: 'button', class: 'practice-start' }, labels.start);
     ui.network = el('p', { class: 'practice-network', role: 'status', 'aria-live': 'polite' });
     root.replaceChildren(ui.heading, ui.intro, ui.start, ui.network);
@@ -153,6 +163,8 @@ export function runPracticePhase(root, phase) {
       ui.progress = el('p', { class: 'practice-progress', id: 'practice-progress' });
       ui.stage = el('div', { class: 'practice-stage' });
       ui.canvas = el('canvas', { class: 'practice-board', id: 'practice-board', width: '420', height: '420', role: 'img', 'aria-label': labels.board });
+      // The board's name says what it shows (updated with every move).
+      ui.describe = (state) => ui.canvas.setAttribute('aria-label', sokobanText(view.environment, state, labels));
       ui.stage.append(ui.canvas);
       ui.prompt = el('p', { class: 'practice-prompt', id: 'practice-prompt' });
       ui.status = el('p', { class: 'practice-status', id: 'practice-status', role: 'status', 'aria-live': 'polite' });
@@ -162,6 +174,10 @@ export function runPracticePhase(root, phase) {
       ui.game.append(ui.progress, ui.stage, ui.status, ui.prompt, ui.controls, ui.retry, ui.legend);
       root.replaceChildren(ui.heading, ui.game, ui.network);
       ui.renderer = new SokobanRenderer(ui.canvas, view.environment);
+      const draw = ui.renderer.draw.bind(ui.renderer);
+      const animate = ui.renderer.animate.bind(ui.renderer);
+      ui.renderer.draw = (state) => { ui.describe(state); draw(state); };
+      ui.renderer.animate = (from, to, ms) => { ui.describe(to); return animate(from, to, ms); };
       ui.renderer.draw(view.state);
       ui.game.focus();
     };
@@ -196,11 +212,14 @@ export function runPracticePhase(root, phase) {
               if (last.result === 'win' || last.result === 'loss') {
                 queue.length = 0; // presses made before the game ended do not carry into the next one
                 await ui.renderer.animate(last.before, last.after, MOVE_MS);
-                ui.status.textContent = labels[last.result === 'win' ? 'won' : 'lost'];
+                // The ended game stays on the board for a moment (the box on
+                // the goal, or stuck), the last one too, before anything new.
+                const outcome = labels[last.result === 'win' ? 'won' : 'lost'];
+                ui.status.textContent = view.ended ? outcome : `${outcome} ${labels.next_game}`;
                 showProgress(view);
-                if (view.ended) { finish(view); return; }
                 setEnabled(buttons, false);
                 await wait(RESULT_SHOW_MS);
+                if (view.ended) { finish(view); return; }
                 setEnabled(buttons, true);
                 ui.renderer.draw(view.state);
                 queue.length = 0;
@@ -246,8 +265,10 @@ export function runPracticePhase(root, phase) {
       if (method === 'sfra') {
         const pair = el('div', { class: 'practice-pair', role: 'group' });
         const make = (kind, key) => {
-          const b = el('button', { type: 'button', class: `practice-answer ${kind}`, 'data-answer': kind });
-          b.append(el('span', {}, labels[kind]), el('kbd', { class: 'practice-key' }, key.toUpperCase()));
+          // The name is the word; the key is a hint outside it (aria-keyshortcuts).
+          const b = el('button', { type: 'button', class: `practice-answer ${kind}`, 'data-answer': kind,
+            'aria-keyshortcuts': key.toUpperCase() });
+          b.append(el('span', {}, labels[kind]), el('kbd', { class: 'practice-key', 'aria-hidden': 'true' }, key.toUpperCase()));
           return b;
         };
         buttons = { reward: make('reward', keys.reward), punish: make('punish', keys.punish) };
@@ -261,13 +282,25 @@ export function runPracticePhase(root, phase) {
       ui.legend.textContent = `${method === 'sfra' ? labels.feedback_keys : labels.control_keys} ${labels.focus_hint}`;
       let seq = first.seq;
       let view = first;
-      let answering = false;
+      let answering = true; // until an item is shown (keys then say input is paused)
       setEnabled(buttons, false);
 
       const showProgress = (v) => {
         ui.progress.textContent = `${labels.streak}: ${v.feedback.streak} ${labels.of} ${v.feedback.required_streak}`;
       };
-      const movedText = (action) => `${labels.agent_moved} ${labels[action] ?? action}`;
+      // What the agent's move did (the server says: moved, pushed the box,
+      // or stayed put against a wall), in the study's words.
+      const movedText = (item) => {
+        const template = labels[`agent_${item.result ?? 'moved'}`] ?? labels.agent_moved;
+        const action = (labels[item.action] ?? item.action).toLocaleLowerCase();
+        return template.includes('{action}') ? fill(template, { action }) : `${template} ${action}.`;
+      };
+      // While a verdict shows, the buttons are off; a key pressed then is
+      // not lost silently: the line under the board says input is paused.
+      const pausedCue = () => {
+        ui.prompt.textContent = labels.input_paused;
+        ui.prompt.classList.add('paused');
+      };
 
       // Shows view's item: SfRA plays the agent's move first, SfAA waits.
       const showItem = async (v) => {
@@ -275,11 +308,12 @@ export function runPracticePhase(root, phase) {
         const item = v.feedback.item;
         showProgress(v);
         ui.renderer.draw(item.state);
+        ui.prompt.classList.remove('paused');
         if (method === 'sfra') {
           ui.prompt.textContent = '';
           await wait(250);
           await ui.renderer.animate(item.state, item.next_state, ACTION_MS);
-          ui.prompt.textContent = `${movedText(item.action)}. ${labels.rate}`;
+          ui.prompt.textContent = `${movedText(item)} ${labels.rate}`;
         } else {
           ui.prompt.textContent = labels.suggest;
         }
@@ -321,7 +355,7 @@ export function runPracticePhase(root, phase) {
           if (!last.correct) ui.retry.append(renderRichText(next.texts?.retry ?? []));
           showProgress(next);
           if (method === 'sfaa') {
-            ui.prompt.textContent = `${movedText(item.action)}.`;
+            ui.prompt.textContent = movedText(item);
             await ui.renderer.animate(item.state, item.next_state, ACTION_MS);
           }
           if (next.ended) { await wait(FEEDBACK_SHOW_MS / 2); finish(next); return; }
@@ -342,11 +376,13 @@ export function runPracticePhase(root, phase) {
           if (!value) return;
           event.preventDefault();
           if (!buttons[value].disabled) answer(value, 'key');
+          else if (answering) pausedCue();
         } else {
           const move = MOVE_BY_KEY[event.key];
           if (!move) return;
           event.preventDefault();
           if (!buttons[move].disabled) answer(move, 'key');
+          else if (answering) pausedCue();
         }
       });
       showItem(first);

@@ -12,6 +12,11 @@
 //   step        {index, action (an edge), observed: {edge, point}, outcome: 'chased_away'|'entered', state}
 // Points count from the west end of the north and south edges and from the
 // north end of the east and west edges.
+//
+// With prefers-reduced-motion the step is shown as two still pictures
+// instead of a movement: the agent at the edge it ran to with the object's
+// outcome, then, after the same time, the resting field with the next
+// arrival.
 import { SPRITES } from './chase_sprites.js';
 
 const FIELD = '#e3ebdc';
@@ -52,6 +57,7 @@ function position(arrival, pointsPerEdge, depth = REST_INSET) {
   }
 }
 
+const reducedMotion = () => window.matchMedia?.('(prefers-reduced-motion: reduce)').matches ?? false;
 const clamp01 = (u) => Math.min(1, Math.max(0, u));
 const ease = (u) => (u < 0.5 ? 2 * u * u : 1 - ((-2 * u + 2) ** 2) / 2);
 const lerp = (a, b, u) => [a[0] + (b[0] - a[0]) * u, a[1] + (b[1] - a[1]) * u];
@@ -59,6 +65,7 @@ const lerp = (a, b, u) => [a[0] + (b[0] - a[0]) * u, a[1] + (b[1] - a[1]) * u];
 export class ChaseRenderer {
   #animation = null; // {start, duration, step}
   #frame = 0;
+  #still = 0; // the timer of the second still picture (reduced motion)
   #lastStepTime = null;
   #state = null;
   #facing = 'north';
@@ -87,9 +94,14 @@ export class ChaseRenderer {
     const duration = since === null
       ? FIRST_ANIMATION_MS
       : Math.min(MAX_ANIMATION_MS, Math.max(MIN_ANIMATION_MS, since * ANIMATION_SHARE));
-    this.#animation = { start: frameTime, duration, step };
     this.#facing = edgeName(step.action) ?? this.#facing;
     this.#state = step.state;
+    if (reducedMotion()) {
+      this.#paint(step, 0.45);
+      this.#still = setTimeout(() => this.#paint(step, 1), duration);
+      return;
+    }
+    this.#animation = { start: frameTime, duration, step };
     this.#paint(step, 0);
     this.#frame = requestAnimationFrame((now) => this.#tick(now));
   }
@@ -105,6 +117,7 @@ export class ChaseRenderer {
 
   #stop() {
     cancelAnimationFrame(this.#frame);
+    clearTimeout(this.#still);
     this.#animation = null;
   }
 

@@ -1,6 +1,10 @@
 // Draws the Cleanup world on a canvas: rooms in their colours, walls, doors,
-// blocks (chairs and bags) and the dog. Coordinates: x grows east, y grows
-// north, so row y is drawn at (height - 1 - y).
+// blocks (chairs and bags, drawn as the objects they are, outlined so they
+// read on every room colour) and the dog (the chase task's dog, seen from
+// above). Coordinates: x grows east, y grows north, so row y is drawn at
+// (height - 1 - y). The state's direction is not kept by the world (it is
+// always "south"), so the dog faces the way it last moved.
+import { SPRITES } from './chase_sprites.js';
 
 const ROOM_COLOURS = {
   red: '#e8b4ae',
@@ -32,6 +36,7 @@ export class CleanupRenderer {
     this.canvas = canvas;
     this.environment = environment;
     this.context = canvas.getContext('2d');
+    this.facing = null; // the last move's direction
   }
 
   // Sizes the canvas backing store to its displayed size, so lines stay crisp.
@@ -55,6 +60,7 @@ export class CleanupRenderer {
   }
 
   drawStep(step) {
+    if (FACING[step.action] !== undefined) this.facing = step.action;
     this.draw(step.state);
   }
 
@@ -90,56 +96,74 @@ export class CleanupRenderer {
       const block = blocks[i];
       drawBlock(ctx, block, px(position.x), py(position.y), cell);
     });
-    drawDog(ctx, px(state.agent.x), py(state.agent.y), cell, state.agent.direction);
+    drawDog(ctx, px(state.agent.x), py(state.agent.y), cell, this.facing ?? state.agent.direction);
   }
+}
+
+const OUTLINE = '#1f2328';
+
+// A chair seen from the side (backrest, seat, legs): the shape everyone
+// reads as a chair, in the block's colour with a dark outline.
+function drawChair(ctx, x, y, cell, colour) {
+  const u = cell / 10;
+  ctx.fillStyle = colour;
+  ctx.strokeStyle = OUTLINE;
+  ctx.lineWidth = Math.max(1, cell * 0.05);
+  ctx.lineJoin = 'round';
+  ctx.beginPath();
+  ctx.roundRect(x + 2.2 * u, y + 1.2 * u, 1.6 * u, 5.2 * u, 0.6 * u); // backrest
+  ctx.fill();
+  ctx.stroke();
+  ctx.beginPath();
+  ctx.roundRect(x + 2.2 * u, y + 5.2 * u, 6 * u, 1.4 * u, 0.4 * u); // seat
+  ctx.fill();
+  ctx.stroke();
+  ctx.beginPath(); // legs
+  ctx.moveTo(x + 2.9 * u, y + 6.6 * u);
+  ctx.lineTo(x + 2.9 * u, y + 9 * u);
+  ctx.moveTo(x + 7.5 * u, y + 6.6 * u);
+  ctx.lineTo(x + 7.5 * u, y + 9 * u);
+  ctx.lineWidth = Math.max(1.5, cell * 0.09);
+  ctx.stroke();
+}
+
+// A bag: a body wider at the bottom, a handle and a clasp.
+function drawBag(ctx, x, y, cell, colour) {
+  const u = cell / 10;
+  ctx.strokeStyle = OUTLINE;
+  ctx.lineWidth = Math.max(1.5, cell * 0.08);
+  ctx.beginPath(); // handle
+  ctx.arc(x + 5 * u, y + 4.2 * u, 2 * u, Math.PI, 0);
+  ctx.stroke();
+  ctx.fillStyle = colour;
+  ctx.lineWidth = Math.max(1, cell * 0.05);
+  ctx.beginPath();
+  ctx.moveTo(x + 2.6 * u, y + 4 * u);
+  ctx.lineTo(x + 7.4 * u, y + 4 * u);
+  ctx.lineTo(x + 8.6 * u, y + 8.8 * u);
+  ctx.lineTo(x + 1.4 * u, y + 8.8 * u);
+  ctx.closePath();
+  ctx.fill();
+  ctx.stroke();
+  ctx.fillStyle = '#f6f5f1';
+  ctx.fillRect(x + 4.4 * u, y + 5 * u, 1.2 * u, 0.9 * u); // clasp
+  ctx.strokeRect(x + 4.4 * u, y + 5 * u, 1.2 * u, 0.9 * u);
 }
 
 function drawBlock(ctx, block, x, y, cell) {
   const colour = BLOCK_COLOURS[block.color] ?? '#555555';
-  const m = cell * 0.18;
-  ctx.fillStyle = colour;
-  ctx.strokeStyle = '#1f2328';
-  ctx.lineWidth = Math.max(1, cell * 0.04);
-  if (block.shape === 'chair') {
-    // Seat, back and legs.
-    ctx.fillRect(x + m, y + cell * 0.5, cell - 2 * m, cell * 0.14);
-    ctx.fillRect(x + m, y + m, cell * 0.14, cell * 0.5);
-    ctx.fillRect(x + m, y + cell * 0.5, cell * 0.1, cell * 0.32);
-    ctx.fillRect(x + cell - m - cell * 0.1, y + cell * 0.5, cell * 0.1, cell * 0.32);
-  } else {
-    // A bag: rounded body with a handle.
-    ctx.beginPath();
-    ctx.roundRect(x + m, y + cell * 0.35, cell - 2 * m, cell * 0.5, cell * 0.1);
-    ctx.fill();
-    ctx.stroke();
-    ctx.beginPath();
-    ctx.arc(x + cell / 2, y + cell * 0.35, cell * 0.16, Math.PI, 0);
-    ctx.stroke();
-  }
+  if (block.shape === 'chair') drawChair(ctx, x, y, cell, colour);
+  else drawBag(ctx, x, y, cell, colour);
 }
 
 const FACING = { north: -Math.PI / 2, south: Math.PI / 2, east: 0, west: Math.PI };
 
+// The chase task's dog (seen from above, facing +x), turned the way it faces.
 function drawDog(ctx, x, y, cell, direction) {
-  const cx = x + cell / 2;
-  const cy = y + cell / 2;
-  const r = cell * 0.32;
   ctx.save();
-  ctx.translate(cx, cy);
-  ctx.rotate(FACING[direction] ?? 0);
-  // Body, ears and a nose that points where the dog faces.
-  ctx.fillStyle = '#8a5a2b';
-  ctx.beginPath();
-  ctx.arc(0, 0, r, 0, 2 * Math.PI);
-  ctx.fill();
-  ctx.fillStyle = '#5b3a1a';
-  ctx.beginPath();
-  ctx.ellipse(-r * 0.2, -r * 0.85, r * 0.35, r * 0.2, -0.4, 0, 2 * Math.PI);
-  ctx.ellipse(-r * 0.2, r * 0.85, r * 0.35, r * 0.2, 0.4, 0, 2 * Math.PI);
-  ctx.fill();
-  ctx.fillStyle = '#1f2328';
-  ctx.beginPath();
-  ctx.arc(r * 0.85, 0, r * 0.18, 0, 2 * Math.PI);
-  ctx.fill();
+  ctx.translate(x + cell / 2, y + cell / 2);
+  ctx.rotate(FACING[direction] ?? FACING.south);
+  ctx.scale(cell * 0.42, cell * 0.42);
+  SPRITES.dog_rat.agent(ctx);
   ctx.restore();
 }

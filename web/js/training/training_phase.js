@@ -4,12 +4,15 @@
 // ({stop_reason, passed}) once the server says the block ended (which it
 // does only after the outcome is committed).
 //
-// `phase` may carry {block_number, block_count} ("Block k of n"). The
-// renderer follows the block's domain (renderers.js); the controls follow its
-// input: Reward/Punish for `feedback`, arrow keys and arrow buttons for
-// `action`, plus "Finish training" where the block allows it. Every word
-// shown comes from the server's welcome (the study's labels), with the
-// defaults below only for fields a study leaves out.
+// `phase` may carry {block_number, block_count} ("Command k of n"); a
+// tutorial or verification says so instead. The renderer follows the
+// block's domain (renderers.js); the controls follow its input:
+// Reward/Punish for `feedback`, arrow keys and arrow buttons for `action`,
+// plus "Finish training" where the block allows it. A tutorial's prompts
+// come from the server with the steps they belong to (they follow what the
+// agent did, docs/PROTOCOL.md). Every word shown comes from the server's
+// welcome (the study's labels), with the defaults below only for fields a
+// study leaves out.
 import { Connection } from './connection.js';
 import { createRenderer } from './renderers.js';
 import { FeedbackControls, REWARD_ICON, PUNISH_ICON } from './feedback_controls.js';
@@ -17,8 +20,11 @@ import { ActionControls, ACTIONS } from './action_controls.js';
 import { FinishControl, FINISH_ICON } from './finish_control.js';
 import { PressConfirmation } from './press_confirmation.js';
 import { PauseGuard } from './pause_guard.js';
+import { PICTURE_WORDS, pictureText } from './picture_text.js';
 import { socketUrl } from './protocol.js';
 import { el, buildPage } from './training_page.js';
+import { renderRichText } from '../flow/rich_text.js';
+import { fill } from '../flow/dom.js';
 
 const DEFAULT_LABELS = {
   reward: 'Reward', punish: 'Punish', finish: 'Finish training',
@@ -26,16 +32,33 @@ const DEFAULT_LABELS = {
   up: 'Up', down: 'Down', left: 'Left', right: 'Right',
   suggest: 'Suggest the next move', suggestion_sent: '{action} suggested',
   keys: 'Keys', paused: 'Paused', continue: 'Click to continue',
+  paused_hidden: 'The training stopped while this page was hidden.',
+  paused_blur: 'The training stopped while this window was in the background.',
+  paused_focus: 'The training stopped because the training area lost focus: the keys work only there.',
   block: 'Block', of: 'of', step: 'Step', connecting: 'Connecting…',
+  tutorial: 'Tutorial', verification: 'Practice task', progress: 'Progress through the training',
   reconnecting: 'Connection lost. Reconnecting…', ended: 'This block is over.',
   focus_hint: 'Keys work while the training area has focus.',
+  waiting: 'The dog has stopped and is waiting for your feedback.',
+  finish_title: 'Finish training?',
+  finish_question: 'When you finish, the dog stops learning this command, and you cannot come back to it.',
+  finish_confirm: 'Yes, finish', finish_cancel: 'Keep training',
+  finish_locked_steps: 'You can finish training from step {step} on.',
+  finish_locked_seconds: 'You can finish training after {seconds} seconds of training.',
   round_win: 'The box is on the goal. A new round starts.',
   round_loss: 'The box is stuck. A new round starts.',
+  ...PICTURE_WORDS,
 };
 
+// A button's name is its word; the key is a visible hint outside the name
+// (aria-keyshortcuts tells assistive technology about it).
 function labelButton(button, icon, word, key) {
-  const parts = [el('span', { class: 'icon', 'aria-hidden': 'true' }, icon), document.createTextNode(` ${word}`)];
-  if (key) parts.push(el('kbd', { class: 'key-hint' }, key.toUpperCase()));
+  const parts = [el('span', { class: 'icon', 'aria-hidden': 'true' }, icon), document.createTextNode(' '),
+    el('span', { class: 'word' }, word)];
+  if (key) {
+    parts.push(el('kbd', { class: 'key-hint', 'aria-hidden': 'true' }, key.toUpperCase()));
+    button.setAttribute('aria-keyshortcuts', key.length === 1 ? key.toUpperCase() : key);
+  }
   button.replaceChildren(...parts);
 }
 
@@ -62,6 +85,13 @@ function fillLegend(ui, labels, block) {
   ui.focusHint.textContent = labels.focus_hint;
 }
 
+// The line above the controls: a tutorial prompt (rich text from the study)
+// or a renderer's note; `state` marks an open request or a settled one.
+function showNote(ui, nodes, state) {
+  ui.note.replaceChildren(renderRichText(nodes));
+  ui.note.dataset.state = state ?? '';
+}
+
 export function runTrainingPhase(root, phase = {}) {
   return new Promise((resolve, reject) => {
     const ui = buildPage(root);
@@ -69,23 +99,30 @@ export function runTrainingPhase(root, phase = {}) {
     labelButton(ui.reward, REWARD_ICON, labels.reward);
     labelButton(ui.punish, PUNISH_ICON, labels.punish);
     let renderer = null;
+    let block = null;
+    let environment = null;
     let shownStep = -1; // the step the participant has seen drawn
     let maxSteps = null;
-    let prompts = [];
+    let prompt = null; // {nodes, state}: the tutorial's current words
     let note = null; // a renderer's words for the current step (a label key)
     let inputs = []; // the block's controls, built on the first welcome
+    let finish = null;
+    let facing = null; // the way the agent last moved (a Cleanup state does not keep it)
+    let dialogOpen = false;
     let ended = false;
     const connection = new Connection(socketUrl(window.location));
     const confirmation = new PressConfirmation(ui.confirm);
     ui.status.textContent = labels.connecting;
 
     const setEnabled = (enabled) => {
-      for (const control of inputs) control.setEnabled(enabled && !ended);
+      for (const control of inputs) control.setEnabled(enabled && !ended && !dialogOpen);
     };
-    const canPress = () => shownStep >= 0 && !pause.paused && !ended;
+    const canPress = () => shownStep >= 0 && !pause.paused && !ended && !dialogOpen;
+    const blockKeys = () => (block ? [block.keys.reward, block.keys.punish, block.keys.finish].filter(Boolean) : []);
 
     const pause = new PauseGuard({
-      area: ui.area, overlay: ui.overlay, button: ui.continueButton,
+      area: ui.area, overlay: ui.overlay, button: ui.continueButton, reasonLine: ui.overlayReason,
+      isKey: (event) => blockKeys().includes(event.key.toLowerCase()) || (block?.input === 'action' && event.key.startsWith('Arrow')),
       onPause: (reason) => {
         setEnabled(false);
         connection.sendPlain('pause', { reason, t: performance.now() });
@@ -97,15 +134,23 @@ export function runTrainingPhase(root, phase = {}) {
       },
     });
 
+    const lockedText = () => {
+      const after = block?.finish_after ?? {};
+      if (after.steps) return fill(labels.finish_locked_steps, { step: after.steps });
+      if (after.seconds) return fill(labels.finish_locked_seconds, { seconds: after.seconds });
+      return '';
+    };
+
     // The controls of this block (built once; a resumed session's welcome
     // carries the same block).
-    const buildControls = (block) => {
+    const buildControls = () => {
       if (block.input === 'action') {
         const buttons = {};
         const pad = el('div', { class: 'arrow-pad', role: 'group', 'aria-label': labels.suggest });
         for (const entry of ACTIONS) {
           const button = el('button', { type: 'button', class: `arrow ${entry.action}`, id: `suggest-${entry.action}`, disabled: '' });
           labelButton(button, entry.icon, labels[entry.label]);
+          button.setAttribute('aria-keyshortcuts', entry.key);
           buttons[entry.action] = button;
           pad.append(button);
         }
@@ -132,41 +177,83 @@ export function runTrainingPhase(root, phase = {}) {
         }));
       }
       if (block.finish_allowed) {
-        const finish = el('button', { type: 'button', id: 'finish', class: 'feedback finish', disabled: '' });
-        labelButton(finish, FINISH_ICON, labels.finish, block.keys.finish);
-        ui.controls.append(finish);
-        inputs.push(new FinishControl({
-          area: ui.area, button: finish, confirmation, key: block.keys.finish, labels,
+        const button = el('button', { type: 'button', id: 'finish', class: 'feedback finish', disabled: '' });
+        labelButton(button, FINISH_ICON, labels.finish, block.keys.finish);
+        ui.controls.append(button);
+        finish = new FinishControl({
+          area: ui.area, button, dialog: ui.finish, note: ui.finishNote, confirmation, key: block.keys.finish, labels,
+          onAttempt: (t) => connection.sendReliable('finish', { step: shownStep, t }),
           onFinish: (t) => connection.sendReliable('finish', { step: shownStep, t }),
-        }));
+          onDialog: (open) => {
+            // The dog waits while the participant decides.
+            dialogOpen = open;
+            pause.hold(open);
+            // Paused meanwhile for another reason (the window lost focus): "Click to continue" resumes.
+            if (!open && pause.paused) return;
+            connection.sendPlain(open ? 'pause' : 'resume', { reason: 'confirm', t: performance.now() });
+            setEnabled(!open);
+            if (!open) ui.area.focus();
+          },
+        });
+        finish.setAvailable(block.finish_available ?? true, lockedText());
+        inputs.push(finish);
       }
       fillLegend(ui, labels, block);
     };
 
-    const showStepText = (index) => {
+    const phaseLabel = () => {
+      if (phase.type === 'tutorial') return labels.tutorial;
+      if (phase.type === 'verification') return labels.verification;
+      if (phase.block_number && phase.block_count) return `${labels.block} ${phase.block_number} ${labels.of} ${phase.block_count}`;
+      return '';
+    };
+
+    // The step count (always; "of N" and a bar when the block has a step
+    // limit), the waiting line and the picture's words.
+    const showStep = (index, state, waiting) => {
+      const shown = Math.max(index + 1, 0);
       if (maxSteps) {
-        ui.stepCount.textContent = `${labels.step} ${Math.min(index + 1, maxSteps)} ${labels.of} ${maxSteps}`;
+        ui.stepCount.textContent = `${labels.step} ${Math.min(shown, maxSteps)} ${labels.of} ${maxSteps}`;
+        ui.bar.value = Math.min(shown, maxSteps);
+      } else {
+        ui.stepCount.textContent = `${labels.step} ${shown}`;
       }
-      // Before the first step (index -1) the count reads 0 and a prompt for step 0 shows.
-      const prompt = prompts.filter((p) => p.at_step <= Math.max(index, 0)).pop();
-      ui.note.textContent = note ? (labels[note] ?? '') : prompt ? prompt.text : '';
+      ui.waiting.textContent = waiting ? labels.waiting : '';
+      ui.waiting.classList.toggle('active', Boolean(waiting));
+      if (note) showNote(ui, [{ kind: 'p', inline: [{ text: labels[note] ?? '' }] }], 'note');
+      else if (prompt) showNote(ui, prompt.nodes, prompt.state);
+      else showNote(ui, [], '');
+      const pictured = facing && state?.agent ? { ...state, agent: { ...state.agent, direction: facing } } : state;
+      ui.canvas.setAttribute('aria-label', pictureText(block?.domain, environment, pictured, labels));
+    };
+    const markAsked = (ask) => {
+      ui.reward.classList.toggle('asked', ask === 'reward');
+      ui.punish.classList.toggle('asked', ask === 'punish');
+    };
+    const takePrompt = (p) => {
+      if (!p) return;
+      prompt = { nodes: p.text ?? [], state: p.ask ? 'asking' : 'shown' };
+      markAsked(p.ask);
     };
 
     connection.addEventListener('welcome', ({ detail }) => {
-      const block = detail.block;
       const first = inputs.length === 0;
       if (first) {
+        block = detail.block;
         labels = { ...DEFAULT_LABELS, ...(block.labels ?? {}) };
         maxSteps = block.max_steps ?? null;
-        prompts = block.tutorial_prompts ?? [];
+        environment = { ...detail.environment, sprites: detail.environment?.sprites ?? block.sprites };
         ui.command.textContent = block.command ?? '';
-        if (phase.block_number && phase.block_count) {
-          ui.blockLabel.textContent = `${labels.block} ${phase.block_number} ${labels.of} ${phase.block_count}`;
+        ui.blockLabel.textContent = phaseLabel();
+        if (maxSteps) {
+          ui.bar.max = maxSteps;
+          ui.bar.value = 0;
+          ui.bar.setAttribute('aria-label', labels.progress);
+          ui.bar.hidden = false;
         }
         ui.area.setAttribute('aria-label', `${block.command ?? ''} ${labels.focus_hint}`.trim());
-        ui.canvas.setAttribute('aria-label', block.command ?? '');
         pause.setLabels(labels);
-        buildControls(block);
+        buildControls();
       }
       // One renderer per page: a resumed session has the same environment,
       // and a second renderer would race the first one's animation frames.
@@ -177,7 +264,10 @@ export function runTrainingPhase(root, phase = {}) {
       const state = detail.state;
       requestAnimationFrame(() => renderer.drawState(state));
       shownStep = detail.step;
-      showStepText(shownStep);
+      takePrompt(detail.prompt);
+      if (detail.prompt_said) prompt = { nodes: detail.prompt_said.text ?? [], state: detail.prompt_said.outcome };
+      finish?.setAvailable(detail.block.finish_available ?? true, lockedText());
+      showStep(shownStep, state, false);
       if (shownStep >= 0) ui.canvas.dataset.step = String(shownStep);
       connection.resendAll(detail.next_seq);
       ui.status.textContent = '';
@@ -197,12 +287,26 @@ export function runTrainingPhase(root, phase = {}) {
         renderer.drawStep(detail, frameTime);
         shownStep = detail.index;
         ui.canvas.dataset.step = String(detail.index);
-        showStepText(detail.index);
+        if (detail.prompt) takePrompt(detail.prompt);
+        if (['north', 'south', 'east', 'west'].includes(detail.action) && block?.domain === 'cleanup') facing = detail.action;
+        if (typeof detail.finish_available === 'boolean') finish?.setAvailable(detail.finish_available, lockedText());
+        showStep(detail.index, detail.state, detail.action === 'noop');
         connection.sendPlain('rendered', { step: detail.index, t: frameTime, drawn: performance.now() });
         if (!pause.paused) setEnabled(true);
       });
     });
 
+    // A tutorial prompt was answered (or its time ran out): its words say
+    // what was right, until the next prompt.
+    connection.addEventListener('prompt_end', ({ detail }) => {
+      prompt = detail.text?.length ? { nodes: detail.text, state: detail.outcome } : null;
+      markAsked(null);
+      if (!note) showNote(ui, prompt?.nodes ?? [], prompt?.state);
+    });
+
+    connection.addEventListener('finish_refused', () => {
+      finish?.refused(lockedText());
+    });
     connection.addEventListener('ack', () => {
       document.body.dataset.acknowledged = String(connection.acknowledged);
     });
