@@ -17,8 +17,12 @@ using nlohmann::json;
 
 // Figure/ground palettes. Control: dark blue figure on light orange ground
 // (a large lightness difference). Red-green: reddish/orange versus
-// olive/green dots of similar lightness (confusion lines of protan/deutan
-// vision); each dot's lightness is jittered by the page within `jitter`.
+// olive/green dots of matched lightness (|dL*| <= 5.4), on the confusion
+// lines of protan/deutan vision: for normal vision the mean figure and ground
+// colours are dE*ab 54-71 apart (CIE 1976, sRGB), under simulated
+// deuteranopia 2-6 and protanopia 13-21 (Vienot et al. 1999); the third is
+// reversed (a green figure on red). Each dot's lightness is jittered by the
+// page within `jitter`, so brightness gives no cue.
 struct Palette {
     const char* name;
     std::vector<std::string> figure;
@@ -30,13 +34,14 @@ const Palette control_palette{"control", {"#1f3a93", "#27408b", "#1b3380"}, {"#f
 const std::vector<Palette> red_green_palettes{
     {"red-green-1", {"#d1603d", "#e07a4b", "#c9553a"}, {"#8a9a3b", "#9aa64a", "#7f9137"}},
     {"red-green-2", {"#c8745a", "#d9825f", "#bd6a52"}, {"#7fa05c", "#8eab66", "#739552"}},
-    {"red-green-3", {"#9aa64a", "#a7b058", "#8e9b42"}, {"#d88a5a", "#e39b68", "#cf7f52"}},
-    {"red-green-4", {"#b8865a", "#c39263", "#ad7c52"}, {"#86a86a", "#93b374", "#7b9d60"}},
+    {"red-green-3", {"#6fa84a", "#7db458", "#62993f"}, {"#e27a52", "#ec8c60", "#d86e48"}},
+    {"red-green-4", {"#cf7a4a", "#da8856", "#c46f42"}, {"#82a955", "#8fb562", "#769d4a"}},
 };
 
 // The digits a plate may show, and for each the digits a reader may take it
 // for when dots break its strokes (closed loops and shared curves: 3, 5, 6,
-// 8, 9 and 0 among themselves; 1, 4, 7; 2, 3, 7). A plate's wrong choices
+// 8, 9 and 0 among themselves; 1, 4, 7; 2 with 3, 7, 8; 4 with 5 and 9; the
+// misreadings a reading of the earlier plates made). A plate's wrong choices
 // are never among its digit's confusions, so a misreading by shape cannot
 // land on another offered answer; 0 and 1 (a thin stroke) are not shown.
 constexpr std::array<int, 8> plate_digits{2, 3, 4, 5, 6, 7, 8, 9};
@@ -44,8 +49,8 @@ constexpr std::array<int, 8> plate_digits{2, 3, 4, 5, 6, 7, 8, 9};
 bool confusable(int a, int b)
 {
     static const std::set<std::pair<int, int>> pairs{{0, 6}, {0, 8}, {0, 9}, {1, 4}, {1, 7}, {2, 3}, {2, 7},
-                                                     {3, 5}, {3, 6}, {3, 8}, {3, 9}, {4, 9}, {5, 6}, {5, 8},
-                                                     {5, 9}, {6, 8}, {6, 9}, {8, 9}};
+                                                     {2, 8}, {3, 5}, {3, 6}, {3, 8}, {3, 9}, {4, 5}, {4, 9},
+                                                     {5, 6}, {5, 8}, {5, 9}, {6, 8}, {6, 9}, {8, 9}};
     return pairs.contains({std::min(a, b), std::max(a, b)});
 }
 

@@ -7,6 +7,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <map>
+#include <set>
+
 using namespace clicker;
 using nlohmann::json;
 
@@ -108,4 +112,110 @@ TEST(Submission, ColourPlatesAreSeededAndCheckedOnTheServer)
     const json pub = flow::public_plates(a);
     EXPECT_FALSE(pub["plates"][0].contains("answer"));
     EXPECT_FALSE(pub["swatches"][0].contains("answer"));
+}
+
+TEST(Submission, PlatesOfferNoDigitTheirsCanBeMistakenForAndNothingLast)
+{
+    // Dotted digits are misread by shape (3 as 6 or 8, 5 as 6 or 9, 1 as 7):
+    // such a digit is never another answer on the same plate.
+    const std::set<std::pair<int, int>> confusable{{0, 6}, {0, 8}, {0, 9}, {1, 4}, {1, 7}, {2, 3}, {2, 7},
+                                                   {2, 8}, {3, 5}, {3, 6}, {3, 8}, {3, 9}, {4, 5}, {4, 9},
+                                                   {5, 6}, {5, 8}, {5, 9}, {6, 8}, {6, 9}, {8, 9}};
+    const json colours = json::array({{{"value", "blue"}, {"label", "Blue"}, {"rgb", "#2255cc"}},
+                                      {{"value", "red"}, {"label", "Red"}, {"rgb", "#cc3322"}}});
+    std::set<int> digits;
+    for (std::uint64_t seed = 1; seed <= 200; ++seed) {
+        const json a = flow::generate_plates(seed, 6, colours);
+        for (const auto& p : a["plates"]) {
+            const auto& c = p["choices"];
+            ASSERT_EQ(c.size(), 4u);
+            EXPECT_EQ(c.back(), "nothing");
+            const int digit = p["digit"].get<int>();
+            digits.insert(digit);
+            EXPECT_GE(digit, 2);
+            for (std::size_t i = 0; i + 1 < c.size(); ++i) {
+                const int d = std::stoi(c[i].get<std::string>());
+                EXPECT_FALSE(d != digit && confusable.contains({std::min(d, digit), std::max(d, digit)}))
+                    << digit << " offered with " << d;
+            }
+        }
+        for (const auto& s : a["swatches"]) {
+            EXPECT_EQ(s["choices"].back(), "nothing");
+        }
+    }
+    EXPECT_EQ(digits, (std::set<int>{2, 3, 4, 5, 6, 7, 8, 9}));
+}
+
+namespace {
+
+// The shipped need-for-speed study's resolved phase of this id.
+struct Shipped {
+    study::Study s;
+    std::vector<study::ResolvedPhase> phases;
+    Shipped()
+    {
+        auto load = study::load_study(std::filesystem::path(CLICKER_SOURCE_DIR) / "studies" / "need-for-speed");
+        s = *load.study;
+        std::vector<study::StudyError> errors;
+        phases = study::resolve_flow(s, s.cells[0], 1, errors).phases;
+    }
+    const study::ResolvedPhase& phase(const std::string& id) const
+    {
+        return *std::find_if(phases.begin(), phases.end(), [&](const auto& p) { return p.id == id; });
+    }
+};
+
+json background(json techniques, json other = json::object())
+{
+    return {{"answers",
+             {{"age", 30}, {"gender", "woman"}, {"education", "master"}, {"dog_ownership", "never"},
+              {"dog_training_experience", "none"}, {"attention_check_1", "1"}, {"dog_training_techniques", techniques}}},
+            {"other", other}};
+}
+
+std::map<std::string, std::string> errors_of(const flow::SubmissionCheck& c)
+{
+    std::map<std::string, std::string> out;
+    for (const auto& e : c.errors) {
+        out[e["item"]] = e["message"];
+    }
+    return out;
+}
+
+} // namespace
+
+TEST(Submission, NoneOfTheseStandsAloneAndOtherTextNeedsOther)
+{
+    Shipped f;
+    const auto& survey = f.phase("background");
+    EXPECT_TRUE(flow::check_submission(survey, f.s, background({"none"}), {}).ok);
+    EXPECT_TRUE(flow::check_submission(survey, f.s, background({"clicker", "other"}, {{"dog_training_techniques", "Agility"}}), {}).ok);
+    const auto both = flow::check_submission(survey, f.s, background({"positive_reinforcement", "none"}), {});
+    EXPECT_FALSE(both.ok);
+    EXPECT_EQ(errors_of(both)["dog_training_techniques"], "\"None of these\" cannot be chosen together with other answers.");
+    // A description without the "other" choice is refused, not stored.
+    const auto stray = flow::check_submission(survey, f.s, background({"clicker"}, {{"dog_training_techniques", "Agility"}}), {});
+    EXPECT_FALSE(stray.ok);
+    EXPECT_EQ(errors_of(stray).count("dog_training_techniques"), 1u);
+}
+
+TEST(Submission, NoWhyIsAskedAfterNoPreference)
+{
+    Shipped f;
+    const auto& survey = f.phase("post_training");
+    json body = {{"answers",
+                  {{"strategy", "I rewarded good moves."}, {"speed_preference", "none"}, {"attention_check_2", "4"},
+                   {"speed_change_explanation", "It slowed down when unsure."}}},
+                 {"other", json::object()}};
+    const auto none = flow::check_submission(survey, f.s, body, {});
+    ASSERT_TRUE(none.ok) << none.errors.dump();
+    for (const auto& row : none.result["items"]) {
+        EXPECT_NE(row["item"], "speed_preference_why"); // not asked, not stored
+    }
+    body["answers"]["speed_preference_why"] = "Because.";
+    EXPECT_FALSE(flow::check_submission(survey, f.s, body, {}).ok); // an answer to a question not asked
+    body["answers"]["speed_preference"] = "adaptive";
+    EXPECT_TRUE(flow::check_submission(survey, f.s, body, {}).ok);
+    body["answers"].erase("speed_preference_why");
+    EXPECT_EQ(errors_of(flow::check_submission(survey, f.s, body, {}))["speed_preference_why"], "Please answer this question.");
 }
