@@ -6,13 +6,17 @@
 // nothing leaves the machine) and the rows in the exported CSVs. Then the
 // other endings: declining, failing the colour check, and starting again
 // after completing. Accessibility is checked on every page: each control
-// has a visible label, the focused control shows a focus ring, and no
-// mouse is used.
+// has a visible label, the focused control shows a focus ring, one h1 and
+// no skipped heading level, and no mouse is used. The survey's rules
+// (issue 15): "None of these" stands alone, "Please describe" is there only
+// with Other, a follow-up question only after the answer it follows; the
+// server refuses each breach; the colour plates keep "Nothing" last.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { join } from 'node:path';
 import { readFileSync } from 'node:fs';
 import { freshDir, startServer, launchBrowser, exportTable } from './harness.js';
+import { assertHeadings } from './page_checks.js';
 
 const studyDir = join(process.env.CLICKER_SOURCE_DIR ?? '.', 'tests/browser/studies/flow-basic');
 const webDir = join(process.env.CLICKER_SOURCE_DIR ?? '.', 'web');
@@ -49,6 +53,15 @@ async function tabTo(page, selector, max = 60) {
     await page.keyboard.press('Tab');
   }
   throw new Error(`Tab never reached ${selector}`);
+}
+
+// Presses Shift+Tab until the focused element matches `selector`.
+async function tabBackTo(page, selector, max = 20) {
+  for (let i = 0; i < max; i += 1) {
+    if (await page.evaluate((s) => document.activeElement?.matches(s) ?? false, selector)) return;
+    await page.keyboard.press('Shift+Tab');
+  }
+  throw new Error(`Shift+Tab never reached ${selector}`);
 }
 
 // The focused control shows a ring of at least 2px (WCAG 2.4.7).
@@ -121,6 +134,7 @@ async function chooseRadio(page, groupFirstId, index) {
 
 async function consent(page, agree) {
   await phaseShown(page, 'consent');
+  await assertHeadings(page);
   await assertLabelled(page);
   await assertContrast(page);
   await tabTo(page, agree ? '#consent-agree' : '#consent-decline');
@@ -132,6 +146,7 @@ async function consent(page, agree) {
 // task colours' rgb) or, with `fail`, "nothing" everywhere.
 async function colourCheck(page, { fail = false } = {}) {
   await phaseShown(page, 'colour_vision');
+  await assertHeadings(page);
   await assertLabelled(page);
   await assertContrast(page);
   const view = await (await page.request.get(new URL('/api/flow', page.url()).href)).json();
@@ -143,6 +158,12 @@ async function colourCheck(page, { fail = false } = {}) {
   ];
   assert.equal(questions.length, 5, 'one control plate, two red-green plates, two colours');
   assert.equal(await page.locator('canvas.plate').count(), 3);
+  // "Nothing / I can't tell" is always the last answer; the squares are named by their place.
+  for (const q of questions) {
+    const labels = await page.locator(`#cv-${q.id.replace(/[^A-Za-z0-9_-]/g, '_')} .choice label`).allTextContents();
+    assert.equal(labels.at(-1), params.nothing_label, labels.join(' | '));
+  }
+  await page.getByRole('img', { name: 'Colour square 2 of 2' }).waitFor();
   for (const q of questions) {
     const want = fail ? 'nothing' : q.right;
     const index = q.choices.indexOf(want);
@@ -160,6 +181,7 @@ test('a Prolific participant walks the whole flow with the keyboard and the rows
   const browser = await launchBrowser();
   try {
     const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
+    await context.grantPermissions(['clipboard-read', 'clipboard-write'], { origin: server.url });
     const { seen: prolific, release: releaseProlific } = await catchProlific(context);
     const page = await context.newPage();
     const errors = [];
@@ -172,6 +194,7 @@ test('a Prolific participant walks the whole flow with the keyboard and the rows
 
     // Instructions: two pages with Next and Back; the image has its alt text and loads.
     await phaseShown(page, 'instructions');
+    await assertHeadings(page);
     const image = page.locator('img.study-image');
     assert.equal(await image.getAttribute('alt'), 'A house with a blue and a green room');
     await page.waitForFunction(() => document.querySelector('img.study-image')?.naturalWidth === 48);
@@ -186,15 +209,27 @@ test('a Prolific participant walks the whole flow with the keyboard and the rows
 
     // Survey, first half.
     await phaseShown(page, 'survey');
+    assert.deepEqual((await assertHeadings(page)).map((h) => h.text), ['About you']);
     await assertLabelled(page);
     await tabTo(page, '#item-age-input');
     await assertFocusRing(page);
     await page.keyboard.type('34');
+    // "Please describe" is there (and in the tab order) only with the Other choice.
+    assert.equal(await page.isVisible('#item-gender-other-text'), false);
     await chooseRadio(page, 'item-gender-0', 4); // "Prefer to self-describe" (other)
+    assert.equal(await page.isVisible('#item-gender-other-text'), true);
     await tabTo(page, '#item-gender-other-text');
     await page.keyboard.type('agender');
+    assert.equal(await page.isVisible('#item-techniques-other-text'), false);
+    // "None of these" stands alone: ticking it unticks the others, and the reverse.
     await tabTo(page, '#item-techniques-0');
     await page.keyboard.press('Space'); // clicker training
+    await tabTo(page, '#item-techniques-2');
+    await page.keyboard.press('Space'); // none of these
+    assert.equal(await page.isChecked('#item-techniques-0'), false, 'None of these unticked Clicker training');
+    await tabBackTo(page, '#item-techniques-0');
+    await page.keyboard.press('Space'); // clicker training again
+    assert.equal(await page.isChecked('#item-techniques-2'), false, 'Clicker training unticked None of these');
     await assertFocusRing(page);
     await chooseRadio(page, 'item-attention-0', 0); // "Strongly disagree", as instructed
 
@@ -207,12 +242,38 @@ test('a Prolific participant walks the whole flow with the keyboard and the rows
     assert.equal(await page.isChecked('#item-techniques-0'), true);
     assert.equal(await page.isChecked('#item-attention-0'), true);
 
-    // Second half; the pet's name is left out first: the error is stated in text.
-    await chooseRadio(page, 'item-games-0', 3); // "Agree"
+    // Second half. The follow-up question appears only after "Agree" or "Strongly agree".
+    assert.equal(await page.isVisible('#item-games_why-input'), false);
+    await chooseRadio(page, 'item-games-0', 1); // "Disagree"
+    assert.equal(await page.isVisible('#item-games_why-input'), false);
+    await page.keyboard.press('ArrowDown');
+    await page.keyboard.press('ArrowDown'); // "Agree"
+    await page.getByRole('textbox', { name: 'Which games do you play?' }).waitFor();
+    await tabTo(page, '#item-games_why-input');
+    await page.keyboard.type('Chess');
+
+    // The server keeps the same rules (a script sending answers directly):
+    // each breach is refused with its message, and nothing is stored.
+    const base = { age: 34, gender: 'woman', attention: '1', games: '4', games_why: 'Chess', pet: 'Rex' };
+    const refused = async (answers, other, item) => {
+      const r = await page.request.post(new URL('/api/phases/3', page.url()).href,
+        { data: { answers, other, attempt: 0, time_on_page_ms: 1, paste_events: [] } });
+      assert.equal(r.status(), 422, await r.text());
+      const errors = (await r.json()).errors;
+      assert.deepEqual(errors.map((e) => e.item), [item], JSON.stringify(errors));
+      return errors[0].message;
+    };
+    assert.equal(await refused({ ...base, techniques: ['clicker', 'none'] }, {}, 'techniques'),
+      '"None of these" cannot be chosen together with other answers.');
+    await refused({ ...base, techniques: ['clicker'] }, { techniques: 'Agility' }, 'techniques');
+    await refused({ ...base, games: '2' }, {}, 'games_why');
+
+    // The pet's name is left out first: the error is stated in text.
     await tabTo(page, '#survey-submit');
     await page.keyboard.press('Space');
     await page.waitForFunction(() => !document.querySelector('#error-summary').hidden);
-    assert.equal(await page.locator('#error-summary h3').textContent(), 'Please check these answers:');
+    assert.equal(await page.locator('#error-summary h2').textContent(), 'Please check these answers:');
+    await assertHeadings(page);
     assert.deepEqual(await page.locator('#error-summary li').allTextContents(),
       ['The name of a pet you would likePlease answer this question.']);
     assert.equal(await page.locator('#item-pet-error').textContent(), 'Please answer this question.');
@@ -235,6 +296,7 @@ test('a Prolific participant walks the whole flow with the keyboard and the rows
 
     // The prompt names the condition's colour (filled in by the server).
     await phaseShown(page, 'prompt');
+    await assertHeadings(page);
     await assertLabelled(page);
     const question = await page.locator('label[for=prompt-text]').textContent();
     assert.match(question, /^Please describe how you would train a (blue|green) dog\.$/);
@@ -243,10 +305,14 @@ test('a Prolific participant walks the whole flow with the keyboard and the rows
     await tabTo(page, '#prompt-submit');
     await page.keyboard.press('Space');
 
-    // Completion: the code is shown, then the redirect carries it.
+    // Completion: the code is shown with a copy button, then the redirect carries it.
     await phaseShown(page, 'completion');
+    await assertHeadings(page);
     await assertContrast(page);
     assert.equal(await page.locator('#completion-code').textContent(), 'CFLOWDONE');
+    await page.getByRole('button', { name: 'Copy the code' }).click();
+    await page.getByText('The code is copied.').waitFor();
+    assert.equal(await page.evaluate(() => navigator.clipboard.readText()), 'CFLOWDONE');
     releaseProlific();
     await page.waitForURL('https://app.prolific.com/**', { timeout: 10000 });
     assert.deepEqual(prolific, ['https://app.prolific.com/submissions/complete?cc=CFLOWDONE']);
@@ -287,6 +353,7 @@ test('a Prolific participant walks the whole flow with the keyboard and the rows
     assert.equal(answers.attention.attention_check, '1');
     assert.equal(answers.attention.attention_pass, '1');
     assert.equal(answers.games.value, '"4"');
+    assert.equal(answers.games_why.value, '"Chess"');
     assert.equal(answers.pet.value, '"Rex"');
     assert.equal(answers.comments.value, '"Nothing more. pasted words"');
     const pastes = exportTable(server.db, dir, 'tables/paste_events');

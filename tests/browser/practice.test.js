@@ -6,7 +6,11 @@
 // The map is the tiny one of tests/unit/server/practice/tiny_map.hpp, so
 // every right answer is known by hand; the test reads the state the server
 // holds through GET /api/practice and presses keys, never calls the input
-// routes itself. The rows are checked in SQLite.
+// routes itself. The rows are checked in SQLite. Issue 15: a won game stays
+// on the board (named by what it shows) for a moment; the agent's move is
+// said as it happened (moved, pushed the box, or stopped by a wall); keys
+// pressed while a verdict shows say that input is paused; the answer
+// buttons are named by their words, the key in aria-keyshortcuts.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
@@ -93,6 +97,14 @@ test('keyboard only: practice_control with arrows, practice_feedback with P/N an
         seq += 1;
         moves += 1;
         await page.keyboard.press(KEY[move]);
+        if (goal === 'win' && move === path.at(-1)) {
+          // The won board stays (the box on the goal) before the next game or the end.
+          const board = page.getByRole('img', { name: /The box is on the goal/ });
+          await board.waitFor();
+          await page.getByText('You won this game!', { exact: false }).waitFor();
+          await page.waitForTimeout(1000);
+          assert.equal(await board.count(), 1, 'the won board is still shown a second later');
+        }
         if (goal === 'win' && view.control.wins === 1 && move === path.at(-1)) break; // the last move ends the phase
         await waitFor(page, (s) => document.getElementById('practice-area')?.dataset.seq === String(s), seq);
       }
@@ -113,13 +125,30 @@ test('keyboard only: practice_control with arrows, practice_feedback with P/N an
     const sfra = await runPhase(page, server.url);
     assert.equal(sfra.type, 'practice_feedback');
     await page.keyboard.press('Enter');
+    await page.getByRole('button', { name: 'Positive', exact: true }).waitFor();
+    assert.equal(await page.getByRole('button', { name: 'Positive', exact: true }).getAttribute('aria-keyshortcuts'), 'P');
+    assert.equal(await page.getByRole('button', { name: 'Negative', exact: true }).getAttribute('aria-keyshortcuts'), 'N');
+    const WORD = { north: 'up', south: 'down', east: 'right', west: 'left' };
+    const results = new Set();
     let answers = 0;
     for (;;) {
       await waitFor(page, (n) => document.getElementById('practice-area')?.dataset.item === String(n), answers);
       const { feedback } = await practiceView(page, server.url);
+      // What the move did, as it happened.
+      const said = await page.locator('#practice-prompt').textContent();
+      const word = WORD[feedback.item.action];
+      const expected = { moved: `The agent moved ${word}.`, pushed: `The agent moved ${word} and pushed the box.`,
+        blocked: `The agent tried to move ${word}, but the way is blocked: it stayed where it was.` }[feedback.item.result];
+      assert.ok(said.startsWith(expected), `${feedback.item.result}: "${said}"`);
+      results.add(feedback.item.result);
       const optimal = WIN[cellOf(feedback.item.state)][0] === feedback.item.action;
       const mistake = answers === 1;
       await page.keyboard.press((optimal !== mistake) ? 'p' : 'n');
+      if (answers === 0) {
+        // A key while the verdict shows: not counted, and the page says input is paused.
+        await page.keyboard.press('p');
+        await page.getByText('Keys are paused until the next move is shown.').waitFor();
+      }
       answers += 1;
       if (mistake) {
         await page.locator('#practice-retry').getByText('the count starts again').waitFor();
@@ -127,6 +156,8 @@ test('keyboard only: practice_control with arrows, practice_feedback with P/N an
       }
       if (answers === 2 + 3) break;
     }
+    // The fixture's sequence (sequence_seed 3) has each kind among the items answered.
+    assert.deepEqual([...results].sort(), ['blocked', 'moved', 'pushed'], `the items' moves: ${[...results]}`);
     await page.getByRole('heading', { name: 'Practice complete' }).waitFor();
     await page.keyboard.press('Enter');
     await waitFor(page, () => document.body.dataset.practiceResult !== undefined);

@@ -57,3 +57,27 @@ export function assertRendered(steps, renders, tail = 2) {
   for (let i = 0; i < steps.length - tail; i += 1) assert.ok(rendered.has(i), `step ${i} has no render row`);
   for (const r of renders) assert.ok(Number(r.drawn_ms) >= Number(r.frame_time_ms), JSON.stringify(r));
 }
+
+// Cleanup world: the number of moves from each open cell to the inside of
+// the room of `colour` (room borders are walls except at doors).
+export function roomDistances(env, colour) {
+  const inside = (r, x, y) => x >= r.left && x <= r.right && y >= r.bottom && y <= r.top;
+  const border = (r, x, y) => inside(r, x, y) && (x === r.left || x === r.right || y === r.bottom || y === r.top);
+  const open = (x, y) => x >= 0 && y >= 0 && x < env.width && y < env.height
+    && (!env.rooms.some((r) => border(r, x, y)) || env.doors.some((d) => inside(d, x, y)));
+  const room = env.rooms.find((r) => r.color === colour);
+  assert.ok(room, `a ${colour} room`);
+  const dist = new Map();
+  const queue = [];
+  for (let x = room.left + 1; x < room.right; x += 1) {
+    for (let y = room.bottom + 1; y < room.top; y += 1) { dist.set(`${x},${y}`, 0); queue.push([x, y]); }
+  }
+  while (queue.length) {
+    const [x, y] = queue.shift();
+    for (const [dx, dy] of [[1, 0], [-1, 0], [0, 1], [0, -1]]) {
+      const k = `${x + dx},${y + dy}`;
+      if (!dist.has(k) && open(x + dx, y + dy)) { dist.set(k, dist.get(`${x},${y}`) + 1); queue.push([x + dx, y + dy]); }
+    }
+  }
+  return (agent) => dist.get(`${agent.x},${agent.y}`) ?? Infinity;
+}

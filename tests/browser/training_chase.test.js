@@ -2,7 +2,9 @@
 // training-chase: the robot/battery sprites, an M-0 learner, 20 steps at a
 // fixed 0.5 s): the chase renderer draws the field, a Reward click and a
 // Punish key are stored with the steps on screen, and the block ends at its
-// step limit with one step and one render row per step.
+// step limit with one step and one render row per step. The picture is
+// named by what it shows. With prefers-reduced-motion a second participant's
+// page shows each step as still pictures: no animation frames of its own.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { join } from 'node:path';
@@ -27,7 +29,9 @@ test('chase block: the field is drawn, a click and a key are stored, the block e
     await page.goto(`${server.url}/`);
     await waitForStepAfter(page, 0);
     assert.equal(await page.locator('#world').getAttribute('data-domain'), 'chase');
-    assert.equal(await page.locator('#command').textContent(), 'Teach the robot to chase the batteries away');
+    assert.equal(await page.locator('#phase-title').textContent(), 'Teach the robot to chase the batteries away');
+    assert.match(await page.locator('#world').getAttribute('aria-label'),
+      /^The robot is in the middle of the field\. A battery is coming in at the (top|bottom|left|right) edge\.$/);
     assert.match(await page.locator('#training-steps').textContent(), /^Step \d+ of 20$/);
 
     // The field's colour (#e3ebdc) near a corner: the chase renderer drew,
@@ -78,7 +82,7 @@ test('chase block: the field is drawn, a click and a key are stored, the block e
     assert.ok(pictures >= 3, `${pictures} distinct pictures while one step was on screen`);
 
     const clickStep = await stepOnScreen(page);
-    await page.getByRole('button', { name: 'Reward' }).click();
+    await page.getByRole('button', { name: 'Reward', exact: true }).click();
     await waitForStepAfter(page, clickStep);
     const keyStep = await stepOnScreen(page);
     await page.keyboard.press('n');
@@ -104,6 +108,30 @@ test('chase block: the field is drawn, a click and a key are stored, the block e
       assert.equal(shown, await stepAtPress(page, feedback[i]), JSON.stringify(feedback[i]));
       assert.ok(shown >= read, JSON.stringify(feedback[i]));
     }
+
+    // prefers-reduced-motion: the steps are still pictures, so the page asks
+    // for about one animation frame a step (its own, to draw and time the
+    // step), where the animated field asks for dozens.
+    const calm = await browser.newContext({ viewport: { width: 1280, height: 720 }, reducedMotion: 'reduce' });
+    const still = await calm.newPage();
+    await still.addInitScript(() => {
+      window.frameRequests = 0;
+      const request = window.requestAnimationFrame.bind(window);
+      // Only the page's own requests (the test's waits poll by animation frame too).
+      window.requestAnimationFrame = (callback) => {
+        if (/\/js\/training\//.test(new Error().stack ?? '')) window.frameRequests += 1;
+        return request(callback);
+      };
+    });
+    await enrol(still, server.url);
+    await still.goto(`${server.url}/`);
+    await waitForStepAfter(still, 1);
+    const [fromStep, fromFrames] = await still.evaluate(() => [Number(document.querySelector('#world').dataset.step), window.frameRequests]);
+    await waitForStepAfter(still, fromStep + 3);
+    const [toStep, toFrames] = await still.evaluate(() => [Number(document.querySelector('#world').dataset.step), window.frameRequests]);
+    const perStep = (toFrames - fromFrames) / (toStep - fromStep);
+    assert.ok(perStep <= 2, `${perStep} animation frames a step with reduced motion`);
+    await calm.close();
   } finally {
     await browser.close();
     await server.stop();

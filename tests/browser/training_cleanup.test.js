@@ -1,9 +1,12 @@
 // The trainer's page in a Cleanup-world block (tests/browser/studies/
 // training-cleanup: 0.5 s fixed steps, keys P/N/F, finish allowed): a
-// Reward click, a Punish key, a held Reward key that counts once, a key
-// pressed while the training area does not have focus that does not count,
-// each press confirmed with an icon and a word, and the Finish key that
-// ends the block. The rows are read back through `clicker export`.
+// Reward click, a Punish key, a held Reward key that counts once, focus
+// leaving the training area (a blur, a click elsewhere on the page), which
+// pauses the block with its reason instead of dropping the keys, each press
+// confirmed with an icon and a word, the buttons named by their words (the
+// key in aria-keyshortcuts), the picture named by what it shows (the dog
+// facing the way it moved), and the Finish key, which asks for confirmation
+// before it ends the block. The rows are read back through `clicker export`.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { join } from 'node:path';
@@ -23,6 +26,10 @@ test('Cleanup block: clicks and keys are stored with their steps, held keys coun
     await recordPressSteps(page);
     const errors = [];
     page.on('pageerror', (e) => errors.push(e.message));
+    const frames = [];
+    page.on('websocket', (ws) => ws.on('framereceived', (f) => {
+      try { frames.push(JSON.parse(f.payload)); } catch { /* not JSON */ }
+    }));
     await enrol(page, server.url);
     await page.goto(`${server.url}/`);
     // The study shell builds the trainer once it has the participant's phase.
@@ -49,8 +56,20 @@ test('Cleanup block: clicks and keys are stored with their steps, held keys coun
     for (const word of ['P', 'Reward', 'N', 'Punish', 'F', 'Finish training']) assert.ok(legend.includes(word), legend);
     assert.match(await page.locator('#training-steps').textContent(), /^Step \d+ of 400$/);
 
+    // Named by their words; the key hint is no part of the name.
+    const reward = page.getByRole('button', { name: 'Reward', exact: true });
+    const punish = page.getByRole('button', { name: 'Punish', exact: true });
+    assert.equal(await reward.getAttribute('aria-keyshortcuts'), 'P');
+    assert.equal(await punish.getAttribute('aria-keyshortcuts'), 'N');
+    assert.equal(await page.getByRole('button', { name: 'Finish training', exact: true }).getAttribute('aria-keyshortcuts'), 'F');
+    // The picture is named by what it shows: the dog's room and the objects'.
+    const picture = await page.locator('#world').getAttribute('aria-label');
+    assert.match(picture, /^The dog is in the (red|green|blue|yellow|purple) room, facing (up|down|left|right)\./);
+    assert.match(picture, /The red bag is in the \w+ room\./);
+    assert.match(picture, /The red chair is in the \w+ room\./);
+
     const clickStep = await stepOnScreen(page);
-    await page.getByRole('button', { name: 'Reward' }).click();
+    await reward.click();
     await waitForAcks(page, 1);
 
     await waitForStepAfter(page, clickStep);
@@ -67,16 +86,39 @@ test('Cleanup block: clicks and keys are stored with their steps, held keys coun
     await page.keyboard.up('p');
     await waitForAcks(page, 3);
 
-    // Focus outside the training area: keys do not count.
+    // The dog faces the way it last moved.
+    const words = { north: 'up', south: 'down', east: 'right', west: 'left' };
+    const [shownStep, named] = await page.evaluate(() => {
+      const world = document.querySelector('#world');
+      return [Number(world.dataset.step), world.getAttribute('aria-label')];
+    });
+    const moved = frames.filter((f) => f.type === 'step' && f.index <= shownStep && words[f.action]).at(-1);
+    if (moved) assert.match(named, new RegExp(`facing ${words[moved.action]}\\.`), JSON.stringify(moved));
+
+    // Focus leaves the training area: the block pauses and says why; the
+    // keys pressed meanwhile do not count, and the participant sees it.
+    const overlay = page.locator('#pause-overlay');
     await page.evaluate(() => document.activeElement.blur());
+    await overlay.getByText('Paused').waitFor();
+    await overlay.getByText('the training area lost focus', { exact: false }).waitFor();
     await page.keyboard.press('p');
     await page.keyboard.press('n');
     await page.waitForTimeout(1200);
     assert.equal(await page.evaluate(() => document.body.dataset.acknowledged), '3');
+    await page.getByRole('button', { name: 'Click to continue' }).click();
+    await overlay.waitFor({ state: 'hidden' });
+    // A click elsewhere on the page pauses the same way.
+    await page.mouse.click(5, 5);
+    await overlay.getByText('Paused').waitFor();
+    await page.getByRole('button', { name: 'Click to continue' }).click();
+    await overlay.waitFor({ state: 'hidden' });
 
-    // Back in the area, F finishes the block.
+    // F asks for confirmation (a modal dialog, keyboard operable); Enter confirms.
     await page.locator('#trainer').focus();
     await page.keyboard.press('f');
+    const dialog = page.getByRole('dialog', { name: 'Finish training?' });
+    await dialog.waitFor();
+    await page.keyboard.press('Enter');
     await page.waitForFunction(() => document.body.dataset.blockEnded === 'true', null, { timeout: 10000 });
     await page.waitForFunction(() => window.statuses.some((t) => /This block is over/.test(t)), null, { timeout: 10000 });
 
@@ -99,6 +141,9 @@ test('Cleanup block: clicks and keys are stored with their steps, held keys coun
     const sessions = exportTable(server.db, dir, 'tables/training_sessions');
     assert.equal(sessions.length, 1);
     assert.equal(sessions[0].stop_reason, 'finish_button');
+    // Both focus losses and the confirmation are stored pauses, with their reasons.
+    const pauses = exportTable(server.db, dir, 'tables/training_pauses').map((p) => p.reason);
+    assert.deepEqual(pauses, ['focus', 'focus', 'confirm'], JSON.stringify(pauses));
     // Every step the page drew was acknowledged with its frame time (the
     // step F closed may not have been drawn yet).
     const steps = exportTable(server.db, dir, 'tables/training_steps');

@@ -1,6 +1,8 @@
-// The trainer's page layout at 1280x720 and on a narrow laptop screen
-// (1024x640): the whole trainer (world, Reward, Punish, Finish, key legend,
-// confirmation line) fits without scrolling, nothing moves while the agent
+// The trainer's page layout at 1280x720, on a narrow laptop screen
+// (1024x640) and at 200% zoom of a 1280x720 screen (640x360 CSS pixels):
+// the whole trainer (world, Reward, Punish, Finish, key legend,
+// confirmation line) fits without scrolling, the picture scaled to the
+// height left, nothing moves while the agent
 // steps or a press is confirmed (same boxes; no layout-shift entries from
 // the Layout Instability API), and the focused training area shows its
 // focus outline.
@@ -11,7 +13,7 @@ import { freshDir, startServer, launchBrowser } from './harness.js';
 import { stepOnScreen, waitForStepAfter } from './trainer_helpers.js';
 
 const study = join(process.env.CLICKER_SOURCE_DIR, 'tests/browser/studies/training-cleanup');
-const REGIONS = ['#world', '#reward', '#punish', '#finish', '#legend', '#confirm', '#training-steps', '#command',
+const REGIONS = ['#world', '#reward', '#punish', '#finish', '#legend', '#confirm', '#training-steps', '#phase-title',
                  '#tutorial-prompt'];
 
 const boxes = (page) => page.evaluate((ids) => Object.fromEntries(ids.map((id) => {
@@ -19,7 +21,7 @@ const boxes = (page) => page.evaluate((ids) => Object.fromEntries(ids.map((id) =
   return [id, [r.x, r.y, r.width, r.height].map((v) => Math.round(v * 10) / 10)];
 })), REGIONS);
 
-for (const [width, height] of [[1280, 720], [1024, 640]]) {
+for (const [width, height] of [[1280, 720], [1024, 640], [640, 360]]) {
   test(`at ${width}x${height} the trainer fits and nothing moves while the agent steps`, async () => {
     const dir = freshDir('training-layout');
     const server = await startServer(dir, ['--study', study]);
@@ -45,6 +47,8 @@ for (const [width, height] of [[1280, 720], [1024, 640]]) {
         assert.ok(x >= 0 && y >= 0 && x + w <= width && y + h <= height, `${id} ${[x, y, w, h]} inside ${width}x${height}`);
       }
       assert.ok(await page.evaluate(() => document.documentElement.scrollHeight <= innerHeight), 'no scrolling');
+      // The picture is scaled to the room left, never squeezed out.
+      assert.ok(before['#world'][3] >= height * 0.45, `the world is ${before['#world'][3]} px high at ${width}x${height}`);
       const outline = await page.evaluate(() => getComputedStyle(document.activeElement).outlineStyle);
       assert.equal(await page.evaluate(() => document.activeElement.id), 'trainer');
       assert.notEqual(outline, 'none');

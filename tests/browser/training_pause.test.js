@@ -100,11 +100,14 @@ test('a hidden tab pauses the block until "Click to continue", and the pause is 
     await waitForStepAfter(page, lastStepBefore(seen, blurPaused));
 
     await page.keyboard.press('f');
+    await page.getByRole('dialog', { name: 'Finish training?' }).waitFor(); // Finish asks first; Enter confirms
+    await page.keyboard.press('Enter');
     await page.waitForFunction(() => document.body.dataset.blockEnded === 'true', null, { timeout: 10000 });
     assert.deepEqual(errors, []);
 
     const pauses = exportTable(server.db, dir, 'tables/training_pauses');
-    assert.deepEqual(pauses.map((p) => p.reason).sort(), ['blur', 'hidden'], JSON.stringify(pauses));
+    // (and the Finish dialog's own pause, while the participant confirmed)
+    assert.deepEqual(pauses.map((p) => p.reason).sort(), ['blur', 'confirm', 'hidden'], JSON.stringify(pauses));
     // Each stored duration lies between the test's own marks around it (ms,
     // with a little room for the test's clock against the server's).
     const slack = 5;

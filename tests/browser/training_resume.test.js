@@ -39,6 +39,8 @@ test('a reload continues the same session, and presses before and after it are e
     await page.keyboard.press('n');
     await page.waitForFunction(() => document.body.dataset.acknowledged === '1', null, { timeout: 10000 });
     await page.keyboard.press('f');
+    await page.getByRole('dialog', { name: 'Finish training?' }).waitFor(); // Finish asks first; Enter confirms
+    await page.keyboard.press('Enter');
     await page.waitForFunction(() => document.body.dataset.blockEnded === 'true', null, { timeout: 10000 });
     assert.deepEqual(errors, []);
 

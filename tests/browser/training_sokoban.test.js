@@ -3,7 +3,8 @@
 // at a fixed 0.5 s): the arrow pad replaces Reward/Punish, an arrow key and
 // an on-screen arrow are sent as `suggest` and stored in
 // training_suggestions with the step on screen, a held arrow counts once,
-// the reward key does nothing, and each suggestion is confirmed in words.
+// the reward key does nothing, and each suggestion is confirmed in words;
+// the picture is named by what it shows and the step limit has a progress bar.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { join } from 'node:path';
@@ -41,6 +42,11 @@ test('Sokoban block: arrow keys and arrow buttons suggest actions, stored with t
       assert.equal(await page.getByRole('button', { name: word }).count(), 1, word);
     }
     assert.match(await page.locator('#legend').textContent(), /Suggest the robot's next move/);
+    // Named by what it shows; a step limit shows as "Step k of 20" with a progress bar.
+    await page.getByRole('img', { name: /^The maze\. The agent is in row \d+, column \d+; the box in row \d+, column \d+; the goal in row \d+, column \d+\.$/ }).waitFor();
+    assert.match(await page.locator('#training-steps').textContent(), /^Step \d+ of 20$/);
+    assert.equal(await page.getByRole('progressbar').getAttribute('max'), '20');
+    assert.equal(await page.getByRole('button', { name: 'Up', exact: true }).getAttribute('aria-keyshortcuts'), 'ArrowUp');
 
     const keyStep = await stepOnScreen(page);
     await page.keyboard.press('ArrowUp');

@@ -9,6 +9,9 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+#include <string>
+
 using namespace clicker;
 using namespace clicker::practice;
 using clicker::testing::AgentCell;
@@ -214,3 +217,27 @@ TEST(SokobanJson, TheWireFormatNamesWallsGoalAndCells)
     EXPECT_EQ(parse_move("exit"), std::nullopt);
     EXPECT_EQ(parse_move("West"), std::nullopt);
 }
+
+TEST(FeedbackPractice, AnItemSaysWhatItsMoveDid)
+{
+    // On the tiny map: from (1,1) north is a wall (blocked), east pushes the
+    // box (pushed), south walks (moved).
+    const auto world = clicker::testing::tiny_world();
+    const auto at = world->state({1, 1}, {2, 1});
+    const auto step = [&](const char* move) {
+        const auto a = *parse_move(move);
+        return learner::sokoban::PracticeStep{at, a, world->move(at, a)};
+    };
+    EXPECT_STREQ(move_result(*world, step("north")), "blocked");
+    EXPECT_STREQ(move_result(*world, step("east")), "pushed");
+    EXPECT_STREQ(move_result(*world, step("south")), "moved");
+    // The browser test's sequence (tests/browser/studies/practice-keys, seed 3)
+    // shows all three among its first five items, which that test answers.
+    const FeedbackPractice seeded(world, PracticeMethod::sfra, 3, 10, 3);
+    std::set<std::string> seen;
+    for (std::size_t i = 0; i < 5; ++i) {
+        seen.insert(move_result(*world, seeded.sequence()[i]));
+    }
+    EXPECT_EQ(seen, (std::set<std::string>{"blocked", "moved", "pushed"}));
+}
+

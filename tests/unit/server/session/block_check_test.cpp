@@ -153,3 +153,37 @@ TEST(BlockCheck, ScriptedActionsMustBeCleanupActions)
 }
 
 } // namespace
+
+TEST(BlockCheck, TutorialPromptsNameTheirRuleAndEarlierPrompts)
+{
+    json b = good_block();
+    b["tutorial_prompts"] = json::parse(R"([
+      {"id": "start", "when": "start", "text": "Watch the dog."},
+      {"id": "reward", "when": "right_move", "ask": "reward", "text": "Select **Reward**.", "wait_s": 20},
+      {"id": "finish", "when": "goal", "after": ["reward"], "ask": "finish", "text": "Finish."}
+    ])");
+    EXPECT_TRUE(check_block(b, "/b", catalog()).empty());
+    json at_step = good_block();
+    at_step["tutorial_prompts"] = json::parse(R"([{"at_step": 3, "text": "The old form"}])");
+    EXPECT_FALSE(check_block(at_step, "/b", catalog()).empty()); // step numbers are no rule any more
+    json later = b;
+    later["tutorial_prompts"][0]["after"] = json::array({"finish"});
+    EXPECT_EQ(only_error_path(later), "/phases/3/block/tutorial_prompts/0/after/0"); // not an earlier prompt
+    json when = b;
+    when["tutorial_prompts"][1]["when"] = "step_3";
+    EXPECT_EQ(only_error_path(when), "/phases/3/block/tutorial_prompts/1/when");
+    json no_finish = b;
+    no_finish["stop"] = {{"max_steps", 100}};
+    EXPECT_EQ(only_error_path(no_finish), "/phases/3/block/tutorial_prompts/2/ask");
+}
+
+TEST(BlockCheck, AFinishMinimumNeedsTheFinishButton)
+{
+    json b = good_block();
+    b["stop"]["finish_after"] = {{"steps", 10}};
+    EXPECT_TRUE(check_block(b, "/b", catalog()).empty());
+    b["stop"]["finish_after"] = json::object();
+    EXPECT_EQ(only_error_path(b), "/phases/3/block/stop/finish_after");
+    b["stop"] = {{"max_steps", 100}, {"finish_after", {{"seconds", 30}}}};
+    EXPECT_EQ(only_error_path(b), "/phases/3/block/stop/finish_after");
+}
