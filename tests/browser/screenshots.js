@@ -135,6 +135,8 @@ async function wholeFlow(browser, server, album, pid) {
         .then(async () => album.take(p, 'tutorial, a prompt asking for feedback', await title()), () => {});
     } else if (record.type === 'verification') {
       waitForStep(p, 3).then(async () => album.take(p, `verification, attempt ${(await flowView(p)).phase.attempt + 1}`, await title()), () => {});
+    } else if (record.type === 'instructions') {
+      await album.take(p, `instructions, ${record.title}`, record.title);
     } else if (record.type !== 'training') {
       await album.take(p, record.id ? `${record.type}, ${record.id}` : record.type, record.title);
     }
@@ -151,7 +153,7 @@ async function wholeFlow(browser, server, album, pid) {
     const phase = await walk(page, { frames, practiceViews, log, pages, onPage, handlers });
     if (phase.type === 'completion') break;
     const key = await phaseKey(page);
-    await trainBlock(page, phase, frames, (what) => album.take(page, what, phase.params.block.command ?? ''));
+    await trainBlock(page, phase, frames, (what) => album.take(page, what, title()));
     await nextPhase(page, key, 30000);
   }
   await context.close();
@@ -189,8 +191,13 @@ async function excluded(browser, server, album) {
   await walk(page, { frames: watchFrames(page), practiceViews: watchPractice(page), log: [], pages: [], handlers: {
     verification: async (p, phase) => {
       await p.waitForFunction(() => document.body.dataset.blockEnded === 'true', null, { timeout: 5 * 60000 });
-      if ((phase.attempt ?? 0) + 1 < phase.params.attempts) return false;
-      await p.waitForFunction(() => document.body.dataset.outcome === 'excluded', null, { timeout: 30000 });
+      if ((phase.attempt ?? 0) + 1 < phase.params.attempts) {
+        for (let t = 0; t < 300 && ((await flowView(p)).phase.attempt ?? 0) === (phase.attempt ?? 0); t += 1) {
+          await p.waitForTimeout(100);
+        }
+        return 'again';
+      }
+      await p.waitForFunction(() => document.body.dataset.outcome === 'excluded', null, { timeout: 5 * 60000 });
       return true;
     },
   } });

@@ -231,7 +231,8 @@ export async function pageRecord(page) {
 // Goes through the pages up to the next training block and returns its
 // phase. `handlers` (by phase type) answer a page instead of the built-in
 // ones, or one they do not know (prompt, completion); a handler returns true
-// to stop there. `onPage` sees every page first.
+// to stop there, 'again' when the same phase comes back (a verification's
+// next attempt). `onPage` sees every page first.
 export async function walk(page, { frames, practiceViews, log, pages, onPage = async () => {}, handlers = {} }) {
   for (let n = 0; n < 40; n += 1) {
     await page.waitForFunction(() => document.querySelector('#phase-title'), null, { timeout: 20000 });
@@ -250,8 +251,9 @@ export async function walk(page, { frames, practiceViews, log, pages, onPage = a
     }
     const key = await phaseKey(page);
     if (handlers[phase.type]) {
-      if (await handlers[phase.type](page, phase, frames)) return phase;
-      await nextPhase(page, key);
+      const done = await handlers[phase.type](page, phase, frames);
+      if (done === true) return phase;
+      if (done !== 'again') await nextPhase(page, key); // 'again': the same phase comes back (a next attempt)
       continue;
     }
     switch (phase.type) {

@@ -48,6 +48,7 @@ test('the tutorial follows the dog, waits for the asked press, and Finish asks f
     assert.equal(await page.locator('#training-block').textContent(), 'Tutorial');
     const prompt = page.locator('#tutorial-prompt');
     await prompt.getByText('This is a tutorial.', { exact: false }).waitFor();
+    assert.equal(await prompt.getAttribute('data-state'), 'shown', 'the first prompt asks for nothing');
     assert.match(await page.locator('#training-steps').textContent(), /^Step [12]$/);
 
     // Finish before the minimum: not yet available, says from when, no dialog.
@@ -86,6 +87,7 @@ test('the tutorial follows the dog, waits for the asked press, and Finish asks f
         // Rich text: the button's name in bold, no Markdown asterisks.
         const word = ask === 'reward' ? 'Reward' : 'Punish';
         await prompt.locator('strong', { hasText: word }).waitFor();
+        assert.equal(await prompt.getAttribute('data-state'), 'asking');
         assert.ok(!(await prompt.textContent()).includes('**'), await prompt.textContent());
         // The dog waits for the press: no new step for well over an interval.
         const shown = await stepCount(page);

@@ -97,16 +97,23 @@ TEST(NeedForSpeedSimulation, TwoHundredParticipantsLeaveEveryRowAndExportComplet
                         "GROUP BY participant_id HAVING SUM(json_extract(block, '$.speed.model') = 'fixed') = 3 AND "
                         "SUM(json_extract(block, '$.speed.model') = 'sigmoid') = 3)"),
               200);
-    // Every block's prior came from a dog's language model, and each dog learned after each of its blocks:
-    // the tutorial dog from the tutorial and the passed verification, the two sequence dogs from three blocks each.
+    // Every training block's prior came from a dog's language model, and each of the two sequence dogs
+    // learned after each of its three blocks. The tutorial and verification dogs have the study's fixed
+    // priors (they first head for the wrong room, so the participant's feedback is needed) and no model.
     EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_sessions WHERE "
                         "json_extract(block, '$.learner.task_prior.source') = 'given' AND "
                         "json_extract(block, '$.learner.task_prior.language.dog') IS NOT NULL"),
-              200 * 8 + retries);
+              200 * 6);
+    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_sessions WHERE phase_type IN ('tutorial', 'verification') AND "
+                        "json_extract(block, '$.learner.task_prior.source') = 'given' AND "
+                        "json_extract(block, '$.learner.task_prior.language') IS NULL"),
+              200 * 2 + retries);
     EXPECT_EQ(count(db, "SELECT COUNT(*) FROM language_models WHERE dog IN ('first', 'second')"), 200 * 6);
     EXPECT_EQ(count(db, "SELECT COUNT(*) FROM (SELECT participant_id FROM language_models GROUP BY participant_id "
-                        "HAVING COUNT(DISTINCT dog) = 3)"),
+                        "HAVING COUNT(DISTINCT dog) = 2)"),
               200);
+    // Every tutorial showed its prompts as the dogs made them happen, and stored them.
+    EXPECT_EQ(count(db, "SELECT COUNT(DISTINCT session_id) FROM training_tutorial_prompts"), 200);
 
     const auto exported = clicker::testing::run_clicker({"export", "--db", c.db_file.string(), "--out", (dir / "out").string()});
     ASSERT_EQ(exported.exit_code, 0) << exported.output;

@@ -10,6 +10,7 @@ export function blockPhaseModule(run, id) {
     render(ctx) {
       const area = el('div', { class: `${id}-phase`, id: `${id}-root` });
       ctx.root.append(area);
+      delete document.body.dataset.blockEnded; // this block's end, not the previous one's
       // The runner builds the page's heading (h1#phase-title) at once.
       run(area, ctx.phase).then(
         () => {

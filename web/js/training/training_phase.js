@@ -232,7 +232,7 @@ export function runTrainingPhase(root, phase = {}) {
     };
     const takePrompt = (p) => {
       if (!p) return;
-      prompt = { nodes: p.text ?? [], state: p.ask ? 'asking' : 'shown' };
+      prompt = { nodes: p.text ?? [], state: p.ask && p.ask !== 'none' ? 'asking' : 'shown' };
       markAsked(p.ask);
     };
 
