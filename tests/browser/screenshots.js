@@ -135,6 +135,12 @@ async function wholeFlow(browser, server, album, pid) {
         .then(async () => album.take(p, 'tutorial, a prompt asking for feedback', await title()), () => {});
     } else if (record.type === 'verification') {
       waitForStep(p, 3).then(async () => album.take(p, `verification, attempt ${(await flowView(p)).phase.attempt + 1}`, await title()), () => {});
+    } else if (record.type === 'practice_control' || record.type === 'practice_feedback') {
+      await album.take(p, `${record.type}, ${record.id}`, record.title);
+      // And the game itself once it runs (the walker presses Start).
+      p.locator('#practice-area').waitFor({ timeout: 60000 })
+        .then(() => p.waitForTimeout(600))
+        .then(async () => album.take(p, `${record.type}, ${record.id}, the game`, await title()), () => {});
     } else if (record.type === 'instructions') {
       await album.take(p, `instructions, ${record.title}`, record.title);
     } else if (record.type !== 'training') {

@@ -144,6 +144,7 @@ test('learning-from-nothing: consent, background survey, tutorial pages, first t
   assert.deepEqual(r.log.map((x) => x.split(':')[1]), ['consent', 'survey', 'instructions', 'instructions', 'training']);
   assert.equal(r.checks, 1, 'the background survey has one attention check');
   assert.equal(r.phase.params.block.domain, 'chase');
+  assert.ok(!pageOf(r, 'background').text.includes('optional'), 'no "optional" note on a page without optional questions');
   const strategy = pageOf(r, 'strategy').text;
   assert.match(strategy, /when did you decide to finish training\?/, strategy);
   for (const gone of ['previous experiment', 'start over', 'change the task']) assert.ok(!strategy.includes(gone), strategy);

@@ -64,3 +64,14 @@ TEST(ClientMessage, SurvivesHostileText)
     EXPECT_FALSE(reason_of("{\"v\":1,\"type\":\"\xff\xfe\"}").empty());
     EXPECT_FALSE(reason_of(R"({"v":1e400,"type":"feedback"})").empty());
 }
+
+TEST(ClientMessage, PausesNameTheirReason)
+{
+    for (const auto* reason : {"hidden", "blur", "focus", "confirm"}) {
+        const auto m = parse_client_message(std::string(R"({"v":1,"type":"pause","t":1.0,"reason":")") + reason + "\"}");
+        const auto* p = std::get_if<PauseMessage>(&m);
+        ASSERT_NE(p, nullptr) << reason;
+        EXPECT_EQ(to_string(p->reason), reason);
+    }
+    EXPECT_NE(reason_of(R"({"v":1,"type":"pause","t":1.0,"reason":"bored"})"), "");
+}
