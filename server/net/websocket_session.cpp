@@ -3,11 +3,11 @@
 #include "server/flow/training_gateway.hpp"
 #include "server/http/cookies.hpp"
 #include "server/net/limits.hpp"
+#include "server/net/participant_rates.hpp"
 #include "server/net/server_context.hpp"
 #include "server/protocol/server_message.hpp"
-#include "server/session/asio_scheduler.hpp"
 #include "server/session/peer.hpp"
-#include "server/session/session_registry.hpp"
+#include "server/session/session_host.hpp"
 #include "server/session/training_session.hpp"
 
 #include <spdlog/spdlog.h>
@@ -49,18 +49,13 @@ private:
 
 } // namespace
 
-WebSocketSession::WebSocketSession(tcp::socket&& socket, ServerContext& context)
-    : ws_(std::move(socket)), context_(context), tokens_(limits::ws_message_burst),
-      last_refill_(std::chrono::steady_clock::now())
+WebSocketSession::WebSocketSession(tcp::socket&& socket, ServerContext& context, ConnectionSlot slot)
+    : ws_(std::move(socket)), context_(context), slot_(std::move(slot))
 {
-    ++context_.counters.open_connections;
+    slot_.busy();
 }
 
-WebSocketSession::~WebSocketSession()
-{
-    --context_.counters.open_connections;
-    detach();
-}
+WebSocketSession::~WebSocketSession() { detach(); }
 
 void WebSocketSession::run(web::Request request)
 {
@@ -97,22 +92,17 @@ void WebSocketSession::on_accept(error_code ec)
                              : "no training block is open for you now; reload the study page");
         return;
     }
-    session::SessionServices services{context_.writer,          context_.training_gateway, &context_.plans,
-                                      &context_.study.resources, &context_.training_sessions,
-                                      &context_.step_lateness};
-    bool created = false;
-    const auto executor = context_.session_executor ? context_.session_executor : ws_.get_executor();
-    training_ = context_.training_sessions.find_or_create(session::TrainingSession::key_of(*assignment), [&] {
-        created = true;
-        ++context_.counters.sessions_started;
-        return std::make_shared<session::TrainingSession>(services, *assignment,
-                                                          std::make_shared<session::AsioScheduler>(executor));
-    });
-    if (created) {
-        training_->start();
+    // The rates belong to the participant, not to this connection, and a
+    // reconnect faster than the page's back-off is refused with 1013 (try
+    // again later), which the page answers by backing off further.
+    rate_ = context_.participant_rates.attach(assignment->participant_id, std::chrono::steady_clock::now());
+    if (!rate_) {
+        ++context_.counters.messages_rejected;
+        close(websocket::close_code::try_again_later, "reconnecting too fast; wait a moment");
+        return;
     }
     peer_ = std::make_shared<WsPeer>(weak_from_this(), ws_.get_executor());
-    training_->attach(peer_);
+    training_ = context_.sessions->open(*assignment, peer_);
     do_read();
 }
 
@@ -140,7 +130,7 @@ void WebSocketSession::on_read(error_code ec, std::size_t)
         detach();
         return;
     }
-    if (!take_rate_token()) {
+    if (!rate_ || !rate_->take_message(std::chrono::steady_clock::now())) {
         ++context_.counters.messages_rejected;
         return close(websocket::close_code::policy_error, "message rate limit exceeded");
     }
@@ -150,20 +140,6 @@ void WebSocketSession::on_read(error_code ec, std::size_t)
         training_->receive(peer_.get(), std::move(text));
     }
     do_read();
-}
-
-bool WebSocketSession::take_rate_token()
-{
-    // A token bucket: a sustained rate with a burst allowance.
-    const auto now = std::chrono::steady_clock::now();
-    const double elapsed = std::chrono::duration<double>(now - last_refill_).count();
-    last_refill_ = now;
-    tokens_ = std::min(limits::ws_message_burst, tokens_ + elapsed * limits::ws_messages_per_second);
-    if (tokens_ < 1.0) {
-        return false;
-    }
-    tokens_ -= 1.0;
-    return true;
 }
 
 void WebSocketSession::send(std::shared_ptr<const std::string> message)

@@ -1,7 +1,9 @@
 #include "server/researcher/request_auth.hpp"
 
 #include "server/auth/random_token.hpp"
+#include "server/clock/wall_clock.hpp"
 #include "server/http/cookies.hpp"
+#include "server/http/origin.hpp"
 
 #include <chrono>
 
@@ -9,11 +11,7 @@ namespace clicker::researcher {
 
 namespace http = boost::beast::http;
 
-std::int64_t now_us()
-{
-    return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch())
-        .count();
-}
+std::int64_t now_us() { return clock::wall_now_us(); }
 
 std::string session_token(const web::Request& request)
 {
@@ -38,34 +36,14 @@ bool csrf_matches(const web::Request& request, const auth::SignInSession& sessio
     return !header.empty() && auth::constant_time_equal(std::string_view(header.data(), header.size()), session.csrf_token);
 }
 
-bool same_origin(const web::Request& request)
-{
-    const auto origin = request[http::field::origin];
-    if (origin.empty()) {
-        return true; // same-origin fetches from old browsers; CSRF token still required
-    }
-    const auto host = request[http::field::host];
-    const std::string_view o(origin.data(), origin.size());
-    const std::string_view h(host.data(), host.size());
-    return o == "http://" + std::string(h) || o == "https://" + std::string(h);
-}
+bool same_origin(const web::Request& request) { return web::same_origin(request); }
 
 bool over_tls(const web::Request& request) { return request["X-Forwarded-Proto"] == "https"; }
 
 std::string client_address(const web::Request& request)
 {
+    // The connection resolved it (a trusted proxy's client, or the peer).
     const std::string peer(request["X-Clicker-Peer"]);
-    const bool local_proxy = peer == "127.0.0.1" || peer == "::1" || peer == "::ffff:127.0.0.1";
-    const std::string forwarded(request["X-Forwarded-For"]);
-    if (local_proxy && !forwarded.empty()) {
-        std::string last = forwarded.substr(forwarded.rfind(',') == std::string::npos ? 0 : forwarded.rfind(',') + 1);
-        while (!last.empty() && last.front() == ' ') {
-            last.erase(0, 1);
-        }
-        if (!last.empty() && last.size() <= 64) {
-            return last;
-        }
-    }
     return peer.empty() ? std::string("unknown") : peer;
 }
 

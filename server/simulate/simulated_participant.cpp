@@ -16,30 +16,12 @@ namespace http = boost::beast::http;
 
 namespace {
 
-learner::FeedbackStrategy draw_strategy(const TrainerConfig& t, learner::Rng& rng)
-{
-    std::vector<double> weights;
-    for (const auto& s : t.strategies) {
-        weights.push_back(s.weight);
-    }
-    std::discrete_distribution<std::size_t> d(weights.begin(), weights.end());
-    return t.strategies.at(d(rng)).strategy;
-}
-
 // The count the block's judge must reach before "Finish training"
 // (BlockJudge::progress): Cleanup counts steps at the goal and finishes after
 // more than finish_after_goal_steps of them; chase counts a run of right actions.
 int finish_progress(const TrainerConfig& t, const std::string& domain)
 {
     return domain == "chase" ? t.finish_after_correct_steps : t.finish_after_goal_steps + 1;
-}
-
-learner::trainers::ResponseDelay delay_of(const DelayConfig& d)
-{
-    if (d.distribution == "uniform") {
-        return learner::trainers::ResponseDelay::uniform(d.low, d.high);
-    }
-    return learner::trainers::ResponseDelay::gamma(d.shape, d.scale, d.low, d.high);
 }
 
 } // namespace
@@ -51,8 +33,9 @@ SimulatedParticipant::SimulatedParticipant(Services services, int number, std::u
 {
     const TrainerConfig& t = *services_.trainers;
     record_.number = number;
-    strategy_ = draw_strategy(t, rng_);
-    record_.strategy = strategy_.name;
+    // One person, kept for the whole participation (docs/SIMULATE.md, "Trainer populations").
+    profile_ = effective_population(t).draw(rng_);
+    record_.strategy = profile_.type;
     record_.understood = std::bernoulli_distribution(t.verification_pass)(rng_);
     sees_colours_ = std::bernoulli_distribution(t.screening_pass)(rng_);
 }
@@ -116,10 +99,11 @@ void SimulatedParticipant::show(const json& view)
     if (repeats_ > 3) {
         return stop("phase " + std::to_string(index) + " (" + type + ") did not advance");
     }
-    if (practice::is_practice_phase_type(type)) {
+    const study::PhaseKind* kind = services_.phase_kinds->find(type);
+    if (kind && kind->ends() == study::PhaseEnd::practice) {
         return run_practice(phase);
     }
-    if (study::is_training_phase_type(type)) {
+    if (kind && kind->ends() == study::PhaseEnd::agent) {
         return run_block(phase);
     }
     const TrainerConfig& t = *services_.trainers;
@@ -134,11 +118,11 @@ void SimulatedParticipant::show(const json& view)
 void SimulatedParticipant::submit(const json& phase)
 {
     const TrainerConfig& t = *services_.trainers;
-    PageChoices choices;
-    choices.agree = !std::bernoulli_distribution(t.decline_consent)(rng_);
-    choices.sees_colours = sees_colours_;
-    choices.time_on_page_ms = std::uniform_real_distribution<double>(t.page_seconds_min, t.page_seconds_max)(rng_) * 1000.0;
-    const json body = answer_phase(phase, choices, rng_);
+    study::SimulatedReader reader;
+    reader.agree = !std::bernoulli_distribution(t.decline_consent)(rng_);
+    reader.sees_colours = sees_colours_;
+    reader.time_on_page_ms = std::uniform_real_distribution<double>(t.page_seconds_min, t.page_seconds_max)(rng_) * 1000.0;
+    const json body = answer_phase(*services_.phase_kinds, phase, reader, rng_);
     const int index = phase.value("index", 0);
     ++record_.pages;
     call(http::verb::post, "/api/phases/" + std::to_string(index), body,
@@ -165,14 +149,17 @@ void SimulatedParticipant::run_block(const json& phase)
     const TrainerConfig& t = *services_.trainers;
     PageBehaviour behaviour;
     behaviour.judge = std::move(judge);
-    behaviour.strategy = strategy_;
+    behaviour.strategy = profile_.strategy;
+    behaviour.schedule = profile_.block_schedule(rng_);
+    behaviour.speed = profile_.speed;
     behaviour.inverted = !record_.understood;
-    behaviour.delay = delay_of(t.delay);
+    behaviour.delay = profile_.delay;
     behaviour.key_share = t.key_presses;
     behaviour.finish_progress = finish_progress(t, opening.block.value("domain", std::string()));
     behaviour.patience_steps = t.patience_steps;
-    behaviour.suggestion_error = t.action_assignment.error_rate;
-    behaviour.suggest_rate = t.action_assignment.suggest_rate;
+    // SfAA: the population's per-trainer rates where it models them, else the fixed ones.
+    behaviour.suggestion_error = profile_.suggestion_error.value_or(t.action_assignment.error_rate);
+    behaviour.suggest_rate = profile_.suggest_rate.value_or(t.action_assignment.suggest_rate);
     ++record_.blocks;
     auto page = std::make_shared<SimulatedPage>(services_.scheduler, behaviour, rng_(),
                                                 [self = shared_from_this()](PageResult r) {

@@ -1,7 +1,7 @@
 // Walks a participant of a shipped study through its pages in chromium
 // with real clicks and keys, as a Prolific participant would: consent, the
-// colour check (answered from the plate data the View carries: the page
-// must draw each plate's digit, so the View holds it), surveys filled with
+// colour check (read from the plates' dots as a person would,
+// plate_reader.js: the View holds no digit), surveys filled with
 // a valid answer per item (attention checks as their wording asks),
 // instructions, the tutorial (the press each prompt asks for, then Finish),
 // verification (oracle feedback: Reward for moves that bring the dog closer
@@ -13,6 +13,7 @@
 import assert from 'node:assert/strict';
 import { roomDistances } from './trainer_helpers.js';
 import { assertHeadings } from './page_checks.js';
+import { readPlate } from './plate_reader.js';
 
 export const flowView = async (page) => (await page.request.get(new URL('/api/flow', page.url()).href)).json();
 const css = (id) => `#${id.replace(/[^A-Za-z0-9_-]/g, '_')}`;
@@ -34,7 +35,7 @@ export async function colourCheck(page, phase) {
   const params = phase.params;
   const byRgb = new Map(params.task_colours.map((c) => [c.rgb, c.value]));
   const questions = [
-    ...params.plates.plates.map((p) => ({ id: p.id, choices: p.choices, right: String(p.digit) })),
+    ...params.plates.plates.map((p) => ({ id: p.id, choices: p.choices, right: readPlate(p) })),
     ...params.plates.swatches.map((s) => ({ id: s.id, choices: s.choices, right: byRgb.get(s.rgb) })),
   ];
   assert.ok(params.plates.plates.length >= 2, 'the colour check has plates');

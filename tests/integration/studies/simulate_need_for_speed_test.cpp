@@ -2,9 +2,10 @@
 // assignment, every row a participant leaves (consent, screening, survey
 // answers, phase results, training sessions with steps and feedback), and
 // `clicker export` writes every row it stores.
-#include "../../unit/server/temp_dir.hpp"
+#include "support/temp_dir.hpp"
 #include "server/simulate/simulation.hpp"
 #include "server_process.hpp"
+#include "../simulate/simulate_test_support.hpp"
 
 #include <SQLiteCpp/Database.h>
 #include <gtest/gtest.h>
@@ -28,6 +29,9 @@ simulate::SimulationConfig config(const std::filesystem::path& db, int participa
     c.participants = participants;
     c.seed = seed;
     c.trainers = simulate::default_trainers();
+    bool found = false;
+    EXPECT_EQ(simulate::apply_study_trainers(c.study_dir, c.trainers, found), "");
+    EXPECT_TRUE(found); // the population fitted to the 2015 people
     return c;
 }
 
@@ -114,6 +118,9 @@ TEST(NeedForSpeedSimulation, TwoHundredParticipantsLeaveEveryRowAndExportComplet
               200);
     // Every tutorial showed its prompts as the dogs made them happen, and stored them.
     EXPECT_EQ(count(db, "SELECT COUNT(DISTINCT session_id) FROM training_tutorial_prompts"), 200);
+
+    // The 2015 people's per-step feedback rates, within 0.03 (the fitted population, simulation.json).
+    clicker::testing::expect_paper_statistics(c, "need-for-speed");
 
     const auto exported = clicker::testing::run_clicker({"export", "--db", c.db_file.string(), "--out", (dir / "out").string()});
     ASSERT_EQ(exported.exit_code, 0) << exported.output;

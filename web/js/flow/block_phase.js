@@ -12,7 +12,7 @@ export function blockPhaseModule(run, id) {
       ctx.root.append(area);
       delete document.body.dataset.blockEnded; // this block's end, not the previous one's
       // The runner builds the page's heading (h1#phase-title) at once.
-      run(area, ctx.phase).then(
+      run(area, ctx.phase, ctx.t).then(
         () => {
           document.body.dataset.blockEnded = 'true';
           ctx.refresh();

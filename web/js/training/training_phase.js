@@ -5,14 +5,15 @@
 // does only after the outcome is committed).
 //
 // `phase` may carry {block_number, block_count} ("Command k of n"); a
-// tutorial or verification says so instead. The renderer follows the
-// block's domain (renderers.js); the controls follow its input:
-// Reward/Punish for `feedback`, arrow keys and arrow buttons for `action`,
-// plus "Finish training" where the block allows it. A tutorial's prompts
-// come from the server with the steps they belong to (they follow what the
-// agent did, docs/PROTOCOL.md). Every word shown comes from the server's
-// welcome (the study's labels), with the defaults below only for fields a
-// study leaves out.
+// tutorial or verification says so instead. `t` is the study's wording (its
+// "saving" text shows while the server waits for the database,
+// docs/PROTOCOL.md "paused"). The renderer follows the block's domain
+// (renderers.js); the controls follow its input: Reward/Punish for
+// `feedback`, arrow keys and arrow buttons for `action`, plus "Finish
+// training" where the block allows it. A tutorial's prompts come from the
+// server with the steps they belong to (they follow what the agent did,
+// docs/PROTOCOL.md). Every word shown comes from the server's welcome (the
+// study's labels), with the defaults below only for fields a study leaves out.
 import { Connection } from './connection.js';
 import { createRenderer } from './renderers.js';
 import { FeedbackControls, REWARD_ICON, PUNISH_ICON } from './feedback_controls.js';
@@ -31,7 +32,7 @@ const DEFAULT_LABELS = {
   reward_sent: 'Reward sent', punish_sent: 'Punish sent', finish_sent: 'Finishing…',
   up: 'Up', down: 'Down', left: 'Left', right: 'Right',
   suggest: 'Suggest the next move', suggestion_sent: '{action} suggested',
-  keys: 'Keys', paused: 'Paused', continue: 'Click to continue',
+  keys: 'Keys', paused: 'Paused', continue: 'Click to continue', saving: 'Saving, please wait…',
   paused_hidden: 'The training stopped while this page was hidden.',
   paused_blur: 'The training stopped while this window was in the background.',
   paused_focus: 'The training stopped because the training area lost focus: the keys work only there.',
@@ -92,7 +93,7 @@ function showNote(ui, nodes, state) {
   ui.note.dataset.state = state ?? '';
 }
 
-export function runTrainingPhase(root, phase = {}) {
+export function runTrainingPhase(root, phase = {}, t = null) {
   return new Promise((resolve, reject) => {
     const ui = buildPage(root);
     let labels = { ...DEFAULT_LABELS };
@@ -110,6 +111,7 @@ export function runTrainingPhase(root, phase = {}) {
     let facing = null; // the way the agent last moved (a Cleanup state does not keep it)
     let dialogOpen = false;
     let ended = false;
+    let saving = false; // the server holds the block until its rows are stored
     const connection = new Connection(socketUrl(window.location));
     const confirmation = new PressConfirmation(ui.confirm);
     ui.status.textContent = labels.connecting;
@@ -117,7 +119,7 @@ export function runTrainingPhase(root, phase = {}) {
     const setEnabled = (enabled) => {
       for (const control of inputs) control.setEnabled(enabled && !ended && !dialogOpen);
     };
-    const canPress = () => shownStep >= 0 && !pause.paused && !ended && !dialogOpen;
+    const canPress = () => shownStep >= 0 && !pause.paused && !ended && !dialogOpen && !saving;
     const blockKeys = () => (block ? [block.keys.reward, block.keys.punish, block.keys.finish].filter(Boolean) : []);
 
     const pause = new PauseGuard({
@@ -129,7 +131,7 @@ export function runTrainingPhase(root, phase = {}) {
       },
       onResume: () => {
         connection.sendPlain('resume', { t: performance.now() });
-        if (shownStep >= 0) setEnabled(true);
+        if (shownStep >= 0 && !saving) setEnabled(true);
         ui.area.focus();
       },
     });
@@ -271,6 +273,8 @@ export function runTrainingPhase(root, phase = {}) {
       if (shownStep >= 0) ui.canvas.dataset.step = String(shownStep);
       connection.resendAll(detail.next_seq);
       ui.status.textContent = '';
+      saving = false; // the server says so again if it still waits for the database
+      delete document.body.dataset.saving;
       document.body.dataset.sessionId = detail.session_id;
       if (!pause.paused) {
         ui.area.focus();
@@ -292,7 +296,7 @@ export function runTrainingPhase(root, phase = {}) {
         if (typeof detail.finish_available === 'boolean') finish?.setAvailable(detail.finish_available, lockedText());
         showStep(detail.index, detail.state, detail.action === 'noop');
         connection.sendPlain('rendered', { step: detail.index, t: frameTime, drawn: performance.now() });
-        if (!pause.paused) setEnabled(true);
+        if (!pause.paused && !saving) setEnabled(true);
       });
     });
 
@@ -307,6 +311,24 @@ export function runTrainingPhase(root, phase = {}) {
     connection.addEventListener('finish_refused', () => {
       finish?.refused(lockedText());
     });
+
+    // The server pauses the block itself only to wait for the database
+    // (reason "saving"); the other reasons are the page's own.
+    connection.addEventListener('paused', ({ detail }) => {
+      if (detail.reason !== 'saving') return;
+      saving = true;
+      document.body.dataset.saving = 'true';
+      setEnabled(false);
+      ui.status.textContent = t ? t('saving') : labels.saving;
+    });
+    connection.addEventListener('resumed', () => {
+      if (!saving) return;
+      saving = false;
+      delete document.body.dataset.saving;
+      ui.status.textContent = '';
+      if (!pause.paused && shownStep >= 0) setEnabled(true);
+    });
+
     connection.addEventListener('ack', () => {
       document.body.dataset.acknowledged = String(connection.acknowledged);
     });
