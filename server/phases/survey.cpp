@@ -179,7 +179,7 @@ void validate_items(const json& items, const Study& s, const json& body, study::
         auto error = [&](const std::string& message) { out.errors.push_back({{"item", id}, {"message", message}}); };
         if (!item_asked(item, answers)) {
             // Not shown to the participant (its show_if does not hold): no answer, no row.
-            if (v || !other.empty()) {
+            if (v) {
                 error(not_asked_problem(s));
             }
             continue;
@@ -265,7 +265,7 @@ void validate_items(const json& items, const Study& s, const json& body, study::
             }
         }
         if (type == "single" || type == "multiple") {
-            if (const std::string problem = choice_rule_problem(item, clean, other, s); !problem.empty()) {
+            if (const std::string problem = choice_rule_problem(item, clean, s); !problem.empty()) {
                 error(problem);
                 continue;
             }

@@ -68,7 +68,7 @@ void check_show_if(study::Checker& c, const json& item, const std::string& path,
     }
 }
 
-std::string choice_rule_problem(const json& item, const json& clean, const std::string& other, const study::Study& s)
+std::string choice_rule_problem(const json& item, const json& clean, const study::Study& s)
 {
     const json chosen = clean.is_string() || clean.is_array() ? as_list(clean) : json::array();
     for (const auto& o : item.value("options", json::array())) {
@@ -77,12 +77,6 @@ std::string choice_rule_problem(const json& item, const json& clean, const std::
             return fill(wording_or(s, "exclusive_choice", "\"{option}\" cannot be chosen together with other answers."),
                         "option", o.value("label", ""));
         }
-    }
-    const bool with_other = std::find(chosen.begin(), chosen.end(), json("other")) != chosen.end();
-    if (!other.empty() && !with_other) {
-        return fill(wording_or(s, "other_without_choice",
-                               "A description is kept only with \"{option}\": choose it, or clear the text."),
-                    "option", item.contains("other") ? item["other"].value("label", "") : std::string());
     }
     return {};
 }

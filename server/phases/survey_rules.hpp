@@ -1,8 +1,10 @@
 #pragma once
 // The survey's rules beyond an item's own values (docs/STUDY_FORMAT.md,
 // "Survey"): show_if (an item asked only after certain earlier answers, e.g.
-// no "why" after "No preference"), exclusive options ("None of these" stands
-// alone) and "other" text only with the "other" choice. One place, shared by
+// no "why" after "No preference") and exclusive options ("None of these"
+// stands alone). ("other" text sent without the "other" choice is dropped,
+// not refused, by survey.cpp: the page never sends it, and an older page
+// that did must not block a participant on a field they cannot see.) One place, shared by
 // the study check, the submission and the simulated participant, so the three
 // cannot disagree.
 
@@ -24,10 +26,10 @@ namespace clicker::phases {
 void check_show_if(study::Checker& c, const nlohmann::json& item, const std::string& path,
                    const std::map<std::string, std::set<std::string>>& earlier);
 
-// The problem with a choice answer (an exclusive option with others, "other"
-// text without the "other" choice), in the study's wording; empty when none.
+// The problem with a choice answer (an exclusive option chosen with others),
+// in the study's wording; empty when none.
 [[nodiscard]] std::string choice_rule_problem(const nlohmann::json& item, const nlohmann::json& clean,
-                                              const std::string& other, const study::Study& s);
+                                              const study::Study& s);
 
 // The error for an answer to an item the page did not ask (its show_if does not hold).
 [[nodiscard]] std::string not_asked_problem(const study::Study& s);

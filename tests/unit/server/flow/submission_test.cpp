@@ -208,10 +208,13 @@ TEST(Submission, NoneOfTheseStandsAloneAndOtherTextNeedsOther)
     const auto both = flow::check_submission(survey, f.s, background({"positive_reinforcement", "none"}));
     EXPECT_FALSE(both.ok);
     EXPECT_EQ(errors_of(both)["dog_training_techniques"], "\"None of these\" cannot be chosen together with other answers.");
-    // A description without the "other" choice is refused, not stored.
+    // A description without the "other" choice is not stored (dropped, not
+    // refused: tests/fault/low_findings_test.cpp, issue 13).
     const auto stray = flow::check_submission(survey, f.s, background({"clicker"}, {{"dog_training_techniques", "Agility"}}));
-    EXPECT_FALSE(stray.ok);
-    EXPECT_EQ(errors_of(stray).count("dog_training_techniques"), 1u);
+    ASSERT_TRUE(stray.ok) << stray.errors.dump();
+    for (const auto& row : stray.result["items"]) {
+        EXPECT_FALSE(row.contains("other")) << row.dump();
+    }
 }
 
 TEST(Submission, NoWhyIsAskedAfterNoPreference)
