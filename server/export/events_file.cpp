@@ -22,9 +22,10 @@ std::vector<ColumnSpec> event_columns()
         {"source", T::text, "", "flow, training", "flow: the study flow; training: a training block."},
         {"event", T::text, "",
          "started, resumed, start_refused, assigned, phase, abandoned, finished (flow); pause_hidden, "
-         "pause_blur, pause_disconnected, pause_saving (training)",
+         "pause_blur, pause_focus, pause_confirm, pause_disconnected, pause_saving (training)",
          "What happened. start_refused: someone opened the study with this participant's panel id but another "
-         "submission, and was shown the started_elsewhere page. pause_disconnected is a lost connection the page "
+         "submission, and was shown the started_elsewhere page. pause_focus: keyboard focus left the training "
+         "page; pause_confirm: the Finish confirmation was open. pause_disconnected is a lost connection the page "
          "came back from (a reconnect); pause_saving the block waiting for the database."},
         {"phase_index", T::integer, "", ">= 0 or empty", "The flow position the event belongs to."},
         {"session_id", T::text, "", "UUID or empty", "The training session of a pause."},

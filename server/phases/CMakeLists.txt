@@ -14,6 +14,7 @@ target_sources(clicker_server_core PRIVATE
   simulated_text.cpp
   standard_catalog.cpp
   survey.cpp
+  survey_rules.cpp
   training.cpp
   wording.cpp
 )

@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <numbers>
 #include <random>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -22,8 +23,12 @@ using nlohmann::json;
 
 // Figure/ground palettes. Control: dark blue figure on light orange ground
 // (a large lightness difference). Red-green: reddish/orange versus
-// olive/green dots of similar lightness (confusion lines of protan/deutan
-// vision); each dot's lightness is jittered by the page within `jitter`.
+// olive/green dots of matched lightness (|dL*| <= 5.4), on the confusion
+// lines of protan/deutan vision: for normal vision the mean figure and ground
+// colours are dE*ab 54-71 apart (CIE 1976, sRGB), under simulated
+// deuteranopia 2-6 and protanopia 13-21 (Vienot et al. 1999); the third is
+// reversed (a green figure on red). Each dot's lightness is jittered within
+// `jitter` (drawn_plate's shades), so brightness gives no cue.
 struct Palette {
     const char* name;
     std::vector<std::string> figure;
@@ -35,33 +40,52 @@ const Palette control_palette{"control", {"#1f3a93", "#27408b", "#1b3380"}, {"#f
 const std::vector<Palette> red_green_palettes{
     {"red-green-1", {"#d1603d", "#e07a4b", "#c9553a"}, {"#8a9a3b", "#9aa64a", "#7f9137"}},
     {"red-green-2", {"#c8745a", "#d9825f", "#bd6a52"}, {"#7fa05c", "#8eab66", "#739552"}},
-    {"red-green-3", {"#9aa64a", "#a7b058", "#8e9b42"}, {"#d88a5a", "#e39b68", "#cf7f52"}},
-    {"red-green-4", {"#b8865a", "#c39263", "#ad7c52"}, {"#86a86a", "#93b374", "#7b9d60"}},
+    {"red-green-3", {"#6fa84a", "#7db458", "#62993f"}, {"#e27a52", "#ec8c60", "#d86e48"}},
+    {"red-green-4", {"#cf7a4a", "#da8856", "#c46f42"}, {"#82a955", "#8fb562", "#769d4a"}},
 };
 
+// The digits a plate may show, and for each the digits a reader may take it
+// for when dots break its strokes (closed loops and shared curves: 3, 5, 6,
+// 8, 9 and 0 among themselves; 1, 4, 7; 2 with 3, 7, 8; 4 with 5 and 9; the
+// misreadings a reading of the earlier plates made). A plate's wrong choices
+// are never among its digit's confusions, so a misreading by shape cannot
+// land on another offered answer; 1 (a thin stroke) is not shown.
+constexpr std::array<int, 8> shown_digits{2, 3, 4, 5, 6, 7, 8, 9};
+
+bool confusable(int a, int b)
+{
+    static const std::set<std::pair<int, int>> pairs{{0, 6}, {0, 8}, {0, 9}, {1, 4}, {1, 7}, {2, 3}, {2, 7},
+                                                     {2, 8}, {3, 5}, {3, 6}, {3, 8}, {3, 9}, {4, 5}, {4, 9},
+                                                     {5, 6}, {5, 8}, {5, 9}, {6, 8}, {6, 9}, {8, 9}};
+    return pairs.contains({std::min(a, b), std::max(a, b)});
+}
+
+// The digit, two digits it cannot be mistaken for, in a random order, and
+// "nothing / can't tell" always last.
 std::vector<std::string> choices_for(int digit, std::mt19937_64& rng, const std::string& nothing)
 {
-    std::vector<std::string> c{std::to_string(digit)};
-    while (c.size() < 3) {
-        const std::string d = std::to_string(static_cast<int>(rng() % 9) + 1);
-        bool dup = false;
-        for (const auto& x : c) {
-            dup = dup || x == d;
-        }
-        if (!dup) {
-            c.push_back(d);
+    std::vector<int> others;
+    for (const int d : shown_digits) {
+        if (d != digit && !confusable(d, digit)) {
+            others.push_back(d);
         }
     }
-    c.push_back(nothing);
+    std::vector<std::string> c{std::to_string(digit)};
+    for (int k = 0; k < 2 && !others.empty(); ++k) {
+        const std::size_t at = static_cast<std::size_t>(rng() % others.size());
+        c.push_back(std::to_string(others[at]));
+        others.erase(others.begin() + static_cast<std::ptrdiff_t>(at));
+    }
     for (std::size_t k = c.size(); k > 1; --k) {
         std::swap(c[k - 1], c[static_cast<std::size_t>(rng() % k)]);
     }
+    c.push_back(nothing);
     return c;
 }
 
 json plate(const std::string& id, const char* kind, const Palette& p, std::mt19937_64& rng)
 {
-    const int digit = static_cast<int>(rng() % 9) + 1;
+    const int digit = shown_digits[static_cast<std::size_t>(rng() % shown_digits.size())];
     return {{"id", id},
             {"kind", kind},
             {"palette", p.name},
@@ -96,10 +120,10 @@ json generate_plates(std::uint64_t seed, int red_green_plates, const json& task_
         for (const auto& col : task_colours) {
             c.push_back(col.value("value", ""));
         }
-        c.push_back("nothing");
         for (std::size_t k = c.size(); k > 1; --k) {
             std::swap(c[k - 1], c[static_cast<std::size_t>(rng() % k)]);
         }
+        c.push_back("nothing"); // always last, as on the plates
         swatches.push_back({{"id", "colour-" + std::to_string(i + 1)},
                             {"rgb", task_colours[i].value("rgb", "#000000")},
                             {"choices", c},

@@ -4,12 +4,14 @@
 
 #include "server/phases/kinds.hpp"
 #include "server/phases/simulated_text.hpp"
+#include "server/phases/survey_rules.hpp"
 #include "server/phases/wording.hpp"
 
 #include <SQLiteCpp/Database.h>
 #include <SQLiteCpp/Statement.h>
 
 #include <algorithm>
+#include <map>
 #include <optional>
 #include <random>
 #include <set>
@@ -27,6 +29,7 @@ using study::Study;
 
 void check_options(Checker& c, const json& item, const std::string& path, std::set<std::string>& values)
 {
+    const bool multiple = item.value("type", "") == "multiple";
     const json* options = c.field(item, path, "options", Kind::array, "a list of {\"value\", \"label\"}");
     if (!options) {
         return;
@@ -43,25 +46,32 @@ void check_options(Checker& c, const json& item, const std::string& path, std::s
         }
         const json* v = c.field(o, here, "value", Kind::string, "the stored value (text)");
         c.field(o, here, "label", Kind::string, "the label participants see");
+        // "None of these": chosen alone (the page clears the others, the server refuses both).
+        const json* exclusive = c.field(o, here, "exclusive", Kind::boolean, "true or false", false);
+        if (exclusive && exclusive->get<bool>() && !multiple) {
+            c.fail(here + "/exclusive",
+                   "only options of a \"multiple\" item can be exclusive (a single choice is one answer anyway)");
+        }
         if (v && !values.insert(v->get<std::string>()).second) {
             c.fail(here + "/value", "duplicate option value '" + v->get<std::string>() + "'");
         }
     }
 }
 
-void check_item(Checker& c, const json& item, const std::string& path, const Study& study)
+// Returns a choice item's values (for a later item's show_if); empty for other types.
+std::set<std::string> check_item(Checker& c, const json& item, const std::string& path, const Study& study)
 {
     static const std::set<std::string> types{"likert", "single", "multiple", "number", "short_text", "long_text"};
     const json* type = c.field(item, path, "type", Kind::string, "one of likert, single, multiple, number, short_text, long_text");
     c.field(item, path, "label", Kind::string, "the question participants see");
     c.field(item, path, "required", Kind::boolean, "true or false", false);
     if (!type) {
-        return;
+        return {};
     }
     const std::string t = type->get<std::string>();
     if (!types.count(t)) {
         c.fail(path + "/type", "unknown item type '" + t + "'; expected one of likert, single, multiple, number, short_text, long_text");
-        return;
+        return {};
     }
     std::set<std::string> values;
     if (t == "likert") {
@@ -83,6 +93,7 @@ void check_item(Checker& c, const json& item, const std::string& path, const Stu
         check_options(c, item, path, values);
         if (const json* other = c.field(item, path, "other", Kind::object, "{\"label\": ...}", false)) {
             c.field(*other, path + "/other", "label", Kind::string, "the label of the free-text option");
+            values.insert("other");
         }
     } else if (t == "number") {
         const json* min = c.field(item, path, "min", Kind::number, "the smallest accepted number");
@@ -106,6 +117,7 @@ void check_item(Checker& c, const json& item, const std::string& path, const Stu
             c.fail(path + "/attention_check", "attention checks are likert or single-choice items");
         }
     }
+    return t == "likert" || t == "single" || t == "multiple" ? values : std::set<std::string>{};
 }
 
 void check_survey(Checker& c, const json& p, const std::string& path, const Study& study, std::set<std::string>& files)
@@ -120,6 +132,7 @@ void check_survey(Checker& c, const json& p, const std::string& path, const Stud
         c.fail(path + "/items", "expected a non-empty list of items");
     }
     std::set<std::string> ids;
+    std::map<std::string, std::set<std::string>> choices; // earlier choice items' values, for show_if
     for (std::size_t i = 0; i < items->size(); ++i) {
         const std::string here = path + "/items/" + std::to_string(i);
         const json& item = (*items)[i];
@@ -132,7 +145,11 @@ void check_survey(Checker& c, const json& p, const std::string& path, const Stud
                 c.fail(here + "/id", "duplicate item id '" + id->get<std::string>() + "'");
             }
         }
-        check_item(c, item, here, study);
+        check_show_if(c, item, here, choices);
+        auto values = check_item(c, item, here, study);
+        if (!values.empty() && item.contains("id") && item["id"].is_string()) {
+            choices[item["id"].get<std::string>()] = std::move(values);
+        }
     }
 }
 
@@ -160,6 +177,13 @@ void validate_items(const json& items, const Study& s, const json& body, study::
             other = others[id].get<std::string>();
         }
         auto error = [&](const std::string& message) { out.errors.push_back({{"item", id}, {"message", message}}); };
+        if (!item_asked(item, answers)) {
+            // Not shown to the participant (its show_if does not hold): no answer, no row.
+            if (v) {
+                error(not_asked_problem(s));
+            }
+            continue;
+        }
         std::set<std::string> values;
         for (const auto& o : item.value("options", json::array())) {
             values.insert(o.value("value", ""));
@@ -240,6 +264,12 @@ void validate_items(const json& items, const Study& s, const json& body, study::
                 clean = *v;
             }
         }
+        if (type == "single" || type == "multiple") {
+            if (const std::string problem = choice_rule_problem(item, clean, s); !problem.empty()) {
+                error(problem);
+                continue;
+            }
+        }
         if (required && clean.is_null()) {
             error(wording(s, "required"));
             continue;
@@ -268,6 +298,9 @@ void answer_item(const json& item, json& answers, json& other, learner::Rng& rng
     const std::string id = item.value("id", "");
     const std::string type = item.value("type", "");
     const bool required = item.value("required", true);
+    if (!item_asked(item, answers)) {
+        return; // the page hides it, so nobody answers it
+    }
     // Optional items are left out now and then, as people do.
     if (!required && std::bernoulli_distribution(0.5)(rng)) {
         return;
@@ -307,6 +340,10 @@ void answer_item(const json& item, json& answers, json& other, learner::Rng& rng
         }
         if (chosen.empty() && !options.empty()) {
             chosen.push_back(options[simulated_pick(options.size(), rng)].value("value", ""));
+        }
+        keep_exclusive_alone(item, chosen);
+        if (std::find(chosen.begin(), chosen.end(), json("other")) == chosen.end()) {
+            other.erase(id);
         }
         answers[id] = chosen;
     } else if (type == "number") {

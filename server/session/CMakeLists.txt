@@ -10,6 +10,7 @@ target_sources(clicker_server_core PRIVATE
   session_store.cpp
   step_clock.cpp
   training_session.cpp
+  tutorial_script.cpp
   virtual_scheduler.cpp
   virtual_writes.cpp
 )

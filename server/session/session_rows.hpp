@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <set>
 #include <string>
 #include <tuple>
 #include <utility>
@@ -122,6 +123,36 @@ struct Pause {
     std::int64_t step_index = 0;
 };
 
+// training_tutorial_prompts (migration 0010): a tutorial prompt, when it is
+// shown and when it ends.
+struct PromptShown {
+    std::string session_id;
+    std::string prompt_id;
+    std::int64_t shown_step = 0;
+    std::string ask;
+    std::int64_t shown_us = 0;
+};
+struct PromptEnded {
+    std::string session_id;
+    std::string prompt_id;
+    std::int64_t ended_step = 0;
+    std::string outcome;
+    std::int64_t ended_us = 0;
+};
+
+// training_finish_requests (migration 0010): a "Finish training" press,
+// refused before the block's minimum or accepted.
+struct FinishRequest {
+    std::string session_id;
+    std::int64_t client_seq = 0;
+    std::int64_t shown_step = 0;
+    std::int64_t steps_shown = 0;
+    double active_ms = 0.0;
+    bool accepted = false;
+    double client_time_ms = 0.0;
+    std::int64_t received_us = 0;
+};
+
 void insert(SQLite::Database& db, const NewSession& row);
 void update(SQLite::Database& db, const SessionEnd& row);
 void insert(SQLite::Database& db, const Step& row);
@@ -131,6 +162,9 @@ void insert(SQLite::Database& db, const LateInput& row);
 void insert(SQLite::Database& db, const Render& row);
 void insert(SQLite::Database& db, const ClockSample& row);
 void insert(SQLite::Database& db, const Pause& row);
+void insert(SQLite::Database& db, const PromptShown& row);
+void update(SQLite::Database& db, const PromptEnded& row);
+void insert(SQLite::Database& db, const FinishRequest& row);
 
 // What a rebuild reads back of a block that ran before (a restart, a reload
 // after the session was dropped).
@@ -152,6 +186,7 @@ struct StoredSession {
     std::vector<StoredStep> steps;
     std::vector<std::pair<std::int64_t, Press>> feedback;                         // (credited_step, press)
     std::vector<std::tuple<std::int64_t, std::int64_t, std::string>> suggestions; // (credited_step, seq, action)
+    std::set<std::int64_t> finish_seqs; // every stored "Finish training" press (a rebuild never reuses their seqs)
 };
 
 [[nodiscard]] StoredSession read_session(SQLite::Database& db, const flow::TrainingAssignment& assignment);

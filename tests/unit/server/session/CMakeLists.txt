@@ -4,4 +4,6 @@ target_sources(server_tests PRIVATE
   session_store_test.cpp
   step_arithmetic_test.cpp
   training_session_test.cpp
+  tutorial_and_finish_test.cpp
+  tutorial_script_test.cpp
   virtual_scheduler_test.cpp)
