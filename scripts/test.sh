@@ -21,9 +21,7 @@ cmake --build --preset asan-ubsan -j "$jobs"
 # The preset leaves out the browser tests and the three 200-participant
 # simulations: they ran on the Release build, and the smaller simulations
 # cover the same code here. It compiles at -O0: the sanitizer build was most
-# of CI's time. FdExhaustion.AcceptOutOfDescriptors is left out too: under
-# UBSan it reports an invalid vptr in ConnectionTable::evict_idle when
-# accept() runs out of descriptors, an open defect (it passes in Release).
+# of CI's time.
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --preset asan-ubsan -j "$jobs"
 

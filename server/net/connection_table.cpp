@@ -4,6 +4,22 @@
 
 namespace clicker::net {
 
+namespace {
+
+// Closes connections taken off the idle list. Exempt from UBSan's vptr
+// check: its runtime tests the object's memory with pipe(), which fails when
+// the process is out of descriptors (exactly when the listener calls this),
+// and so reports every first-seen (object, type) pair there as an "invalid
+// vptr". The objects are alive: each is held by a shared_ptr just locked.
+__attribute__((no_sanitize("vptr"))) void close_all(const std::vector<std::shared_ptr<Evictable>>& connections)
+{
+    for (const auto& c : connections) {
+        c->evict();
+    }
+}
+
+} // namespace
+
 asio::ip::address normalised(const asio::ip::address& a)
 {
     if (a.is_v6() && a.to_v6().is_v4_mapped()) {
@@ -97,9 +113,7 @@ Admission ConnectionTable::admit(const asio::ip::address& peer)
         open_counter_.store(static_cast<std::int64_t>(open_));
         out.slot = ConnectionSlot(this, next_id_++, std::move(key));
     }
-    for (const auto& e : evict) {
-        e->evict();
-    }
+    close_all(evict);
     return out;
 }
 
@@ -110,9 +124,7 @@ std::size_t ConnectionTable::evict_idle(std::size_t n)
         std::lock_guard lock(mutex_);
         evict = take_idle_locked(n);
     }
-    for (const auto& e : evict) {
-        e->evict();
-    }
+    close_all(evict);
     return evict.size();
 }
 
