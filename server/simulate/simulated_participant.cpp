@@ -7,6 +7,7 @@
 #include "server/session/peer.hpp"
 #include "server/study/study.hpp"
 
+#include <algorithm>
 #include <random>
 
 namespace clicker::simulate {
@@ -150,6 +151,11 @@ void SimulatedParticipant::run_block(const json& phase)
     PageBehaviour behaviour;
     behaviour.judge = std::move(judge);
     behaviour.strategy = profile_.strategy;
+    if (record_.understood && phase.value("type", "") == "verification") {
+        const double most_silence = 1.0 - t.verification_attention;
+        behaviour.strategy.mu_plus = std::min(behaviour.strategy.mu_plus, most_silence);
+        behaviour.strategy.mu_minus = std::min(behaviour.strategy.mu_minus, most_silence);
+    }
     behaviour.schedule = profile_.block_schedule(rng_);
     behaviour.speed = profile_.speed;
     behaviour.inverted = !record_.understood;

@@ -102,7 +102,7 @@ std::string apply_trainer_json(const json& j, TrainerConfig& t)
     if (!j.is_object()) {
         return "expected a JSON object";
     }
-    static const std::vector<std::string> known{"strategies", "delay", "screening_pass", "verification_pass",
+    static const std::vector<std::string> known{"strategies", "delay", "screening_pass", "verification_pass", "verification_attention",
                                                 "decline_consent", "key_presses", "finish_after_goal_steps", "patience_steps", "page_seconds",
                                                 "arrival_seconds", "finish_after_correct_steps", "action_assignment",
                                                 "population", "compare", "source"};
@@ -173,6 +173,7 @@ std::string apply_trainer_json(const json& j, TrainerConfig& t)
         }
     }
     if (!probability(j, "screening_pass", t.screening_pass, e) || !probability(j, "verification_pass", t.verification_pass, e) ||
+        !probability(j, "verification_attention", t.verification_attention, e) ||
         !probability(j, "decline_consent", t.decline_consent, e) || !probability(j, "key_presses", t.key_presses, e) ||
         !whole(j, "finish_after_goal_steps", t.finish_after_goal_steps, 0, 1000, e) ||
         !whole(j, "patience_steps", t.patience_steps, 1, 100000, e) ||
