@@ -266,7 +266,8 @@ test('a Prolific participant walks the whole flow with the keyboard and the rows
     };
     assert.equal(await refused({ ...base, techniques: ['clicker', 'none'] }, {}, 'techniques'),
       '"None of these" cannot be chosen together with other answers.');
-    await refused({ ...base, techniques: ['clicker'] }, { techniques: 'Agility' }, 'techniques');
+    // (An "other" text sent without the Other choice is dropped, not refused:
+    // tests/unit/server/flow/submission_test.cpp. Sent here it would submit the page.)
     await refused({ ...base, games: '2' }, {}, 'games_why');
 
     // The pet's name is left out first: the error is stated in text.
