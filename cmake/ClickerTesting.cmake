@@ -1,4 +1,4 @@
-# clicker_test_executable(NAME name LIBS lib ... LABELS label ...)
+# clicker_test_executable(NAME name [SERVER] LIBS lib ... LABELS label ...)
 # One GoogleTest executable per part of the tree: learner_tests (learner
 # units), server_tests (server units), integration_tests (real processes),
 # fault_tests (the fault-and-abuse suite).
@@ -8,7 +8,7 @@
 # build short (docs/ARCHITECTURE.md, "Build and test time").
 include(GoogleTest)
 function(clicker_test_executable)
-  cmake_parse_arguments(T "" "NAME" "LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "SERVER" "NAME" "LIBS;LABELS" ${ARGN})
   add_executable(${T_NAME})
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest_main clicker::warnings)
   target_include_directories(${T_NAME} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
@@ -20,6 +20,13 @@ function(clicker_test_executable)
   target_precompile_headers(${T_NAME} PRIVATE
     <gtest/gtest.h> <nlohmann/json.hpp> <Eigen/Dense>
     <algorithm> <filesystem> <functional> <map> <memory> <optional> <string> <vector>)
+  if(T_SERVER)
+    # Server tests include Beast/Asio, spdlog and SQLiteCpp in most files:
+    # parsed once here, not once per file (each parse took 10-20 s).
+    target_precompile_headers(${T_NAME} PRIVATE
+      <boost/asio.hpp> <boost/beast/core.hpp> <boost/beast/http.hpp> <boost/beast/websocket.hpp>
+      <spdlog/spdlog.h> <SQLiteCpp/Database.h> <SQLiteCpp/Statement.h> <chrono> <mutex> <string_view>)
+  endif()
   gtest_discover_tests(${T_NAME} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 120)
 endfunction()
 

@@ -1,6 +1,6 @@
 # The server's unit tests: one executable; each folder mirrors the server/
 # folder it tests.
-clicker_test_executable(NAME server_tests LIBS clicker::server_core SQLiteCpp LABELS unit)
+clicker_test_executable(NAME server_tests SERVER LIBS clicker::server_core SQLiteCpp LABELS unit)
 
 foreach(area auth cli export flow http language metrics net participants phases practice protocol researcher session simulate storage study training)
   add_subdirectory(${area})
