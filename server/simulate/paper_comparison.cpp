@@ -164,11 +164,15 @@ void per_step_rates(SQLite::Database& db, const std::string& study, const json& 
     if (average != "trainers" && average != "steps") {
         throw std::runtime_error("compare: per_step_rates \"average\" is \"trainers\" or \"steps\"");
     }
-    // Scored steps of the study's Cleanup blocks by participant, label and credited feedback.
+    // Scored steps of the study's Cleanup training blocks by participant,
+    // label and credited feedback: the 2015 logs are training sessions, and a
+    // tutorial or verification asks for other presses (the tutorial's prompts,
+    // the check's attention).
     SQLite::Statement q(db, "SELECT s.participant_id, t.optimal, t.credited_value, COUNT(*) FROM training_steps t "
                             "JOIN training_sessions s ON s.session_id = t.session_id "
                             "JOIN participants p ON p.participant_id = s.participant_id "
                             "WHERE p.study = ? AND json_extract(s.block, '$.domain') = 'cleanup' "
+                            "AND s.phase_type = 'training' "
                             "AND t.optimal IS NOT NULL GROUP BY s.participant_id, t.optimal, t.credited_value");
     q.bind(1, study);
     std::map<std::string, LabelCounts> by_participant;

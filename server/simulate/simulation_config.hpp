@@ -53,13 +53,14 @@ struct TrainerConfig {
     nlohmann::json compare = nlohmann::json::array();
     double screening_pass = 0.97;      // sees the colour plates correctly
     double verification_pass = 0.9;    // understood the tutorial (else judges every action the wrong way round)
-    // In a verification block, a trainer who understood knows they are being
-    // checked: they give feedback on a step with at least this chance (their
-    // strategy's mu+ and mu- are capped at 1 - this). The 2015 rates (about
-    // 0.13 presses a step) come from training blocks; at those rates a
-    // verification dog that must be turned failed 8.5% of understanding
-    // trainers twice (issue 15), against the paper's 11.3% excluded in all.
-    double verification_attention = 0.5;
+    // In a verification block, a trainer who understood gives feedback on a
+    // step with at least this chance (their mu+ and mu- capped at 1 - this).
+    // 0, the default: as in training, which is what the 2015 rates measure;
+    // the fitted need-for-speed population then fails issue 15's verification
+    // dog (which must be turned by feedback) twice 17 times in 200 (8.5%,
+    // seed 11) against the paper's 11.3% excluded. Tests that need everyone
+    // who understood through the check raise it.
+    double verification_attention = 0.0;
     double decline_consent = 0.0;      // declines the consent
     double key_presses = 0.5;          // share of presses made with the keys (the rest: buttons)
     // "Finish training": once the agent has reached the target task's goal

@@ -55,37 +55,51 @@ TEST(NeedForSpeedSimulation, TwoHundredParticipantsLeaveEveryRowAndExportComplet
 {
     const auto dir = clicker::testing::fresh_temp_dir("nfs200");
     auto c = config(dir / "study.sqlite", 200, 11);
-    // Everyone passes screening and verification here, so no cell is
-    // released after assignment and balance must hold within one.
+    // Everyone passes screening and understood the tutorial here, and presses
+    // on every step of the verification (whose dog must be turned by
+    // feedback). A trainer whose fitted epsilon (the 2015 people's: mean 0.25,
+    // sd 0.11) is near or above 0.5 judges too many actions the wrong way
+    // round to turn the dog, fails both attempts and is excluded, as such a
+    // person would be: a few at most. Their cells are refilled, so balance
+    // holds within one among those who completed.
     c.trainers.screening_pass = 1.0;
     c.trainers.verification_pass = 1.0;
+    c.trainers.verification_attention = 1.0;
     const auto result = simulate::run_simulation(c);
     ASSERT_TRUE(result.problems.empty()) << result.problems.front();
     EXPECT_EQ(result.protocol_errors, 0) << result.first_protocol_error;
-    EXPECT_EQ(result.statuses.at("completed"), 200);
+    const auto status = [&](const char* s) { return result.statuses.count(s) ? result.statuses.at(s) : 0; };
+    const int n = status("completed");
+    const int x = status("excluded");
+    EXPECT_EQ(n + x, 200);
+    EXPECT_LE(x, 3);
     ASSERT_EQ(result.cell_fill.size(), 8u); // {fast, slow} x {plain, instructed} x dog order
     const auto [lo, hi] = std::minmax_element(result.cell_fill.begin(), result.cell_fill.end());
     EXPECT_LE(*hi - *lo, 1);
-    EXPECT_EQ(std::accumulate(result.cell_fill.begin(), result.cell_fill.end(), 0), 200);
+    EXPECT_EQ(std::accumulate(result.cell_fill.begin(), result.cell_fill.end(), 0), n);
 
     SQLite::Database db(c.db_file.string(), SQLite::OPEN_READONLY);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM participants WHERE status = 'completed' AND study = 'need-for-speed'"), 200);
+    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM participants WHERE status = 'completed' AND study = 'need-for-speed'"), n);
     EXPECT_EQ(count(db, "SELECT COUNT(*) FROM consents WHERE agreed = 1"), 200);
     EXPECT_EQ(count(db, "SELECT COUNT(*) FROM screenings WHERE passed = 1"), 200);
+    const std::string of_completed = " participant_id IN (SELECT participant_id FROM participants WHERE status = 'completed')";
     // A trainer who understood may still see the dog miss the blue room within
     // 60 steps: that attempt fails and the second follows (one more result and block).
     const int retries = count(db, "SELECT COUNT(*) FROM training_sessions WHERE phase_type = 'verification' AND passed = 0");
     EXPECT_LE(retries, 20);
+    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_sessions WHERE phase_type = 'verification' AND passed = 0 AND "
+                        "participant_id IN (SELECT participant_id FROM participants WHERE status = 'excluded')"),
+              2 * x);
     // 23 phases; the completion is shown, not submitted: 22 results each.
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM phase_results"), 200 * 22 + retries);
+    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM phase_results WHERE" + of_completed), n * 22 + retries - 2 * x);
     // Background: 7 required items; post-training: 6 items, `comments` optional.
     EXPECT_EQ(count(db, "SELECT COUNT(DISTINCT participant_id) FROM survey_responses"), 200);
-    EXPECT_GE(count(db, "SELECT COUNT(*) FROM survey_responses"), 200 * (7 + 5));
-    EXPECT_LE(count(db, "SELECT COUNT(*) FROM survey_responses"), 200 * (7 + 6));
-    // Tutorial, verification and six training blocks each.
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_sessions WHERE ended_us IS NOT NULL"), 200 * 8 + retries);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_sessions WHERE phase_type = 'training'"), 200 * 6);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_sessions WHERE phase_type = 'verification' AND passed = 1"), 200);
+    EXPECT_GE(count(db, "SELECT COUNT(*) FROM survey_responses"), n * (7 + 5) + x * 7);
+    EXPECT_LE(count(db, "SELECT COUNT(*) FROM survey_responses"), n * (7 + 6) + x * 7);
+    // Tutorial, verification and six training blocks each (the excluded: a tutorial and two verifications).
+    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_sessions WHERE ended_us IS NOT NULL"), n * 8 + x + retries);
+    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_sessions WHERE phase_type = 'training'"), n * 6);
+    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_sessions WHERE phase_type = 'verification' AND passed = 1"), n);
     EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_sessions s WHERE NOT EXISTS "
                         "(SELECT 1 FROM training_steps t WHERE t.session_id = s.session_id)"),
               0);
@@ -95,27 +109,27 @@ TEST(NeedForSpeedSimulation, TwoHundredParticipantsLeaveEveryRowAndExportComplet
     // Every training block ended with the participant's "Finish training".
     EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_sessions WHERE phase_type = 'training' AND "
                         "stop_reason = 'finish_button'"),
-              200 * 6);
+              n * 6);
     // Each participant's two dogs: one constant (fixed) and one adaptive (sigmoid) speed, three blocks each.
     EXPECT_EQ(count(db, "SELECT COUNT(*) FROM (SELECT participant_id FROM training_sessions WHERE phase_type = 'training' "
                         "GROUP BY participant_id HAVING SUM(json_extract(block, '$.speed.model') = 'fixed') = 3 AND "
                         "SUM(json_extract(block, '$.speed.model') = 'sigmoid') = 3)"),
-              200);
+              n);
     // Every training block's prior came from a dog's language model, and each of the two sequence dogs
     // learned after each of its three blocks. The tutorial and verification dogs have the study's fixed
     // priors (they first head for the wrong room, so the participant's feedback is needed) and no model.
     EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_sessions WHERE "
                         "json_extract(block, '$.learner.task_prior.source') = 'given' AND "
                         "json_extract(block, '$.learner.task_prior.language.dog') IS NOT NULL"),
-              200 * 6);
+              n * 6);
     EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_sessions WHERE phase_type IN ('tutorial', 'verification') AND "
                         "json_extract(block, '$.learner.task_prior.source') = 'given' AND "
                         "json_extract(block, '$.learner.task_prior.language') IS NULL"),
-              200 * 2 + retries);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM language_models WHERE dog IN ('first', 'second')"), 200 * 6);
+              200 + n + retries);
+    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM language_models WHERE dog IN ('first', 'second')"), n * 6);
     EXPECT_EQ(count(db, "SELECT COUNT(*) FROM (SELECT participant_id FROM language_models GROUP BY participant_id "
                         "HAVING COUNT(DISTINCT dog) = 2)"),
-              200);
+              n);
     // Every tutorial showed its prompts as the dogs made them happen, and stored them.
     EXPECT_EQ(count(db, "SELECT COUNT(DISTINCT session_id) FROM training_tutorial_prompts"), 200);
 
