@@ -11,7 +11,7 @@ mode=${1:-run}
 packages=(g++ cmake ninja-build pkgconf libboost1.81-dev nlohmann-json3-dev libsqlite3-dev libsqlitecpp-dev libsodium-dev
           libeigen3-dev libspdlog-dev libjemalloc-dev sqlite3)
 if [ "$mode" = test ]; then
-  packages+=(libgtest-dev libbenchmark-dev chromium)
+  packages+=(libgtest-dev libbenchmark-dev chromium python3-jsonschema python3-yaml)
 fi
 
 missing=()

@@ -28,7 +28,7 @@ add_library(clicker::server_core ALIAS clicker_server_core)
 target_sources(clicker_server_core PRIVATE ${embedded_migrations})
 
 # Each folder adds its own sources; one folder, one concept.
-foreach(part cli api app auth export flow http language metrics net participants practice protocol researcher session simulate storage study training)
+foreach(part cli api app auth export flow http language metrics monitoring net participants practice protocol researcher session simulate storage study training)
   add_subdirectory(${part})
 endforeach()
 

@@ -44,14 +44,15 @@ void add_wording(flow::Reply& reply, const study::Study& study)
     }
 }
 
-http::message_generator answer(const web::Request& req, flow::Reply reply, bool secure, const study::Study& study)
+http::message_generator answer(const web::Request& req, flow::Reply reply, bool secure, const net::ServerContext& ctx)
 {
+    const study::Study& study = ctx.study;
     add_wording(reply, study);
     auto res = web::text_response(static_cast<http::status>(reply.status), req.version(), req.keep_alive(),
                                   reply.body.dump() + "\n", "application/json");
     res.set(http::field::cache_control, "no-store");
     if (!reply.token.empty()) {
-        res.set(http::field::set_cookie, web::participant_set_cookie(reply.token, secure));
+        res.set(http::field::set_cookie, web::participant_set_cookie(reply.token, secure, ctx.path_prefix));
     }
     return res;
 }
@@ -64,9 +65,9 @@ flow::ReplyFn replier(const net::ServerContext& ctx, const web::Request& req, we
     shell->keep_alive(req.keep_alive());
     const bool secure = secure_request(req);
     // The context (and its study) outlives every request.
-    const study::Study* study = &ctx.study;
-    return [shell, secure, study, respond = std::move(respond)](flow::Reply reply) {
-        respond(answer(*shell, std::move(reply), secure, *study));
+    const net::ServerContext* context = &ctx;
+    return [shell, secure, context, respond = std::move(respond)](flow::Reply reply) {
+        respond(answer(*shell, std::move(reply), secure, *context));
     };
 }
 

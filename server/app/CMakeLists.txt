@@ -1,11 +1,13 @@
 # server/app: the clicker subcommands.
 target_sources(clicker_server_core PRIVATE
   admin_command.cpp
+  backup_command.cpp
   check_command.cpp
   commands.cpp
   resource_paths.cpp
   serve_command.cpp
   export_command.cpp
+  health_command.cpp
   replay_burlap_command.cpp
   simulate_command.cpp
 )

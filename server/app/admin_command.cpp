@@ -5,6 +5,7 @@
 #include "server/auth/password_hash.hpp"
 #include "server/auth/researcher_accounts.hpp"
 #include "server/storage/database.hpp"
+#include "server/storage/file_owner.hpp"
 
 #include <SQLiteCpp/Database.h>
 #include <SQLiteCpp/Transaction.h>
@@ -86,9 +87,10 @@ int run_admin(const cli::ParsedArgs& args)
     if (!password) {
         return 2;
     }
+    const std::string db_file = args.get_or("db", "data/clicker.sqlite");
     try {
         const std::string hash = auth::hash_password(*password);
-        auto db = storage::open_database(args.get_or("db", "data/clicker.sqlite"), storage::Access::read_write);
+        auto db = storage::open_database(db_file, storage::Access::read_write);
         if (!db->tableExists("researchers")) {
             std::cerr << "clicker admin: this database has no researcher tables (schema too old)\n";
             return 1;
@@ -100,9 +102,13 @@ int run_admin(const cli::ParsedArgs& args)
         auth::add_researcher(*db, name, hash, now);
         tx.commit();
     } catch (const std::exception& e) {
+        storage::give_to_folder_owner(db_file);
         std::cerr << "clicker admin: " << e.what() << "\n";
         return 1;
     }
+    // Run with sudo, the file (or its -wal, -shm, folder) would be root's,
+    // and the service user could no longer save anything.
+    storage::give_to_folder_owner(db_file);
     std::cout << "researcher '" << name << "' added\n";
     return 0;
 }

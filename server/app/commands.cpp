@@ -8,7 +8,8 @@ namespace clicker::app {
 const std::vector<Command>& all_commands()
 {
     static const std::vector<Command> commands{serve_command(), check_command(), export_command(), replay_burlap_command(),
-                                                admin_command(), simulate_command()};
+                                                admin_command(), simulate_command(), backup_command(),
+                                                health_command()};
     return commands;
 }
 

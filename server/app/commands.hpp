@@ -30,5 +30,7 @@ Command replay_burlap_command();
 Command check_command();
 Command admin_command();
 Command simulate_command();
+Command backup_command();
+Command health_command();
 
 } // namespace clicker::app

@@ -6,6 +6,7 @@
 #include "server/export/study_export.hpp"
 #include "server/export/study_targets.hpp"
 #include "server/export/table_export.hpp"
+#include "server/storage/file_owner.hpp"
 #include "server/study/study.hpp"
 
 #include <unistd.h>
@@ -75,9 +76,11 @@ int run_export(const cli::ParsedArgs& args)
             std::cout << table.file.string() << ": " << table.rows << " rows\n";
         }
     } catch (const std::exception& e) {
+        storage::give_to_folder_owner(*db);
         std::cerr << "\nclicker export: " << e.what() << "\n";
         return 1;
     }
+    storage::give_to_folder_owner(*db); // a root run may have made its -shm
     return 0;
 }
 

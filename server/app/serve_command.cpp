@@ -5,17 +5,22 @@
 #include "server/flow/flow_engine.hpp"
 #include "server/language/language_gateway.hpp"
 #include "server/http/router.hpp"
+#include "server/monitoring/metrics_listener.hpp"
+#include "server/monitoring/server_metrics.hpp"
 #include "server/net/listener.hpp"
 #include "server/net/server_context.hpp"
 #include "server/practice/practice_routes.hpp"
 #include "server/researcher/researcher_area.hpp"
 #include "server/researcher/researcher_routes.hpp"
 #include "server/storage/database.hpp"
+#include "server/storage/database_lock.hpp"
 #include "server/storage/writer.hpp"
 #include "server/study/study.hpp"
 
 #include <SQLiteCpp/Database.h>
 #include <spdlog/spdlog.h>
+
+#include <unistd.h>
 
 #include <charconv>
 #include <iostream>
@@ -64,6 +69,26 @@ std::optional<int> parse_threads(const std::string& text)
     return value;
 }
 
+// "/s/study" -> "/s/study/"; nullopt unless an absolute path of URL-safe
+// characters (it goes into Set-Cookie's Path).
+std::optional<std::string> parse_path_prefix(const std::string& text)
+{
+    if (text.empty() || text.front() != '/' || text.find("//") != std::string::npos ||
+        text.find("/../") != std::string::npos ||
+        text.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-._~/") !=
+            std::string::npos) {
+        return std::nullopt;
+    }
+    return text.back() == '/' ? text : text + "/";
+}
+
+std::string url_of(const net::tcp::endpoint& bound)
+{
+    const std::string host =
+        bound.address().is_v6() ? "[" + bound.address().to_string() + "]" : bound.address().to_string();
+    return "http://" + host + ":" + std::to_string(bound.port());
+}
+
 int serve(const cli::ParsedArgs& args)
 {
     const auto root = find_resource_root();
@@ -75,6 +100,18 @@ int serve(const cli::ParsedArgs& args)
     const auto threads = parse_threads(args.get_or("threads", "2"));
     if (!threads) {
         std::cerr << "clicker serve: --threads must be a whole number from 1 to 64\n";
+        return 2;
+    }
+    const auto metrics_listen =
+        args.has("metrics-listen") ? parse_listen(*args.get("metrics-listen")) : std::optional<ListenAddress>();
+    if (args.has("metrics-listen") && !metrics_listen) {
+        std::cerr << "clicker serve: --metrics-listen must be HOST:PORT, e.g. 127.0.0.1:9100\n";
+        return 2;
+    }
+    const auto path_prefix = parse_path_prefix(args.get_or("path-prefix", "/"));
+    if (!path_prefix) {
+        std::cerr
+            << "clicker serve: --path-prefix must be a path such as /s/need-for-speed/ (letters, digits, - . _ ~ /)\n";
         return 2;
     }
     if (!root && (!args.has("web") || !args.has("study"))) {
@@ -101,6 +138,22 @@ int serve(const cli::ParsedArgs& args)
         return 2;
     }
 
+    // Refuse now, in one line, what would otherwise fail at the first
+    // participant's answer ("could not save") or corrupt the flow state.
+    if (const std::string problem = storage::write_access_problem(db_file); !problem.empty()) {
+        std::cerr << "clicker serve: cannot serve " << db_file.string() << ": " << problem << "\n";
+        return 1;
+    }
+    std::string lock_problem;
+    auto lock = storage::DatabaseLock::acquire(db_file,
+                                               "pid " + std::to_string(::getpid()) + ", clicker serve --listen " +
+                                                   args.get_or("listen", "127.0.0.1:8080"),
+                                               lock_problem);
+    if (!lock) {
+        std::cerr << "clicker serve: " << lock_problem << "\n";
+        return 1;
+    }
+
     // Declared before the context: the training sessions it holds own timers
     // and sockets of this io_context, so they must go first. (The other way
     // round, a session still in its reconnect grace period at shutdown
@@ -110,6 +163,7 @@ int serve(const cli::ParsedArgs& args)
     net::ServerContext context;
     context.web_root = web_root;
     context.db_file = db_file;
+    context.path_prefix = *path_prefix;
     context.study = std::move(*loaded.study);
     std::unique_ptr<storage::Writer> writer;
     try {
@@ -148,16 +202,33 @@ int serve(const cli::ParsedArgs& args)
                   << "\n";
         return 1;
     }
+    std::shared_ptr<monitoring::MetricsListener> metrics;
+    if (metrics_listen) {
+        try {
+            metrics = std::make_shared<monitoring::MetricsListener>(
+                ioc, net::tcp::endpoint(net::asio::ip::make_address(metrics_listen->host), metrics_listen->port),
+                [&context] { return monitoring::server_metrics(context); });
+        } catch (const std::exception& e) {
+            std::cerr << "clicker serve: cannot listen on " << *args.get("metrics-listen")
+                      << " for /metrics: " << e.what() << "\n";
+            return 1;
+        }
+        metrics->run();
+    }
     listener->run();
 
-    const auto bound = listener->local_endpoint();
-    const std::string host = bound.address().is_v6() ? "[" + bound.address().to_string() + "]" : bound.address().to_string();
-    const std::string base = "http://" + host + ":" + std::to_string(bound.port());
+    const std::string base = url_of(listener->local_endpoint());
     std::cout << "clicker " << CLICKER_VERSION << " serving study '" << context.study.name << "'\n"
               << "  participant URL: " << base << "/\n"
               << "  researcher URL:  " << base << "/researcher/\n"
-              << "  health:          " << base << "/healthz\n"
-              << "  database:        " << std::filesystem::absolute(db_file).string() << "\n"
+              << "  health:          " << base << "/healthz\n";
+    if (metrics) {
+        std::cout << "  metrics:         " << url_of(metrics->local_endpoint()) << "/metrics\n";
+    }
+    if (context.path_prefix != "/") {
+        std::cout << "  path prefix:     " << context.path_prefix << " (what browsers see before these paths)\n";
+    }
+    std::cout << "  database:        " << std::filesystem::absolute(db_file).string() << "\n"
               << "listening on " << base << "/" << std::endl;
 
     net::asio::signal_set signals(ioc, SIGINT, SIGTERM);
@@ -195,6 +266,11 @@ Command serve_command()
                 {"listen", "HOST:PORT", "the address to listen on; port 0 picks a free port (default: 127.0.0.1:8080)"},
                 {"web", "DIR", "the static front end (default: the shipped web/)"},
                 {"threads", "N", "I/O threads (default: 2)"},
+                {"metrics-listen", "HOST:PORT",
+                 "serve GET /metrics (Prometheus text) on this separate address, e.g. 127.0.0.1:9100 (default: off)"},
+                {"path-prefix", "PATH",
+                 "the path browsers see in front of this server's paths when a proxy strips it, e.g. "
+                 "/s/need-for-speed/ (scopes the cookies; default: /)"},
             },
             {},
             {}},

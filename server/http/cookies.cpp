@@ -57,12 +57,14 @@ std::optional<std::string> cookie_value(std::string_view header, std::string_vie
     return std::nullopt;
 }
 
-std::string participant_set_cookie(std::string_view token, bool secure)
+std::string participant_set_cookie(std::string_view token, bool secure, std::string_view path)
 {
     std::string out(participant_cookie);
     out += '=';
     out += token;
-    out += "; Path=/; HttpOnly; SameSite=Lax";
+    out += "; Path=";
+    out += path;
+    out += "; HttpOnly; SameSite=Lax";
     if (secure) {
         out += "; Secure";
     }

@@ -1,7 +1,7 @@
 #pragma once
 // Reading and writing the participant's cookie. The participant's opaque
 // token lives in `clicker_participant` (HttpOnly, SameSite=Lax so the panel's
-// top-level redirect GET carries it, Path=/, Secure over TLS).
+// top-level redirect GET carries it, Path=/ or the path prefix, Secure over TLS).
 
 #include <optional>
 #include <string>
@@ -18,7 +18,8 @@ inline constexpr std::string_view participant_cookie = "clicker_participant";
 [[nodiscard]] std::optional<std::string> cookie_value(std::string_view cookie_header, std::string_view name);
 
 // A Set-Cookie value for the participant token. `secure` adds Secure (the
-// request came over TLS or X-Forwarded-Proto: https).
-[[nodiscard]] std::string participant_set_cookie(std::string_view token, bool secure);
+// request came over TLS or X-Forwarded-Proto: https); `path` is the server's
+// path prefix (serve --path-prefix), so studies behind one host keep apart.
+[[nodiscard]] std::string participant_set_cookie(std::string_view token, bool secure, std::string_view path = "/");
 
 } // namespace clicker::web

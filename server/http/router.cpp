@@ -76,6 +76,7 @@ void handle_request(net::ServerContext& context, Request&& request, Respond resp
 {
     const unsigned version = request.version();
     const bool keep_alive = request.keep_alive();
+    context.counters.http_requests.fetch_add(1, std::memory_order_relaxed);
     try {
         bool path_known = false;
         const std::string path(path_of(request.target()));

@@ -28,6 +28,7 @@ class TrainingGateway;
 namespace clicker::net {
 
 struct ServerCounters {
+    std::atomic<std::int64_t> http_requests{0}; // answered by web::handle_request (WebSocket upgrades not)
     std::atomic<std::int64_t> open_connections{0};
     std::atomic<std::int64_t> sessions_started{0};
     std::atomic<std::int64_t> messages_rejected{0};
@@ -37,6 +38,10 @@ struct ServerCounters {
 struct ServerContext {
     std::filesystem::path web_root; // canonical
     std::filesystem::path db_file;
+    // The path the browser sees in front of this server's own paths when a
+    // proxy strips it (serve --path-prefix, e.g. "/s/need-for-speed/");
+    // cookies are scoped to it, so studies behind one host keep apart.
+    std::string path_prefix = "/";
     study::Study study;
     storage::Writer* writer = nullptr;
     flow::TrainingGateway* training_gateway = nullptr; // the study engine's flow (set by clicker serve)

@@ -2,6 +2,7 @@
 
 #include "learner/sokoban/raza_layout.hpp"
 #include "learner/sokoban/world.hpp"
+#include "server/study/unknown_keys.hpp"
 
 #include <set>
 #include <stdexcept>
@@ -117,6 +118,16 @@ std::optional<PracticeKind> practice_kind(std::string_view phase_type)
 
 std::string_view method_name(PracticeMethod method) { return method == PracticeMethod::sfra ? "sfra" : "sfaa"; }
 
+const std::set<std::string>& practice_label_keys()
+{
+    static const std::set<std::string> keys{
+        "start",         "continue",   "north",    "south",       "east",    "west",   "wins",
+        "losses",        "of",         "won",      "lost",        "blocked", "reward", "punish",
+        "streak",        "correct",    "wrong",    "agent_moved", "suggest", "rate",   "control_keys",
+        "feedback_keys", "focus_hint", "retrying", "passed",      "failed",  "board"};
+    return keys;
+}
+
 PracticeBlockParse parse_practice_block(PracticeKind kind, const json& block, const std::string& json_path)
 {
     Errors e{json_path, {}};
@@ -128,10 +139,11 @@ PracticeBlockParse parse_practice_block(PracticeKind kind, const json& block, co
     const std::set<std::string> feedback{"method", "required_streak", "sequence_length", "sequence_seed", "retry_text",
                                          "keys"};
     for (const auto& [key, value] : block.items()) {
-        const auto& own = kind == PracticeKind::control ? control : feedback;
-        if (!common.count(key) && !own.count(key)) {
-            e.fail(key, std::string("unknown field of a ") +
-                            (kind == PracticeKind::control ? "practice_control" : "practice_feedback") + " block");
+        std::set<std::string> known = kind == PracticeKind::control ? control : feedback;
+        known.insert(common.begin(), common.end());
+        if (!known.count(key) && !study::is_comment_key(key)) {
+            e.fail(key, study::unknown_key_message(key, known) + " (in a " +
+                            (kind == PracticeKind::control ? "practice_control" : "practice_feedback") + " block)");
         }
     }
     const auto domain = block.find("domain");
@@ -143,6 +155,11 @@ PracticeBlockParse parse_practice_block(PracticeKind kind, const json& block, co
     b.layout = layout_of(block, e);
     b.passed_text = text_file(block, "passed_text", e);
     b.labels = string_map(block, "labels", e);
+    for (const auto& [name, value] : b.labels.items()) {
+        if (!practice_label_keys().count(name) && !study::is_comment_key(name)) {
+            e.fail("labels/" + name, study::unknown_key_message(name, practice_label_keys()));
+        }
+    }
     if (kind == PracticeKind::control) {
         b.wins = integer_in(block, "wins", 0, 20, 2, e);
         b.losses = integer_in(block, "losses", 0, 20, 2, e);

@@ -17,6 +17,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <set>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -59,5 +60,9 @@ struct PracticeBlockParse {
 // `json_path` prefixes every error's path (e.g. "/phases/3/block").
 [[nodiscard]] PracticeBlockParse parse_practice_block(PracticeKind kind, const nlohmann::json& block,
                                                       const std::string& json_path);
+
+// The words a practice block's "labels" may set: the practice page's
+// (web/js/practice/practice_phase.js, DEFAULT_LABELS; a test compares them).
+[[nodiscard]] const std::set<std::string>& practice_label_keys();
 
 } // namespace clicker::practice

@@ -69,23 +69,26 @@ std::string client_address(const web::Request& request)
     return peer.empty() ? std::string("unknown") : peer;
 }
 
-std::string session_set_cookie(std::string_view token, bool secure)
+std::string session_set_cookie(std::string_view token, bool secure, std::string_view path)
 {
     std::string out(researcher_cookie);
     out += '=';
     out += token;
-    out += "; Path=/; Max-Age=" + std::to_string(auth::SignInSessions::lifetime_us / 1000000) +
-           "; HttpOnly; SameSite=Strict";
+    out += "; Path=";
+    out += path;
+    out += "; Max-Age=" + std::to_string(auth::SignInSessions::lifetime_us / 1000000) + "; HttpOnly; SameSite=Strict";
     if (secure) {
         out += "; Secure";
     }
     return out;
 }
 
-std::string session_clear_cookie(bool secure)
+std::string session_clear_cookie(bool secure, std::string_view path)
 {
     std::string out(researcher_cookie);
-    out += "=; Path=/; Max-Age=0; HttpOnly; SameSite=Strict";
+    out += "=; Path=";
+    out += path;
+    out += "; Max-Age=0; HttpOnly; SameSite=Strict";
     if (secure) {
         out += "; Secure";
     }

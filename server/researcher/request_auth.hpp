@@ -39,7 +39,8 @@ inline constexpr std::string_view csrf_header = "X-CSRF-Token";
 // is the local reverse proxy, the last X-Forwarded-For entry it appended.
 [[nodiscard]] std::string client_address(const web::Request& request);
 
-[[nodiscard]] std::string session_set_cookie(std::string_view token, bool secure);
-[[nodiscard]] std::string session_clear_cookie(bool secure);
+// `path`: the server's path prefix (serve --path-prefix).
+[[nodiscard]] std::string session_set_cookie(std::string_view token, bool secure, std::string_view path = "/");
+[[nodiscard]] std::string session_clear_cookie(bool secure, std::string_view path = "/");
 
 } // namespace clicker::researcher

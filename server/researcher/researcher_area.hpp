@@ -46,6 +46,7 @@ struct ResearcherArea {
     std::filesystem::path web_root; // canonical
     const study::Study* study = nullptr; // the served study (ServerContext owns it)
     storage::Writer* writer = nullptr;
+    std::string cookie_path = "/"; // the server's path prefix (serve --path-prefix)
     auth::SignInSessions sessions;
     auth::SignInLimiter limiter;
     ExportJobs jobs;

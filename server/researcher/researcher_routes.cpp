@@ -128,7 +128,7 @@ void sign_in(const Area& area, RequestPtr req, Respond respond)
             spdlog::info("researcher '{}' signed in", issued->session.researcher);
             auto res = json_answer(*req, http::status::ok,
                                    {{"researcher", issued->session.researcher}, {"csrf_token", issued->session.csrf_token}});
-            res.set(http::field::set_cookie, session_set_cookie(issued->token, secure));
+            res.set(http::field::set_cookie, session_set_cookie(issued->token, secure, area->cookie_path));
             respond(std::move(res));
         }});
     if (!queued) {
@@ -146,18 +146,18 @@ void sign_out(const Area& area, const Request& req, const auth::SignInSession& s
     const bool secure = over_tls(req);
     const bool queued = area->writer->submit(storage::WriteJob{
         [hash](SQLite::Database& db) { auth::end_session(db, hash, now_us()); },
-        [respond, version, keep_alive, secure](bool ok, const std::string& error) {
+        [respond, version, keep_alive, secure, path = area->cookie_path](bool ok, const std::string& error) {
             if (!ok) {
                 spdlog::error("ending a sign-in session failed: {}", error);
             }
             auto res = web::text_response(http::status::ok, version, keep_alive, "{\"signed_out\":true}\n",
                                           "application/json");
-            res.set(http::field::set_cookie, session_clear_cookie(secure));
+            res.set(http::field::set_cookie, session_clear_cookie(secure, path));
             respond(std::move(res));
         }});
     if (!queued) {
         auto res = web::text_response(http::status::ok, version, keep_alive, "{\"signed_out\":true}\n", "application/json");
-        res.set(http::field::set_cookie, session_clear_cookie(secure));
+        res.set(http::field::set_cookie, session_clear_cookie(secure, area->cookie_path));
         respond(std::move(res));
     }
 }
@@ -252,6 +252,7 @@ std::shared_ptr<ResearcherArea> add_researcher_routes(net::ServerContext& contex
     area->web_root = context.web_root;
     area->study = &context.study;
     area->writer = context.writer;
+    area->cookie_path = context.path_prefix;
     load_sessions(*area);
 
     auto& routes = context.routes;

@@ -42,6 +42,7 @@ bool Writer::submit(WriteJob job)
     {
         std::lock_guard lock(mutex_);
         if (stopping_ || queue_.size() >= capacity_) {
+            ++stats_.rejected_jobs;
             return false;
         }
         if (route_.hold && job.done && job.awaited) {
@@ -173,11 +174,15 @@ void Writer::run_in_savepoints(std::deque<WriteJob>& batch)
     }
 }
 
-void Writer::record(const std::vector<std::pair<WriteJob*, std::string>>& outcomes, std::size_t transactions)
+void Writer::record(const std::vector<std::pair<WriteJob*, std::string>>& outcomes, std::size_t transactions,
+                    std::int64_t took_us)
 {
     {
         std::lock_guard lock(mutex_);
         stats_.transactions += transactions;
+        if (took_us >= 0) {
+            stats_.commit_latency.add(took_us);
+        }
         std::size_t failed = 0;
         for (const auto& outcome : outcomes) {
             failed += outcome.second.empty() ? 0 : 1;
@@ -256,6 +261,7 @@ void Writer::run_batch(std::deque<WriteJob>& batch)
     std::vector<std::pair<WriteJob*, std::string>> outcomes; // error text empty = ok
     outcomes.reserve(batch.size());
     const StatementCacheScope use_cache(*statements_);
+    const auto began = std::chrono::steady_clock::now();
     bool batch_ok = true;
     try {
         SQLite::Transaction tx(*db_);
@@ -283,7 +289,8 @@ void Writer::run_batch(std::deque<WriteJob>& batch)
             }
         }
     }
-    record(outcomes, batch_ok ? 1 : batch.size());
+    const auto took = std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - began);
+    record(outcomes, batch_ok ? 1 : batch.size(), took.count());
 }
 
 } // namespace clicker::storage

@@ -12,6 +12,7 @@
 // Hundreds of thousands of one-row commits were most of a simulation's wall
 // time, and nothing else reads the file meanwhile.
 
+#include "server/storage/commit_latency.hpp"
 #include "server/storage/prepared_statement.hpp"
 
 #include <atomic>
@@ -55,8 +56,10 @@ struct CompletionRoute {
 struct WriterStats {
     std::size_t committed_jobs = 0;
     std::size_t failed_jobs = 0;
+    std::size_t rejected_jobs = 0; // submit() refused: the queue was full or the writer stopped
     std::size_t transactions = 0;
     std::size_t queued = 0;
+    CommitLatency commit_latency; // per batch transaction (Commit::per_batch only)
 };
 
 class Writer {
@@ -91,7 +94,9 @@ private:
     void run();
     void run_batch(std::deque<WriteJob>& batch);
     void run_in_savepoints(std::deque<WriteJob>& batch);
-    void record(const std::vector<std::pair<WriteJob*, std::string>>& outcomes, std::size_t transactions);
+    // took_us: the batch's time from BEGIN to its last COMMIT; negative: not measured.
+    void record(const std::vector<std::pair<WriteJob*, std::string>>& outcomes, std::size_t transactions,
+                std::int64_t took_us = -1);
     void commit_open_transaction();
 
     std::unique_ptr<SQLite::Database> db_;

@@ -1,10 +1,13 @@
 # server/study: study definitions (format, design, resolution of a participant's flow).
 target_sources(clicker_server_core PRIVATE
+  checker.cpp
   design.cpp
   flow_resolver.cpp
+  launch_check.cpp
   phase_check.cpp
   rich_text.cpp
   study.cpp
   study_summary.cpp
   substitution.cpp
+  unknown_keys.cpp
 )

@@ -1,11 +1,17 @@
 #pragma once
 // Collects StudyErrors while reading study.json: typed field access that
-// names the JSON pointer of anything missing or of the wrong type.
+// names the JSON pointer of anything missing or of the wrong type. It also
+// remembers which keys of each object were looked up, so every key nothing
+// looked up is reported as unknown (a typo: "titel", "prolifc") without a
+// list of allowed keys per object beside the code that reads them.
 
 #include "server/study/study_error.hpp"
 
 #include <nlohmann/json.hpp>
 
+#include <initializer_list>
+#include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -24,6 +30,7 @@ public:
     const nlohmann::json* field(const nlohmann::json& obj, const std::string& path, const std::string& key, Kind kind,
                                 const std::string& expected, bool required = true)
     {
+        looked_up(obj, path, key);
         const std::string here = path + "/" + key;
         const auto it = obj.find(key);
         if (it == obj.end()) {
@@ -46,6 +53,28 @@ public:
         return v ? v->get<std::string>() : fallback;
     }
 
+    // Keys of `obj` (at `path`) that code other than the checker reads (the
+    // flow engine, the pages), so they are not unknown.
+    void known(const nlohmann::json& obj, const std::string& path, std::initializer_list<const char*> keys)
+    {
+        for (const char* key : keys) {
+            looked_up(obj, path, key);
+        }
+    }
+
+    // Takes over what another checker looked up (the per-cell phase checks).
+    void merge_keys(const Checker& other)
+    {
+        for (const auto& [path, keys] : other.keys_) {
+            auto& mine = keys_[path];
+            mine.present.insert(keys.present.begin(), keys.present.end());
+            mine.looked_up.insert(keys.looked_up.begin(), keys.looked_up.end());
+        }
+    }
+
+    // One error per key of a looked-into object that was never looked up.
+    [[nodiscard]] std::vector<StudyError> unknown_keys() const;
+
     static bool is(const nlohmann::json& v, Kind kind)
     {
         switch (kind) {
@@ -58,6 +87,26 @@ public:
         }
         return false;
     }
+
+private:
+    struct Keys {
+        std::set<std::string> present; // the object's keys
+        std::set<std::string> looked_up;
+    };
+
+    void looked_up(const nlohmann::json& obj, const std::string& path, const std::string& key)
+    {
+        auto& keys = keys_[path];
+        if (obj.is_object()) {
+            // Resolved per cell, one path may hold different keys ($select cases).
+            for (const auto& [k, v] : obj.items()) {
+                keys.present.insert(k);
+            }
+        }
+        keys.looked_up.insert(key);
+    }
+
+    std::map<std::string, Keys> keys_; // by the object's JSON pointer
 };
 
 } // namespace clicker::study

@@ -208,6 +208,7 @@ void check_phase(const ResolvedPhase& phase, const Study& study, Checker& c, std
         text_file(c, p, path, "text", true, files);
         c.field(p, path, "agree_label", Kind::string, "the agree button's label");
         c.field(p, path, "decline_label", Kind::string, "the decline button's label");
+        c.field(p, path, "title", Kind::string, "the page title", false);
     } else if (t == "instructions") {
         const json* pages = c.field(p, path, "pages", Kind::array, "a non-empty list of text files");
         if (pages) {
@@ -229,6 +230,11 @@ void check_phase(const ResolvedPhase& phase, const Study& study, Checker& c, std
         c.field(p, path, "question", Kind::string, "the question participants see");
         c.field(p, path, "required", Kind::boolean, "true or false", false);
         c.field(p, path, "title", Kind::string, "the page title");
+        if (const json* m = c.field(p, path, "max_length", Kind::integer, "a length from 1 to 20000", false)) {
+            if (m->get<std::int64_t>() < 1 || m->get<std::int64_t>() > 20000) {
+                c.fail(path + "/max_length", "expected a length from 1 to 20000");
+            }
+        }
     } else if (t == "colour_vision") {
         check_colour_vision(c, p, path);
         c.field(p, path, "title", Kind::string, "the page title");

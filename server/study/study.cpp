@@ -4,6 +4,7 @@
 #include "server/study/flow_resolver.hpp"
 #include "server/study/phase_check.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -260,6 +261,7 @@ void check_structure(Checker& c, const json& phases, const std::string& path, co
             continue;
         }
         const json* type = c.field(p, here, "type", Kind::string, "a phase type");
+        c.field(p, here, "id", Kind::string, "the phase's id (stored with its results)", false);
         if (!type) {
             continue;
         }
@@ -281,126 +283,11 @@ void check_structure(Checker& c, const json& phases, const std::string& path, co
     }
 }
 
-} // namespace
-
-bool is_training_phase_type(const std::string& type)
+// Resolves the flow of every cell (two seeds, so random orders differ) and
+// checks each resolved phase: a reference valid in one condition only is
+// caught. Errors are reported once per path and message.
+void check_flows(Checker& c, Study& study, std::set<std::string>& files)
 {
-    return type == "training" || type == "tutorial" || type == "verification" || type == "practice_control" ||
-           type == "practice_feedback";
-}
-
-bool is_known_phase_type(const std::string& type)
-{
-    return is_training_phase_type(type) || type == "consent" || type == "colour_vision" || type == "survey" ||
-           type == "instructions" || type == "prompt" || type == "completion";
-}
-
-const std::vector<std::string>& required_string_keys()
-{
-    static const std::vector<std::string> keys{
-        "continue", "required", "choose_one", "number_range", "too_long", "saving", "save_failed", "retry",
-        "loading", "code_label", "redirect_notice", "mturk_submit", "other_text_label", "errors_heading",
-        "training_unavailable", "preview_notice"};
-    return keys;
-}
-
-StudyLoad load_study(const std::filesystem::path& folder)
-{
-    Checker c;
-    const auto text = read_file(folder / "study.json");
-    if (!text) {
-        return {std::nullopt, {{"", "cannot read " + (folder / "study.json").string()}}};
-    }
-    const json doc = json::parse(*text, nullptr, false);
-    if (doc.is_discarded() || !doc.is_object()) {
-        return {std::nullopt, {{"", (folder / "study.json").string() + " is not a JSON object"}}};
-    }
-    Study study;
-    study.folder = folder;
-    study.resources.folder = folder;
-    if (const json* format = c.field(doc, "", "format", Kind::integer, "the format number 2")) {
-        if (format->get<std::int64_t>() != supported_format) {
-            c.fail("/format", "this clicker reads study format 2");
-        }
-    }
-    if (const json* name = c.field(doc, "", "name", Kind::string, "a name of lower-case letters, digits, '-' and '_'")) {
-        study.name = name->get<std::string>();
-        if (!valid_name(study.name)) {
-            c.fail("/name", "expected 1 to 64 lower-case letters, digits, '-' and '_'");
-        }
-    }
-    study.title = c.string_or(doc, "", "title", "the title participants see", "", true);
-    if (const json* t = c.field(doc, "", "timeout_minutes", Kind::integer, "minutes of inactivity before a participant is abandoned (5 to 1440)")) {
-        study.timeout_minutes = static_cast<int>(t->get<std::int64_t>());
-        if (study.timeout_minutes < 5 || study.timeout_minutes > 1440) {
-            c.fail("/timeout_minutes", "expected minutes from 5 to 1440");
-        }
-    }
-    if (const json* e = c.field(doc, "", "estimated_minutes", Kind::integer, "the expected duration in minutes")) {
-        study.estimated_minutes = static_cast<int>(e->get<std::int64_t>());
-    }
-    if (const json* file = c.field(doc, "", "environments", Kind::string, "a file name in the study folder", false)) {
-        try {
-            study.resources.environments = learner::cleanup::load_environments(folder / file->get<std::string>());
-        } catch (const std::exception& e) {
-            c.fail("/environments", e.what());
-        }
-    }
-    if (const json* res = c.field(doc, "", "resources", Kind::object, "an object of name: JSON file", false)) {
-        for (const auto& [name, file] : res->items()) {
-            const std::string here = "/resources/" + name;
-            if (!file.is_string() || !safe_relative(file.get<std::string>())) {
-                c.fail(here, "expected a JSON file in the study folder");
-                continue;
-            }
-            const auto content = read_file(folder / file.get<std::string>());
-            const json parsed = content ? json::parse(*content, nullptr, false) : json();
-            if (!content || parsed.is_discarded()) {
-                c.fail(here, "cannot read " + file.get<std::string>() + " as JSON");
-                continue;
-            }
-            study.resources.data_files[name] = parsed;
-        }
-    }
-    if (const json* strings = c.field(doc, "", "strings", Kind::object, "the shell's wording")) {
-        for (const auto& key : required_string_keys()) {
-            c.field(*strings, "/strings", key, Kind::string, "text participants see");
-        }
-        study.strings = *strings;
-    }
-    if (const json* scales = c.field(doc, "", "scales", Kind::object, "named Likert scales", false)) {
-        for (const auto& [name, points] : scales->items()) {
-            bool ok = points.is_array() && points.size() >= 2 && points.size() <= 11;
-            for (const auto& p : points) {
-                ok = ok && p.is_string();
-            }
-            if (!ok) {
-                c.fail("/scales/" + name, "expected a list of 2 to 11 point labels");
-            }
-        }
-        study.scales = *scales;
-    }
-    std::set<std::string> files;
-    load_recruitment(c, doc, study);
-    load_outcomes(c, doc, study, files);
-    load_design(c, doc, study);
-    load_bonuses(c, doc, study);
-    if (const json* phases = c.field(doc, "", "phases", Kind::array, "a non-empty list of phases")) {
-        study.phases = *phases;
-        check_structure(c, *phases, "/phases", study, 0);
-        if (phases->empty()) {
-            c.fail("/phases", "expected a non-empty list of phases");
-        } else if (!(*phases)[0].is_object() || (*phases)[0].value("type", "") != "consent") {
-            c.fail("/phases/0/type", "the first phase must be the consent (nothing is stored before it)");
-        }
-    }
-    if (!c.errors.empty()) {
-        return {std::nullopt, std::move(c.errors)};
-    }
-
-    // Resolve the flow of every cell (two seeds, so random orders differ) and
-    // check each resolved phase: a reference valid in one condition only is
-    // caught. Errors are reported once per path and message.
     study.cells = enumerate_cells(study.design);
     std::set<std::pair<std::string, std::string>> seen;
     auto add_unique = [&](std::vector<StudyError>& found) {
@@ -440,6 +327,7 @@ StudyLoad load_study(const std::filesystem::path& folder)
             }
             add_unique(found);
             add_unique(phase_checker.errors);
+            c.merge_keys(phase_checker);
         }
     }
     if (has_colour && !study.outcomes.count("screened_out")) {
@@ -448,6 +336,12 @@ StudyLoad load_study(const std::filesystem::path& folder)
     if (has_verification && !study.outcomes.count("excluded")) {
         c.fail("/outcomes/excluded", "missing; a verification phase needs the excluded outcome");
     }
+}
+
+// Reads every text file the study names into study.texts.
+void read_texts(Checker& c, Study& study, const std::set<std::string>& files)
+{
+    const auto& folder = study.folder;
     for (const auto& file : files) {
         if (!safe_relative(file)) {
             c.fail("/", "the text file '" + file + "' must be a relative path inside the study folder");
@@ -460,10 +354,166 @@ StudyLoad load_study(const std::filesystem::path& folder)
         }
         study.texts[file] = *content;
     }
-    if (!c.errors.empty()) {
-        return {std::nullopt, std::move(c.errors)};
+}
+
+} // namespace
+
+bool is_training_phase_type(const std::string& type)
+{
+    return type == "training" || type == "tutorial" || type == "verification" || type == "practice_control" ||
+           type == "practice_feedback";
+}
+
+bool is_known_phase_type(const std::string& type)
+{
+    return is_training_phase_type(type) || type == "consent" || type == "colour_vision" || type == "survey" ||
+           type == "instructions" || type == "prompt" || type == "completion";
+}
+
+const std::vector<std::string>& required_string_keys()
+{
+    static const std::vector<std::string> keys{
+        "continue", "required", "choose_one", "number_range", "too_long", "saving", "save_failed", "retry",
+        "loading", "code_label", "redirect_notice", "mturk_submit", "other_text_label", "errors_heading",
+        "training_unavailable", "preview_notice"};
+    return keys;
+}
+
+const std::vector<std::string>& optional_string_keys()
+{
+    // web/js/flow/strings.js has a generic fall-back for each (a test compares the two).
+    static const std::vector<std::string> keys{"back",         "next",           "optional",
+                                               "link_refused", "no_participant", "plate_of"};
+    return keys;
+}
+
+StudyLoad load_study(const std::filesystem::path& folder)
+{
+    Checker c;
+    const auto text = read_file(folder / "study.json");
+    if (!text) {
+        StudyLoad failed;
+        failed.errors.push_back({"", "cannot read " + (folder / "study.json").string()});
+        return failed;
     }
-    return {std::move(study), {}};
+    const json doc = json::parse(*text, nullptr, false);
+    if (doc.is_discarded() || !doc.is_object()) {
+        StudyLoad failed;
+        failed.errors.push_back({"", (folder / "study.json").string() + " is not a JSON object"});
+        return failed;
+    }
+    Study study;
+    study.folder = folder;
+    study.resources.folder = folder;
+    c.known(doc, "", {"$schema"}); // docs/study.schema.json, for editors
+    if (const json* format = c.field(doc, "", "format", Kind::integer, "the format number 2")) {
+        if (format->get<std::int64_t>() != supported_format) {
+            c.fail("/format", "this clicker reads study format 2");
+        }
+    }
+    if (const json* name = c.field(doc, "", "name", Kind::string, "a name of lower-case letters, digits, '-' and '_'")) {
+        study.name = name->get<std::string>();
+        if (!valid_name(study.name)) {
+            c.fail("/name", "expected 1 to 64 lower-case letters, digits, '-' and '_'");
+        }
+    }
+    study.title = c.string_or(doc, "", "title", "the title participants see", "", true);
+    if (const json* t = c.field(doc, "", "timeout_minutes", Kind::integer, "minutes of inactivity before a participant is abandoned (5 to 1440)")) {
+        study.timeout_minutes = static_cast<int>(t->get<std::int64_t>());
+        if (study.timeout_minutes < 5 || study.timeout_minutes > 1440) {
+            c.fail("/timeout_minutes", "expected minutes from 5 to 1440");
+        }
+    }
+    // Optional while drafting; clicker check --launch requires it.
+    if (const json* e = c.field(doc, "", "estimated_minutes", Kind::integer,
+                                "the expected duration in minutes (1 to 1440)", false)) {
+        study.estimated_minutes = static_cast<int>(e->get<std::int64_t>());
+        if (study.estimated_minutes < 1 || study.estimated_minutes > 1440) {
+            c.fail("/estimated_minutes", "expected minutes from 1 to 1440");
+        }
+    }
+    if (const json* file = c.field(doc, "", "environments", Kind::string, "a file name in the study folder", false)) {
+        try {
+            study.resources.environments = learner::cleanup::load_environments(folder / file->get<std::string>());
+        } catch (const std::exception& e) {
+            c.fail("/environments", e.what());
+        }
+    }
+    if (const json* res = c.field(doc, "", "resources", Kind::object, "an object of name: JSON file", false)) {
+        for (const auto& [name, file] : res->items()) {
+            const std::string here = "/resources/" + name;
+            if (!file.is_string() || !safe_relative(file.get<std::string>())) {
+                c.fail(here, "expected a JSON file in the study folder");
+                continue;
+            }
+            const auto content = read_file(folder / file.get<std::string>());
+            const json parsed = content ? json::parse(*content, nullptr, false) : json();
+            if (!content || parsed.is_discarded()) {
+                c.fail(here, "cannot read " + file.get<std::string>() + " as JSON");
+                continue;
+            }
+            study.resources.data_files[name] = parsed;
+        }
+    }
+    if (const json* strings = c.field(doc, "", "strings", Kind::object, "the shell's wording")) {
+        for (const auto& key : required_string_keys()) {
+            c.field(*strings, "/strings", key, Kind::string, "text participants see");
+        }
+        for (const auto& key : optional_string_keys()) {
+            c.field(*strings, "/strings", key, Kind::string, "text participants see", false);
+        }
+        study.strings = *strings;
+    }
+    if (const json* scales = c.field(doc, "", "scales", Kind::object, "named Likert scales", false)) {
+        for (const auto& [name, points] : scales->items()) {
+            bool ok = points.is_array() && points.size() >= 2 && points.size() <= 11;
+            for (const auto& p : points) {
+                ok = ok && p.is_string();
+            }
+            if (!ok) {
+                c.fail("/scales/" + name, "expected a list of 2 to 11 point labels");
+            }
+        }
+        study.scales = *scales;
+    }
+    std::set<std::string> files;
+    load_recruitment(c, doc, study);
+    load_outcomes(c, doc, study, files);
+    load_design(c, doc, study);
+    load_bonuses(c, doc, study);
+    if (const json* phases = c.field(doc, "", "phases", Kind::array, "a non-empty list of phases")) {
+        study.phases = *phases;
+        check_structure(c, *phases, "/phases", study, 0);
+        if (phases->empty()) {
+            c.fail("/phases", "expected a non-empty list of phases");
+        } else if (!(*phases)[0].is_object() || (*phases)[0].value("type", "") != "consent") {
+            c.fail("/phases/0/type", "the first phase must be the consent (nothing is stored before it)");
+        }
+    }
+    // Every error in one run: the phases are resolved and checked unless the
+    // design or the phases' own structure is broken (a flow cannot be
+    // resolved then); typos, missing fields and texts are all reported.
+    const bool resolvable = std::none_of(c.errors.begin(), c.errors.end(), [](const StudyError& e) {
+        return e.path.rfind("/design", 0) == 0 || e.path.rfind("/phases", 0) == 0;
+    });
+    if (resolvable) {
+        check_flows(c, study, files);
+    }
+    read_texts(c, study, files);
+    for (auto& e : c.unknown_keys()) {
+        // Unresolved phases were looked into for their structure only.
+        if (resolvable || e.path.rfind("/phases", 0) != 0) {
+            c.fail(std::move(e.path), std::move(e.message));
+        }
+    }
+    StudyLoad out;
+    if (!c.errors.empty()) {
+        out.errors = std::move(c.errors);
+        out.draft = std::move(study);
+        return out;
+    }
+    out.study = std::move(study);
+    return out;
 }
 
 } // namespace clicker::study

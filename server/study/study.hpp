@@ -75,6 +75,9 @@ struct Study {
 struct StudyLoad {
     std::optional<Study> study;
     std::vector<StudyError> errors; // empty when study is set
+    // With errors: as much of the study as was read (its texts among it),
+    // for checks that still make sense (clicker check --launch).
+    std::optional<Study> draft;
 };
 
 // Never throws: every problem becomes a StudyError.
@@ -85,7 +88,9 @@ struct StudyLoad {
 [[nodiscard]] bool is_known_phase_type(const std::string& type);
 [[nodiscard]] bool is_training_phase_type(const std::string& type);
 
-// The keys "strings" must define (the wording of the participant shell).
+// The keys "strings" must define (the wording of the participant shell),
+// and those it may define (the shell has a generic fall-back for each).
 [[nodiscard]] const std::vector<std::string>& required_string_keys();
+[[nodiscard]] const std::vector<std::string>& optional_string_keys();
 
 } // namespace clicker::study

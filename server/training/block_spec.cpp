@@ -1,6 +1,7 @@
 #include "server/training/block_spec.hpp"
 
 #include "learner/cleanup/cleanup_world.hpp"
+#include "server/study/unknown_keys.hpp"
 
 #include <cmath>
 #include <set>
@@ -103,8 +104,8 @@ public:
     void unknown_keys(const json& obj, const std::set<std::string>& known) const
     {
         for (const auto& [key, value] : obj.items()) {
-            if (!known.contains(key)) {
-                fail(key, "unknown field (a typo?)");
+            if (!known.contains(key) && !study::is_comment_key(key)) {
+                fail(key, study::unknown_key_message(key, known));
             }
         }
     }
@@ -315,6 +316,15 @@ void parse_speed(const Reader& outer, const json& obj, learner::speed::SpeedMode
 
 } // namespace
 
+const std::set<std::string>& block_label_keys()
+{
+    static const std::set<std::string> keys{
+        "reward", "punish", "finish",     "reward_sent",     "punish_sent", "finish_sent", "up",        "down",
+        "left",   "right",  "suggest",    "suggestion_sent", "keys",        "paused",      "continue",  "block",
+        "of",     "step",   "connecting", "reconnecting",    "ended",       "focus_hint",  "round_win", "round_loss"};
+    return keys;
+}
+
 const char* domain_name(Domain d)
 {
     switch (d) {
@@ -441,7 +451,9 @@ BlockParse parse_block(const json& block, const std::string& json_path)
     spec.resume_grace_s = r.whole(block, "resume_grace_s", 5, 3600).value_or(120);
     if (const json* l = r.object(block, "labels", false)) {
         for (const auto& [key, value] : l->items()) {
-            if (!value.is_string()) {
+            if (!block_label_keys().contains(key) && !study::is_comment_key(key)) {
+                r.fail("labels/" + key, study::unknown_key_message(key, block_label_keys()));
+            } else if (!value.is_string()) {
                 r.fail("labels/" + key, "expected a string");
             }
         }

@@ -11,6 +11,7 @@
 
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -95,6 +96,10 @@ struct BlockParse {
 // Checks the shape of one block object; `json_path` is where it sits in the
 // study file (e.g. "/phases/4/block") and prefixes every error path.
 [[nodiscard]] BlockParse parse_block(const nlohmann::json& block, const std::string& json_path);
+
+// The words a block's "labels" may set: the training page's
+// (web/js/training/training_phase.js, DEFAULT_LABELS; a test compares them).
+[[nodiscard]] const std::set<std::string>& block_label_keys();
 
 [[nodiscard]] const char* domain_name(Domain d);
 [[nodiscard]] const char* learner_kind_name(LearnerKind k);

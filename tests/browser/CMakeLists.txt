@@ -21,6 +21,7 @@ foreach(name
     training_resume
     practice
     shipped_studies
+    path_prefix
     )
   add_test(NAME browser_${name}
     COMMAND ${NODE_EXECUTABLE} --test ${CMAKE_CURRENT_SOURCE_DIR}/${name}.test.js)

@@ -17,7 +17,7 @@ clicker_add_test(NAME integration_test
 add_dependencies(integration_test clicker)
 
 # Each area may keep its own integration tests in a subfolder (link clicker_test_support).
-foreach(area export flow participants practice session training researcher simulate studies)
+foreach(area export flow operations participants practice session training researcher simulate studies)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

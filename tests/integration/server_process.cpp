@@ -19,8 +19,9 @@ using tcp = asio::ip::tcp;
 
 namespace {
 
-// fork + exec with stdout (and stderr) on a pipe; returns the pid and the read end.
-std::pair<pid_t, int> spawn(const std::vector<std::string>& args)
+// fork + exec with stdout (and stderr) on a pipe; returns the pid and the
+// read end. `stdin_fd`: the child's stdin (-1: inherited).
+std::pair<pid_t, int> spawn(const std::vector<std::string>& args, int stdin_fd = -1)
 {
     int fds[2];
     if (::pipe(fds) != 0) {
@@ -28,6 +29,10 @@ std::pair<pid_t, int> spawn(const std::vector<std::string>& args)
     }
     const pid_t pid = ::fork();
     if (pid == 0) {
+        if (stdin_fd >= 0) {
+            ::dup2(stdin_fd, STDIN_FILENO);
+            ::close(stdin_fd);
+        }
         ::dup2(fds[1], STDOUT_FILENO);
         ::dup2(fds[1], STDERR_FILENO);
         ::close(fds[0]);
@@ -58,10 +63,12 @@ std::filesystem::path temp_dir(const std::string& tag)
     return dir;
 }
 
-ServerProcess::ServerProcess(std::filesystem::path db_file, std::vector<std::string> extra_args, const std::string& listen)
+ServerProcess::ServerProcess(std::filesystem::path db_file, std::vector<std::string> extra_args,
+                             const std::string& listen, std::vector<std::string> launcher)
     : db_file_(std::move(db_file))
 {
-    std::vector<std::string> args{CLICKER_BINARY, "serve", "--listen", listen, "--db", db_file_.string()};
+    std::vector<std::string> args = std::move(launcher);
+    args.insert(args.end(), {CLICKER_BINARY, "serve", "--listen", listen, "--db", db_file_.string()});
     args.insert(args.end(), extra_args.begin(), extra_args.end());
     auto [pid, fd] = spawn(args);
     pid_ = pid;
@@ -75,6 +82,7 @@ ServerProcess::ServerProcess(std::filesystem::path db_file, std::vector<std::str
         const std::string marker = "listening on http://127.0.0.1:";
         if (auto at = text.find(marker); at != std::string::npos) {
             port_ = static_cast<unsigned short>(std::stoi(text.substr(at + marker.size())));
+            banner_ = seen;
             break;
         }
     }
@@ -120,7 +128,23 @@ CommandResult run_clicker(const std::vector<std::string>& args)
 {
     std::vector<std::string> argv{CLICKER_BINARY};
     argv.insert(argv.end(), args.begin(), args.end());
-    auto [pid, fd] = spawn(argv);
+    return run_program(argv);
+}
+
+CommandResult run_program(const std::vector<std::string>& argv, const std::string& input)
+{
+    int in[2] = {-1, -1};
+    if (!input.empty()) {
+        // Small inputs (a password line) fit the pipe's buffer: written before the child reads.
+        if (::pipe(in) != 0 || ::write(in[1], input.data(), input.size()) != static_cast<ssize_t>(input.size())) {
+            throw std::runtime_error("cannot pass stdin");
+        }
+        ::close(in[1]);
+    }
+    auto [pid, fd] = spawn(argv, in[0]);
+    if (in[0] >= 0) {
+        ::close(in[0]);
+    }
     CommandResult result;
     std::array<char, 4096> buf{};
     ssize_t n = 0;

@@ -19,14 +19,17 @@ class ServerProcess {
 public:
     // Starts the server and waits until it prints its address. `listen`: a
     // fixed address, to restart a server where its clients expect it.
+    // `launcher`: a command the server runs under (e.g. setpriv as another user).
     explicit ServerProcess(std::filesystem::path db_file, std::vector<std::string> extra_args = {},
-                           const std::string& listen = "127.0.0.1:0");
+                           const std::string& listen = "127.0.0.1:0", std::vector<std::string> launcher = {});
     ~ServerProcess();
     ServerProcess(const ServerProcess&) = delete;
     ServerProcess& operator=(const ServerProcess&) = delete;
 
     [[nodiscard]] unsigned short port() const { return port_; }
     [[nodiscard]] const std::filesystem::path& db_file() const { return db_file_; }
+    // What the server printed up to its "listening on" line.
+    [[nodiscard]] const std::string& banner() const { return banner_; }
     // Sends SIGTERM and waits; returns the exit status.
     int stop();
     // SIGKILL, as a crash or `kill -9` would: nothing is flushed or closed.
@@ -36,6 +39,7 @@ private:
     std::filesystem::path db_file_;
     pid_t pid_ = -1;
     unsigned short port_ = 0;
+    std::string banner_;
 };
 
 // Runs a clicker subcommand to completion; returns its exit code and output.
@@ -44,6 +48,8 @@ struct CommandResult {
     std::string output;
 };
 CommandResult run_clicker(const std::vector<std::string>& args);
+// Any program (argv[0] a path), with `input` on its stdin.
+CommandResult run_program(const std::vector<std::string>& argv, const std::string& input = "");
 
 // One HTTP GET on a fresh connection.
 boost::beast::http::response<boost::beast::http::string_body> http_get(unsigned short port, const std::string& target);

@@ -1,9 +1,9 @@
 // The dashboard: polls the snapshot (/api/researcher/dashboard) every 2 s
 // and the plot data (/api/researcher/plots) every 5 s, and fills the page
 // with textContent only.
-import { fillTable } from '/researcher/dom.js';
-import { fillDownloads } from '/researcher/downloads.js';
-import { paperSections } from '/researcher/paper_plots.js';
+import { fillTable } from './dom.js';
+import { fillDownloads } from './downloads.js';
+import { paperSections } from './paper_plots.js';
 
 const statusLine = document.getElementById('dashboard-status');
 const select = document.getElementById('study-select');
@@ -23,7 +23,7 @@ const currentStudy = () => select.value || served;
 async function getJson(url) {
   const response = await fetch(url, { credentials: 'same-origin' });
   if (response.status === 401) {
-    window.location.assign('/researcher/sign-in.html');
+    window.location.assign('sign-in.html');
     throw new Error('signed out');
   }
   if (!response.ok) throw new Error(`status ${response.status}`);
@@ -65,7 +65,7 @@ function showSnapshot(data) {
 
 async function refresh() {
   try {
-    showSnapshot(await getJson('/api/researcher/dashboard'));
+    showSnapshot(await getJson('../api/researcher/dashboard'));
   } catch (error) {
     if (error.message !== 'signed out') statusLine.textContent = 'The server cannot be reached; retrying.';
   }
@@ -74,7 +74,7 @@ async function refresh() {
 async function refreshPlots() {
   const plotStatus = document.getElementById('plots-status');
   try {
-    const data = await getJson(`/api/researcher/plots?study=${encodeURIComponent(currentStudy() ?? '')}`);
+    const data = await getJson(`../api/researcher/plots?study=${encodeURIComponent(currentStudy() ?? '')}`);
     const text = JSON.stringify({ ...data, computed_us: 0, compute_us: 0 });
     if (text === lastPlotData) return; // nothing new: keep the drawn plots
     lastPlotData = text;
@@ -93,18 +93,18 @@ async function refreshPlots() {
 }
 
 document.getElementById('sign-out').addEventListener('click', async () => {
-  const session = await fetch('/api/researcher/session', { credentials: 'same-origin' }).then((r) => r.json());
-  await fetch('/api/researcher/sign-out', {
+  const session = await fetch('../api/researcher/session', { credentials: 'same-origin' }).then((r) => r.json());
+  await fetch('../api/researcher/sign-out', {
     method: 'POST',
     headers: { 'X-CSRF-Token': session.csrf_token },
     credentials: 'same-origin',
   });
-  window.location.assign('/researcher/sign-in.html');
+  window.location.assign('sign-in.html');
 });
 
 select.addEventListener('change', () => { lastPlotData = ''; refresh(); refreshPlots(); });
 
-getJson('/api/researcher/exports')
+getJson('../api/researcher/exports')
   .then((data) => fillDownloads(document.getElementById('downloads'), data.files, currentStudy))
   .catch(() => { document.getElementById('download-status').textContent = 'The list of export files cannot be read.'; });
 

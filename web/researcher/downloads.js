@@ -1,11 +1,11 @@
 // Downloads through export jobs: start a job (POST, with the CSRF token),
 // poll its progress, then fetch the finished file and hand it to the browser.
-import { el } from '/researcher/dom.js';
+import { el } from './dom.js';
 
 const status = () => document.getElementById('download-status');
 
 async function csrfToken() {
-  const session = await fetch('/api/researcher/session', { credentials: 'same-origin' });
+  const session = await fetch('../api/researcher/session', { credentials: 'same-origin' });
   if (!session.ok) throw new Error('signed out');
   return (await session.json()).csrf_token;
 }
@@ -32,7 +32,7 @@ export async function download(fileName, study) {
   const line = status();
   line.textContent = `Starting the export of ${fileName}…`;
   try {
-    const started = await fetch('/api/researcher/export-jobs', {
+    const started = await fetch('../api/researcher/export-jobs', {
       method: 'POST',
       credentials: 'same-origin',
       headers: { 'Content-Type': 'application/json', 'X-CSRF-Token': await csrfToken() },
@@ -46,13 +46,13 @@ export async function download(fileName, study) {
     while (job.state === 'running') {
       line.textContent = describe(job);
       await new Promise((resolve) => { setTimeout(resolve, 500); });
-      const polled = await fetch(`/api/researcher/export-jobs/${job.id}`, { credentials: 'same-origin' });
+      const polled = await fetch(`../api/researcher/export-jobs/${job.id}`, { credentials: 'same-origin' });
       job = await polled.json();
       if (!polled.ok) throw new Error(job.error);
     }
     line.textContent = describe(job);
     if (job.state !== 'done') return;
-    const file = await fetch(`/api/researcher/export-jobs/${job.id}/file`, { credentials: 'same-origin' });
+    const file = await fetch(`../api/researcher/export-jobs/${job.id}/file`, { credentials: 'same-origin' });
     if (!file.ok) throw new Error(`status ${file.status}`);
     saveBlob(await file.blob(), fileName);
   } catch (error) {

@@ -2,9 +2,9 @@
 // (/api/researcher/plots): blocks.csv rows as the export writes them, the
 // strategy switches, the action-assignment counts and the Likert answers.
 // Which sections appear follows the study's `kinds` (server/researcher/plot_data.hpp).
-import { el, dataTable, formatNumber } from '/researcher/dom.js';
-import { figure } from '/researcher/plots.js';
-import { tableRows, groupBy, meanSe, percentOfOptimum } from '/researcher/stats.js';
+import { el, dataTable, formatNumber } from './dom.js';
+import { figure } from './plots.js';
+import { tableRows, groupBy, meanSe, percentOfOptimum } from './stats.js';
 
 const strategies = ['R+/P+', 'R+/P-', 'R-/P+', 'R-/P-'];
 const orBlank = (v) => (v === null || v === undefined || v === '' ? 'none' : v);

@@ -3,8 +3,8 @@
 // pair gets its own x slot, so groups never overlap; the x axis names the
 // categories. Each figure carries its numbers as a table too, so no reading
 // depends on colour or on seeing the canvas.
-import uPlot from '/vendor/uPlot.esm.js';
-import { el, dataTable, formatNumber } from '/researcher/dom.js';
+import uPlot from '../vendor/uPlot.esm.js';
+import { el, dataTable, formatNumber } from './dom.js';
 
 // Colour-blind-safe and at least 4.5:1 on white.
 export const palette = ['#1f4e9e', '#a34f00', '#2e7031', '#6a1b9a'];

@@ -12,7 +12,7 @@ form.addEventListener('submit', async (event) => {
   });
   let response;
   try {
-    response = await fetch('/api/researcher/sign-in', {
+    response = await fetch('../api/researcher/sign-in', {
       method: 'POST',
       headers: { 'Content-Type': 'application/json' },
       body,
@@ -25,7 +25,7 @@ form.addEventListener('submit', async (event) => {
   if (response.ok) {
     status.textContent = 'Signed in.';
     const here = window.location.pathname;
-    window.location.assign(here.endsWith('sign-in.html') ? '/researcher/' : here);
+    window.location.assign(here.endsWith('sign-in.html') ? './' : here);
     return;
   }
   const answer = await response.json().catch(() => ({}));

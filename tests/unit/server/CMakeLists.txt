@@ -10,7 +10,7 @@ clicker_add_test(NAME server_unit_test
   LIBS clicker::server_core SQLiteCpp)
 
 # Each server area may keep its own unit tests in a subfolder.
-foreach(area api export flow language participants practice session training protocol researcher metrics simulate)
+foreach(area api export flow language monitoring participants practice session storage study training protocol researcher metrics simulate)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

@@ -22,18 +22,18 @@ async function call(method, path, body) {
 const wait = (ms) => new Promise((resolve) => { setTimeout(resolve, ms); });
 
 export function startParticipant(query) {
-  return call('POST', '/api/participants', { query });
+  return call('POST', 'api/participants', { query });
 }
 
 export function currentFlow() {
-  return call('GET', '/api/flow');
+  return call('GET', 'api/flow');
 }
 
 // 409 {"retry": true} means an earlier copy of this submission is still
 // being saved: ask again shortly (bounded), the answer is then "duplicate".
 export async function submitPhase(index, body) {
   for (let tries = 0; ; tries += 1) {
-    const answer = await call('POST', `/api/phases/${index}`, body);
+    const answer = await call('POST', `api/phases/${index}`, body);
     if (answer.status !== 409 || !answer.body.retry || tries >= 20) return answer;
     await wait(250);
   }

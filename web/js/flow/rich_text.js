@@ -6,7 +6,7 @@ import { el } from './dom.js';
 // Study images are served from the study folder at /study/<path>
 // (docs/PARTICIPANT_API.md), each path segment encoded.
 export function studyFileUrl(src) {
-  return `/study/${String(src).split('/').map(encodeURIComponent).join('/')}`;
+  return `study/${String(src).split('/').map(encodeURIComponent).join('/')}`;
 }
 
 function inline(runs) {

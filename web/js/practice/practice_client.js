@@ -56,14 +56,14 @@ export class PracticeClient {
   }
 
   view() {
-    return this.#request('GET', '/api/practice');
+    return this.#request('GET', 'api/practice');
   }
 
   move(body) {
-    return this.#request('POST', '/api/practice/move', body);
+    return this.#request('POST', 'api/practice/move', body);
   }
 
   answer(body) {
-    return this.#request('POST', '/api/practice/answer', body);
+    return this.#request('POST', 'api/practice/answer', body);
   }
 }

@@ -119,7 +119,7 @@ export function runPracticePhase(root, phase) {
     // flow has moved past it, the phase ended (e.g. in another tab).
     const phaseMovedOn = async () => {
       try {
-        const response = await fetch('/api/flow', { credentials: 'same-origin' });
+        const response = await fetch('api/flow', { credentials: 'same-origin' });
         const flow = await response.json();
         return (flow?.phase?.index ?? -1) > phase.index || flow?.status === 'completed';
       } catch {

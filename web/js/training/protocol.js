@@ -1,9 +1,14 @@
 // The WebSocket protocol, version 1 (docs/PROTOCOL.md).
 export const PROTOCOL_VERSION = 1;
 
+// Relative to the page, so a server behind a path prefix (/s/<study>/) is
+// reached through it.
 export function socketUrl(location) {
-  const scheme = location.protocol === 'https:' ? 'wss:' : 'ws:';
-  return `${scheme}//${location.host}/ws`;
+  const url = new URL('ws', location.href);
+  url.protocol = location.protocol === 'https:' ? 'wss:' : 'ws:';
+  url.search = '';
+  url.hash = '';
+  return url.href;
 }
 
 export function message(type, body) {
