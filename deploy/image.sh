@@ -19,7 +19,10 @@ set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 packages_file="$here/runtime-packages.txt"
 
-runtime_packages() { grep -v '^\s*#' "$packages_file" | grep -v '^\s*$'; }
+runtime_packages() {
+  [ -f "$packages_file" ] || { echo "image.sh: no $packages_file" >&2; exit 1; }
+  grep -v -e '^\s*#' -e '^\s*$' "$packages_file"
+}
 
 case "${1:-}" in
   build)

@@ -45,7 +45,8 @@ function prefixProxy(target) {
   const server = createServer((req, res) => {
     const path = strip(req.url);
     if (path === null) {
-      outside.push(req.url);
+      // Chromium asks the origin for /favicon.ico by itself; the pages do not.
+      if (req.url !== '/favicon.ico') outside.push(req.url);
       res.writeHead(404).end('outside the prefix');
       return;
     }
@@ -80,9 +81,16 @@ function prefixProxy(target) {
   });
 }
 
-function watch(page, failures, state) {
+// Page errors, answers of 400 and above, and requests to the study that did
+// not get through (a response left unread by a navigation is ERR_ABORTED:
+// not a failure of the address).
+function watch(page, failures, origin) {
   page.on('pageerror', (e) => failures.push(e.message));
-  page.on('requestfailed', (r) => { if (!state.leaving) failures.push(`failed ${r.url()}`); });
+  page.on('requestfailed', (r) => {
+    if (r.url().startsWith(origin) && r.failure()?.errorText !== 'net::ERR_ABORTED') {
+      failures.push(`failed ${r.url()}: ${r.failure()?.errorText}`);
+    }
+  });
   page.on('response', (r) => {
     const sign_in_page = r.status() === 401 && new URL(r.url()).pathname === `${prefix}researcher/`;
     if (r.status() >= 400 && !sign_in_page) failures.push(`${r.status()} ${r.url()}`);
@@ -97,7 +105,6 @@ test('participant pages, training and the dashboard work under a path prefix', a
   const proxy = await prefixProxy(new URL(server.url));
   const browser = await launchBrowser();
   const failures = [];
-  const state = { leaving: false };
   try {
     const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
     // The completion page redirects to Prolific after 3 s: held until the page was read.
@@ -108,7 +115,7 @@ test('participant pages, training and the dashboard work under a path prefix', a
       return route.fulfill({ status: 200, contentType: 'text/html', body: '<p>prolific</p>' });
     });
     const page = await context.newPage();
-    watch(page, failures, state);
+    watch(page, failures, proxy.url);
     await page.goto(`${proxy.url}${prefix}?PROLIFIC_PID=prefix-pid&STUDY_ID=s1&SESSION_ID=x1`);
     await page.getByRole('button', { name: 'I agree' }).click();
     await page.waitForFunction(() => document.body.dataset.phase === 'instructions', null, { timeout: 10000 });
@@ -132,7 +139,7 @@ test('participant pages, training and the dashboard work under a path prefix', a
     // The researcher's pages: sign-in (the guarded page's answer), the dashboard, its plots' library.
     const researcherContext = await browser.newContext({ viewport: { width: 1280, height: 900 } });
     const researcher = await researcherContext.newPage();
-    watch(researcher, failures, {});
+    watch(researcher, failures, proxy.url);
     await researcher.goto(`${proxy.url}${prefix}researcher/`);
     await researcher.getByLabel('Name').fill('alice');
     await researcher.getByLabel('Password').fill(password);
@@ -145,7 +152,6 @@ test('participant pages, training and the dashboard work under a path prefix', a
 
     assert.deepEqual(failures, []);
     assert.deepEqual(proxy.outside, []);
-    state.leaving = true;
     release();
     await page.waitForURL('https://app.prolific.com/**', { timeout: 10000 });
   } finally {

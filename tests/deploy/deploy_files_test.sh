@@ -16,7 +16,9 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 # 1. The units, as systemd reads them, in a root holding the system's own units.
 if command -v systemd-analyze >/dev/null 2>&1 && [ -d /lib/systemd/system ]; then
   mkdir -p "$tmp/root/usr/local/bin" "$tmp/root/etc/systemd/system" "$tmp/root/usr/lib/systemd"
-  ln -s "$clicker" "$tmp/root/usr/local/bin/clicker"
+  # verify resolves paths inside the root: a stand-in executable where the units expect clicker.
+  printf '#!/bin/sh\n' >"$tmp/root/usr/local/bin/clicker"
+  chmod +x "$tmp/root/usr/local/bin/clicker"
   ln -s /lib/systemd/system "$tmp/root/usr/lib/systemd/system"
   cp "$deploy/clicker@.service" "$deploy/clicker-backup@.service" "$deploy/clicker-backup@.timer" "$tmp/root/etc/systemd/system/"
   out=$(systemd-analyze --root="$tmp/root" verify clicker@study.service clicker-backup@study.service \

@@ -3,6 +3,7 @@
 // participant starts on it) and exports every step committed before the
 // backup began.
 #include "csv_table.hpp"
+#include "quick_study.hpp"
 #include "server_process.hpp"
 
 #include <SQLiteCpp/Database.h>
@@ -22,24 +23,6 @@ using clicker::testing::temp_dir;
 
 namespace {
 
-// tests/fixtures/one-block-study at 250 and 400 ms a step, so a block of
-// the trainers' patience takes seconds.
-std::filesystem::path quick_study(const std::filesystem::path& dir)
-{
-    const auto study = dir / "study";
-    std::filesystem::copy(std::filesystem::path(CLICKER_SOURCE_DIR) / "tests" / "fixtures" / "one-block-study", study,
-                          std::filesystem::copy_options::recursive);
-    std::ifstream in(study / "study.json");
-    auto j = nlohmann::json::parse(in);
-    in.close();
-    j["design"]["between"][0]["levels"][0]["values"]["step_interval_ms"] = 250;
-    j["design"]["between"][0]["levels"][1]["values"]["step_interval_ms"] = 400;
-    std::ofstream(study / "study.json") << j.dump(2);
-    std::ofstream(dir / "trainers.json") << R"({"page_seconds": [0.2, 0.6], "patience_steps": 30,
-                                               "verification_pass": 1.0, "screening_pass": 1.0})";
-    return study;
-}
-
 using StepKey = std::pair<std::string, long long>;
 
 std::set<StepKey> committed_steps(const std::filesystem::path& db_file)
@@ -58,13 +41,13 @@ std::set<StepKey> committed_steps(const std::filesystem::path& db_file)
 TEST(Backup, ACopyTakenUnderLoadRestoresServesAndExportsWhatWasCommittedBeforeIt)
 {
     const auto dir = temp_dir("backup-load");
-    const auto study = quick_study(dir);
+    const auto study = clicker::testing::quick_study(dir);
     const auto live = dir / "live" / "clicker.sqlite";
     auto server = std::make_unique<ServerProcess>(live, std::vector<std::string>{"--study", study.string()});
     auto load = std::async(std::launch::async, [&] {
         return run_clicker({"simulate", "--study", study.string(), "--connect",
                             "ws://127.0.0.1:" + std::to_string(server->port()), "--participants", "4", "--rate", "4",
-                            "--seed", "5", "--trainers", (dir / "trainers.json").string(), "--quiet"});
+                            "--seed", "5", "--trainers", clicker::testing::quick_trainers(dir, 30).string(), "--quiet"});
     });
     // Wait until blocks are running, then back up in the middle of them.
     std::set<StepKey> before;

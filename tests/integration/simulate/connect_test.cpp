@@ -4,6 +4,7 @@
 // holds their participants, training sessions, steps and presses, and the
 // summary's counts match those rows. The options that make no sense against
 // a server are refused.
+#include "quick_study.hpp"
 #include "server_process.hpp"
 
 #include <SQLiteCpp/Database.h>
@@ -17,37 +18,13 @@
 #include <regex>
 #include <thread>
 
+using clicker::testing::quick_study;
+using clicker::testing::quick_trainers;
 using clicker::testing::run_clicker;
 using clicker::testing::ServerProcess;
 using clicker::testing::temp_dir;
 
 namespace {
-
-// tests/fixtures/one-block-study with faster steps (250 and 400 ms instead
-// of 500 and 2000), so a block of the trainers' 20-step patience takes
-// seconds; its two speed conditions still exercise balanced assignment.
-std::filesystem::path fast_study(const std::filesystem::path& dir)
-{
-    const auto study = dir / "study";
-    std::filesystem::copy(std::filesystem::path(CLICKER_SOURCE_DIR) / "tests" / "fixtures" / "one-block-study", study,
-                          std::filesystem::copy_options::recursive);
-    std::ifstream in(study / "study.json");
-    auto j = nlohmann::json::parse(in);
-    in.close();
-    auto& levels = j["design"]["between"][0]["levels"];
-    levels[0]["values"]["step_interval_ms"] = 250;
-    levels[1]["values"]["step_interval_ms"] = 400;
-    std::ofstream(study / "study.json") << j.dump(2);
-    return study;
-}
-
-std::filesystem::path fast_trainers(const std::filesystem::path& dir)
-{
-    const auto file = dir / "trainers.json";
-    std::ofstream(file) << R"({"page_seconds": [0.2, 0.6], "patience_steps": 20, "verification_pass": 1.0,
-                              "screening_pass": 1.0})";
-    return file;
-}
 
 // The number after `prefix` in the summary, or -1.
 long long number_after(const std::string& output, const std::string& prefix)
@@ -64,12 +41,12 @@ int count(SQLite::Database& db, const std::string& sql) { return db.execAndGet(s
 TEST(SimulateConnect, FiveParticipantsCompleteInRealTimeAgainstARunningServer)
 {
     const auto dir = temp_dir("simulate-connect");
-    const auto study = fast_study(dir);
+    const auto study = quick_study(dir);
     ServerProcess server(dir / "server.sqlite", {"--study", study.string()});
     const std::string url = "ws://127.0.0.1:" + std::to_string(server.port());
 
     const auto run = run_clicker({"simulate", "--study", study.string(), "--connect", url, "--participants", "5",
-                                  "--rate", "5", "--seed", "7", "--trainers", fast_trainers(dir).string(), "--quiet"});
+                                  "--rate", "5", "--seed", "7", "--trainers", quick_trainers(dir, 20).string(), "--quiet"});
     ASSERT_EQ(run.exit_code, 0) << run.output;
     EXPECT_NE(run.output.find("outcomes: completed=5\n"), std::string::npos) << run.output;
     EXPECT_NE(run.output.find("failures: none"), std::string::npos) << run.output;
@@ -107,14 +84,14 @@ TEST(SimulateConnect, FiveParticipantsCompleteInRealTimeAgainstARunningServer)
 TEST(SimulateConnect, APageReconnectsAfterTheServerRestartsAndTheBlockCompletes)
 {
     const auto dir = temp_dir("simulate-reconnect");
-    const auto study = fast_study(dir);
+    const auto study = quick_study(dir);
     const auto db_file = dir / "server.sqlite";
     auto server = std::make_unique<ServerProcess>(db_file, std::vector<std::string>{"--study", study.string()});
     const std::string address = "127.0.0.1:" + std::to_string(server->port());
 
     auto simulation = std::async(std::launch::async, [&] {
         return run_clicker({"simulate", "--study", study.string(), "--connect", "ws://" + address, "--participants",
-                            "1", "--seed", "3", "--trainers", fast_trainers(dir).string(), "--quiet"});
+                            "1", "--seed", "3", "--trainers", quick_trainers(dir, 20).string(), "--quiet"});
     });
     // Wait until the block has a few committed steps, then kill the server.
     const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(30);

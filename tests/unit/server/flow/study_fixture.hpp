@@ -3,6 +3,9 @@
 // the test gives, and the text files it names.
 
 #include "../temp_dir.hpp"
+#include "server/study/study.hpp"
+
+#include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <fstream>
@@ -27,6 +30,15 @@ inline std::string read_text(const std::filesystem::path& f)
 {
     std::ifstream in(f);
     return {std::istreambuf_iterator<char>(in), {}};
+}
+
+// The fixture's study.json, to change and check with errors_of.
+inline nlohmann::json shipped_json() { return nlohmann::json::parse(read_text(shipped_study() / "study.json")); }
+
+// What `clicker check` finds in the fixture with `doc` as its study.json.
+inline std::vector<study::StudyError> errors_of(const nlohmann::json& doc)
+{
+    return study::load_study(study_folder_with(doc.dump())).errors;
 }
 
 } // namespace clicker::testing

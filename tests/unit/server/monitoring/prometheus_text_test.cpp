@@ -5,7 +5,7 @@
 #include "server/net/server_context.hpp"
 #include "server/storage/writer.hpp"
 
-#include "temp_dir.hpp"
+#include "../temp_dir.hpp"
 
 #include <gtest/gtest.h>
 

@@ -6,7 +6,7 @@
 #include "server/storage/migrations.hpp"
 #include "server/storage/writer.hpp"
 
-#include "temp_dir.hpp"
+#include "../temp_dir.hpp"
 
 #include <SQLiteCpp/Database.h>
 #include <gtest/gtest.h>
@@ -108,7 +108,7 @@ TEST(Backup, ACorruptSourceIsNotABackup)
     const auto dir = clicker::testing::fresh_temp_dir("backup");
     const auto live = dir / "live.sqlite";
     {
-        Writer writer(live, 1000);
+        Writer writer(live, 10000);
         for (int i = 0; i < 2000; ++i) {
             ASSERT_TRUE(writer.submit(insert_session(i)));
         }
@@ -129,9 +129,15 @@ TEST(Backup, ACorruptSourceIsNotABackup)
         (void)backup_database(live, dir / "copy.sqlite");
         FAIL() << "a corrupt copy counted as a backup";
     } catch (const std::runtime_error& e) {
-        EXPECT_NE(std::string(e.what()).find("integrity_check"), std::string::npos) << e.what();
+        // integrity_check's report, or SQLite failing on the page first.
+        const std::string what = e.what();
+        EXPECT_TRUE(what.find("integrity_check") != std::string::npos || what.find("malformed") != std::string::npos)
+            << what;
     }
     EXPECT_FALSE(std::filesystem::exists(dir / "copy.sqlite"));
+    for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+        EXPECT_EQ(entry.path().filename().string().find(".partial"), std::string::npos) << entry.path();
+    }
 }
 
 TEST(DatabaseContents, CountsEveryTableAndEachStudysParticipantsByStatus)

@@ -1,7 +1,7 @@
 // One server per database file, and a clear line when the file cannot be written.
 #include "server/storage/database_lock.hpp"
 
-#include "temp_dir.hpp"
+#include "../temp_dir.hpp"
 
 #include <gtest/gtest.h>
 

@@ -4,7 +4,7 @@
 #include "server/storage/database.hpp"
 #include "server/storage/file_owner.hpp"
 
-#include "temp_dir.hpp"
+#include "../temp_dir.hpp"
 
 #include <SQLiteCpp/Database.h>
 #include <gtest/gtest.h>

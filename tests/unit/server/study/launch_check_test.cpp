@@ -110,9 +110,9 @@ TEST(LaunchCheck, AConsentWithoutDurationAndNoEstimateAreProblems)
     const auto load = load_study(dir);
     ASSERT_TRUE(load.study) << format_errors(load.errors); // a draft may leave it out
     const auto check = check_launch(*load.study, completion_codes_under(studies));
-    EXPECT_EQ(paths(check.problems), (std::vector<std::string>{"text/consent.md", "/estimated_minutes"}))
+    ASSERT_EQ(paths(check.problems), (std::vector<std::string>{"/estimated_minutes", "text/consent.md"}))
         << format_errors(check.problems);
-    EXPECT_NE(check.problems[0].message.find("states no duration"), std::string::npos);
+    EXPECT_NE(check.problems[1].message.find("states no duration"), std::string::npos);
 }
 
 TEST(LaunchCheck, PlaceholdersInStudyJsonAreFoundToo)

@@ -11,16 +11,13 @@
 #include <nlohmann/json.hpp>
 
 using namespace clicker::study;
-using clicker::testing::read_text;
-using clicker::testing::shipped_study;
+using clicker::testing::errors_of;
 using clicker::testing::study_folder_with;
 using nlohmann::json;
 
 namespace {
 
-json fixture() { return json::parse(read_text(shipped_study() / "study.json")); }
-
-std::vector<StudyError> errors_of(const json& doc) { return load_study(study_folder_with(doc.dump())).errors; }
+json fixture() { return clicker::testing::shipped_json(); }
 
 const StudyError* at(const std::vector<StudyError>& errors, const std::string& path)
 {
