@@ -16,6 +16,7 @@ include(${PROJECT_SOURCE_DIR}/cmake/ClickerTesting.cmake)
 
 add_subdirectory(unit)
 add_subdirectory(integration)
+add_subdirectory(fault)
 add_subdirectory(browser)
 add_subdirectory(deploy)
 add_subdirectory(schema)

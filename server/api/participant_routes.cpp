@@ -3,7 +3,6 @@
 #include "server/flow/flow_engine.hpp"
 #include "server/http/cookies.hpp"
 #include "server/http/responses.hpp"
-#include "server/net/server_context.hpp"
 #include "server/participants/query_string.hpp"
 
 #include <charconv>
@@ -44,42 +43,51 @@ void add_wording(flow::Reply& reply, const study::Study& study)
     }
 }
 
-http::message_generator answer(const web::Request& req, flow::Reply reply, bool secure, const net::ServerContext& ctx)
+http::message_generator answer(const web::Request& req, flow::Reply reply, bool secure, const study::Study& study,
+                               const std::string& cookie_path)
 {
-    const study::Study& study = ctx.study;
     add_wording(reply, study);
     auto res = web::text_response(static_cast<http::status>(reply.status), req.version(), req.keep_alive(),
                                   reply.body.dump() + "\n", "application/json");
     res.set(http::field::cache_control, "no-store");
     if (!reply.token.empty()) {
-        res.set(http::field::set_cookie, web::participant_set_cookie(reply.token, secure, ctx.path_prefix));
+        res.set(http::field::set_cookie, web::participant_set_cookie(reply.token, secure, cookie_path));
     }
     return res;
 }
 
-flow::ReplyFn replier(const net::ServerContext& ctx, const web::Request& req, web::Respond respond)
+flow::ReplyFn replier(const study::Study& served, const std::string& cookie_path, const web::Request& req,
+                     web::Respond respond)
 {
     // Keep what the answer needs; the request itself is moved away.
     auto shell = std::make_shared<web::Request>();
     shell->version(req.version());
     shell->keep_alive(req.keep_alive());
     const bool secure = secure_request(req);
-    // The context (and its study) outlives every request.
-    const net::ServerContext* context = &ctx;
-    return [shell, secure, context, respond = std::move(respond)](flow::Reply reply) {
-        respond(answer(*shell, std::move(reply), secure, *context));
+    // The study outlives every request; the cookie path is copied.
+    const study::Study* study = &served;
+    return [shell, secure, study, cookie_path, respond = std::move(respond)](flow::Reply reply) {
+        respond(answer(*shell, std::move(reply), secure, *study, cookie_path));
     };
 }
 
 flow::Reply bad(std::string message) { return {400, {{"error", std::move(message)}}, ""}; }
 
+// The client's address, as the connection set it (never the client itself).
+std::string client_of(const web::Request& req)
+{
+    const auto peer = req.find("X-Clicker-Peer");
+    return peer == req.end() ? std::string() : std::string(peer->value());
+}
+
 } // namespace
 
-void add_participant_routes(web::RouteTable& routes, flow::FlowEngine& engine)
+void add_participant_routes(web::RouteTable& routes, flow::FlowEngine& engine, const study::Study& study,
+                            const std::string& cookie_path)
 {
     routes.add(web::Route{http::verb::post, "/api/participants", false,
-                          [&engine](net::ServerContext& ctx, web::Request&& req, web::Respond respond) {
-                              auto reply = replier(ctx, req, std::move(respond));
+                          [&engine, &study, cookie_path](web::Request&& req, web::Respond respond) {
+                              auto reply = replier(study, cookie_path, req, std::move(respond));
                               if (req.body().size() > max_body) {
                                   reply(bad("request too large"));
                                   return;
@@ -94,16 +102,17 @@ void add_participant_routes(web::RouteTable& routes, flow::FlowEngine& engine)
                               if (!query.empty() && query.front() == '?') {
                                   query.erase(0, 1);
                               }
-                              engine.start(participants::parse_query(query), token_of(req), std::move(reply));
+                              engine.start(participants::parse_query(query), token_of(req), client_of(req),
+                                           std::move(reply));
                           }});
     routes.add(web::Route{http::verb::get, "/api/flow", false,
-                          [&engine](net::ServerContext& ctx, web::Request&& req, web::Respond respond) {
-                              auto reply = replier(ctx, req, std::move(respond));
-                              reply(engine.view(token_of(req)));
+                          [&engine, &study, cookie_path](web::Request&& req, web::Respond respond) {
+                              auto reply = replier(study, cookie_path, req, std::move(respond));
+                              engine.view(token_of(req), std::move(reply));
                           }});
     routes.add(web::Route{http::verb::post, "/api/phases/", true,
-                          [&engine](net::ServerContext& ctx, web::Request&& req, web::Respond respond) {
-                              auto reply = replier(ctx, req, std::move(respond));
+                          [&engine, &study, cookie_path](web::Request&& req, web::Respond respond) {
+                              auto reply = replier(study, cookie_path, req, std::move(respond));
                               const std::string_view path = web::path_of(req.target());
                               const std::string_view tail = path.substr(std::string_view("/api/phases/").size());
                               int index = -1;

@@ -4,6 +4,7 @@
 // Prolific.
 #include "server/app/commands.hpp"
 #include "server/app/resource_paths.hpp"
+#include "server/phases/kinds.hpp"
 #include "server/study/launch_check.hpp"
 #include "server/study/study.hpp"
 #include "server/study/study_summary.hpp"
@@ -38,7 +39,7 @@ int run_check(const cli::ParsedArgs& args)
     }
     const bool launch = args.has("launch");
     const std::filesystem::path folder = args.positionals().front();
-    study::StudyLoad loaded = study::load_study(folder);
+    const study::StudyLoad loaded = study::load_study(folder, phases::standard_catalog());
     if (!loaded.study) {
         std::cout << "the study in " << folder.string() << " is not valid (" << loaded.errors.size()
                   << (loaded.errors.size() == 1 ? " error" : " errors") << "):\n"

@@ -5,13 +5,19 @@
 #include "server/flow/flow_engine.hpp"
 #include "server/language/language_gateway.hpp"
 #include "server/http/router.hpp"
+#include "server/http/study_files.hpp"
 #include "server/monitoring/metrics_listener.hpp"
 #include "server/monitoring/server_metrics.hpp"
+#include "server/net/health.hpp"
 #include "server/net/listener.hpp"
+#include "server/net/open_files.hpp"
 #include "server/net/server_context.hpp"
+#include "server/phases/kinds.hpp"
 #include "server/practice/practice_routes.hpp"
 #include "server/researcher/researcher_area.hpp"
 #include "server/researcher/researcher_routes.hpp"
+#include "server/session/asio_scheduler.hpp"
+#include "server/session/session_host.hpp"
 #include "server/storage/database.hpp"
 #include "server/storage/database_lock.hpp"
 #include "server/storage/writer.hpp"
@@ -69,6 +75,90 @@ std::optional<int> parse_threads(const std::string& text)
     return value;
 }
 
+std::optional<std::size_t> parse_count(const std::string& text, std::size_t max)
+{
+    std::size_t value = 0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (ec != std::errc{} || end != text.data() + text.size() || value < 1 || value > max) {
+        return std::nullopt;
+    }
+    return value;
+}
+
+// The connection caps: from the open-file limit (raised to the hard limit
+// first), or the operator's --max-connections; nullopt after printing why
+// an option is wrong.
+std::optional<net::ConnectionPolicy> connection_policy(const cli::ParsedArgs& args, const net::DescriptorBudget& budget)
+{
+    net::ConnectionPolicy policy;
+    policy.max_connections = budget.max_connections;
+    if (const auto text = args.get("max-connections")) {
+        const auto n = parse_count(*text, 1'000'000);
+        if (!n) {
+            std::cerr << "clicker serve: --max-connections must be a whole number from 1 to 1000000\n";
+            return std::nullopt;
+        }
+        if (*n > budget.max_connections) {
+            std::cerr << "clicker serve: warning: --max-connections " << *n << " is more than the open-file limit "
+                      << budget.open_files << " leaves for connections (" << budget.max_connections
+                      << "); when descriptors run out, new connections wait\n";
+        }
+        policy.max_connections = *n;
+    }
+    if (const auto text = args.get("connections-per-address")) {
+        const auto n = parse_count(*text, 1'000'000);
+        if (!n) {
+            std::cerr << "clicker serve: --connections-per-address must be a whole number from 1 to 1000000\n";
+            return std::nullopt;
+        }
+        policy.per_address = *n;
+    }
+    const auto proxies = args.all("trusted-proxy");
+    for (const auto& text : proxies.empty() ? std::vector<std::string>{"127.0.0.1", "::1"} : proxies) {
+        net::error_code ec;
+        const auto address = net::asio::ip::make_address(text, ec);
+        if (ec) {
+            std::cerr << "clicker serve: --trusted-proxy must be an IP address, e.g. 127.0.0.1 (got '" << text << "')\n";
+            return std::nullopt;
+        }
+        policy.trusted_proxies.push_back(address);
+    }
+    return policy;
+}
+
+// How many new participants one address may create, and how many may wait
+// before consenting (flow/start_limiter.hpp); nullopt after printing why an
+// option is wrong.
+std::optional<flow::FlowLimits> flow_limits(const cli::ParsedArgs& args)
+{
+    flow::FlowLimits limits;
+    if (const auto text = args.get("starts-per-address")) {
+        const auto n = parse_count(*text, 1'000'000);
+        if (!n) {
+            std::cerr << "clicker serve: --starts-per-address must be a whole number from 1 to 1000000\n";
+            return std::nullopt;
+        }
+        limits.starts.burst = static_cast<double>(*n);
+    }
+    if (const auto text = args.get("start-refill-ms")) {
+        const auto n = parse_count(*text, 86'400'000);
+        if (!n) {
+            std::cerr << "clicker serve: --start-refill-ms must be a whole number of milliseconds from 1 to 86400000\n";
+            return std::nullopt;
+        }
+        limits.starts.refill_us = static_cast<std::int64_t>(*n) * 1000;
+    }
+    if (const auto text = args.get("max-unconsented")) {
+        const auto n = parse_count(*text, 10'000'000);
+        if (!n) {
+            std::cerr << "clicker serve: --max-unconsented must be a whole number from 1 to 10000000\n";
+            return std::nullopt;
+        }
+        limits.max_unconsented = *n;
+    }
+    return limits;
+}
+
 // "/s/study" -> "/s/study/"; nullopt unless an absolute path of URL-safe
 // characters (it goes into Set-Cookie's Path).
 std::optional<std::string> parse_path_prefix(const std::string& text)
@@ -84,9 +174,14 @@ std::optional<std::string> parse_path_prefix(const std::string& text)
 
 std::string url_of(const net::tcp::endpoint& bound)
 {
-    const std::string host =
-        bound.address().is_v6() ? "[" + bound.address().to_string() + "]" : bound.address().to_string();
-    return "http://" + host + ":" + std::to_string(bound.port());
+    // Appended piece by piece: "[" + address trips GCC 12's -Wstringop-overflow.
+    std::string url = "http://";
+    const bool v6 = bound.address().is_v6();
+    url += v6 ? "[" : "";
+    url += bound.address().to_string();
+    url += v6 ? "]:" : ":";
+    url += std::to_string(bound.port());
+    return url;
 }
 
 int serve(const cli::ParsedArgs& args)
@@ -122,8 +217,15 @@ int serve(const cli::ParsedArgs& args)
     const std::filesystem::path study_dir =
         args.has("study") ? std::filesystem::path(*args.get("study")) : *root / "studies" / "need-for-speed";
     const std::filesystem::path db_file = args.get_or("db", "data/clicker.sqlite");
+    // Before anything opens a file: the connection cap follows the open-file limit.
+    const net::DescriptorBudget descriptors = net::raise_open_file_limit();
+    const auto policy = connection_policy(args, descriptors);
+    const auto limits = flow_limits(args);
+    if (!policy || !limits) {
+        return 2;
+    }
 
-    study::StudyLoad loaded = study::load_study(study_dir);
+    study::StudyLoad loaded = study::load_study(study_dir, phases::standard_catalog());
     if (!loaded.study) {
         std::cerr << "clicker serve: the study in " << study_dir.string() << " is not valid:\n";
         for (const auto& e : loaded.errors) {
@@ -165,6 +267,7 @@ int serve(const cli::ParsedArgs& args)
     context.db_file = db_file;
     context.path_prefix = *path_prefix;
     context.study = std::move(*loaded.study);
+    context.connections.configure(*policy);
     std::unique_ptr<storage::Writer> writer;
     try {
         writer = std::make_unique<storage::Writer>(db_file, write_queue_capacity);
@@ -173,8 +276,20 @@ int serve(const cli::ParsedArgs& args)
         return 1;
     }
     context.writer = writer.get();
+    if (const auto fault_file = args.get("test-write-fault")) {
+        // The fault tests' stand-in for a full disk where no small file
+        // system can be mounted: while the file exists, every write fails.
+        writer->inject_faults([file = std::filesystem::path(*fault_file)]() -> std::optional<std::string> {
+            std::error_code ec;
+            if (std::filesystem::exists(file, ec)) {
+                return "database or disk is full (test fault: " + file.string() + " exists)";
+            }
+            return std::nullopt;
+        });
+        spdlog::warn("testing only: writes fail while {} exists", *fault_file);
+    }
     // The participants' flow state, rebuilt from the database before serving.
-    auto flow_engine = std::make_unique<flow::FlowEngine>(context.study, *writer);
+    auto flow_engine = std::make_unique<flow::FlowEngine>(context.study, *writer, flow::FlowEngine::Clock{}, *limits);
     // Blocks whose task prior is a dog's language model are resolved on their way to the session.
     auto language_gateway =
         std::make_unique<language::LanguageGateway>(*flow_engine, context.study.resources, *writer);
@@ -187,12 +302,19 @@ int serve(const cli::ParsedArgs& args)
         return 1;
     }
     context.training_gateway = language_gateway.get();
-    api::add_participant_routes(context.routes, *flow_engine);
+    api::add_participant_routes(context.routes, *flow_engine, context.study, context.path_prefix);
     practice::add_practice_routes(context.routes, *flow_engine, *writer, context.study);
-    web::add_core_routes(context.routes);
-    const auto researcher_area = researcher::add_researcher_routes(context);
+    net::add_health_route(context.routes, context);
+    web::add_study_file_routes(context.routes, context.study.folder);
+    const auto researcher_area = researcher::add_researcher_routes(
+        context.routes, {context.db_file, context.web_root, &context.study, context.writer,
+                         [&context] { return net::health_report(context); }, context.path_prefix});
+    context.routes.set_fallback(web::static_site(context.web_root, context.study.recruitment.mturk));
 
-    context.session_executor = ioc.get_executor(); // training sessions make their strands on it
+    // Each training session runs on its own strand of the io_context.
+    context.sessions = std::make_unique<session::SessionHost>(
+        session::SessionHost::Services{writer.get(), language_gateway.get(), &context.study.resources, nullptr},
+        [executor = ioc.get_executor()] { return std::make_shared<session::AsioScheduler>(executor); });
     std::shared_ptr<net::Listener> listener;
     try {
         const auto address = net::asio::ip::make_address(listen->host);
@@ -229,6 +351,12 @@ int serve(const cli::ParsedArgs& args)
         std::cout << "  path prefix:     " << context.path_prefix << " (what browsers see before these paths)\n";
     }
     std::cout << "  database:        " << std::filesystem::absolute(db_file).string() << "\n"
+              << "  connections:     at most " << policy->max_connections << ", " << policy->per_address
+              << " per client address (open-file limit " << descriptors.open_files
+              << (descriptors.open_files > descriptors.soft_before
+                      ? ", raised from " + std::to_string(descriptors.soft_before)
+                      : std::string())
+              << ")\n"
               << "listening on " << base << "/" << std::endl;
 
     net::asio::signal_set signals(ioc, SIGINT, SIGTERM);
@@ -271,6 +399,19 @@ Command serve_command()
                 {"path-prefix", "PATH",
                  "the path browsers see in front of this server's paths when a proxy strips it, e.g. "
                  "/s/need-for-speed/ (scopes the cookies; default: /)"},
+                {"max-connections", "N",
+                 "open connections at most (default: what the open-file limit leaves, which serve raises to the hard "
+                 "limit first)"},
+                {"connections-per-address", "N", "open connections of one client address at most (default: 64)"},
+                {"starts-per-address", "N",
+                 "new participants one client address may create at once, then one per --start-refill-ms (default: 30)"},
+                {"start-refill-ms", "MS", "how often a client address may create one more participant (default: 10000)"},
+                {"max-unconsented", "N", "participants held at once who have not consented yet (default: 20000)"},
+                {"trusted-proxy", "ADDRESS",
+                 "a reverse proxy whose clients all arrive from its address, so the per-address cap does not apply "
+                 "to it; repeat for several (default: 127.0.0.1 and ::1)",
+                 true},
+                {"test-write-fault", "FILE", "testing only: every write fails while FILE exists, as on a full disk"},
             },
             {},
             {}},

@@ -1,14 +1,13 @@
 #include "server/monitoring/server_metrics.hpp"
 
 #include "server/monitoring/prometheus_text.hpp"
+#include "server/net/health.hpp"
 #include "server/net/server_context.hpp"
+#include "server/session/session_host.hpp"
 #include "server/storage/writer.hpp"
 
 namespace clicker::monitoring {
 
-namespace {
-
-// The session's histogram as it describes itself (its buckets may change).
 Histogram step_lateness(const session::LatenessHistogram& lateness)
 {
     const nlohmann::json j = lateness.to_json();
@@ -23,6 +22,8 @@ Histogram step_lateness(const session::LatenessHistogram& lateness)
     h.sum = j.value("sum_us", 0.0) / 1e6;
     return h;
 }
+
+namespace {
 
 Histogram commit_times(const storage::CommitLatency& latency)
 {
@@ -51,17 +52,22 @@ std::string server_metrics(const net::ServerContext& ctx)
                 static_cast<double>(c.http_requests.load()));
     out.gauge("clicker_open_connections", "Open HTTP and WebSocket connections.",
               static_cast<double>(c.open_connections.load()));
-    out.gauge("clicker_live_sessions", "Training sessions in memory (running, paused, or waiting for a reconnect).",
-              static_cast<double>(ctx.training_sessions.size()));
-    out.counter("clicker_training_sessions_started_total", "Training sessions started or resumed over a WebSocket.",
-                static_cast<double>(c.sessions_started.load()));
+    if (ctx.sessions) {
+        const session::SessionHost& sessions = *ctx.sessions;
+        out.gauge("clicker_live_sessions", "Training sessions in memory (running, paused, or waiting for a reconnect).",
+                  static_cast<double>(sessions.live_sessions()));
+        out.counter("clicker_training_sessions_started_total", "Training sessions started or resumed over a WebSocket.",
+                    static_cast<double>(sessions.sessions_started()));
+        out.gauge("clicker_rows_waiting", "Rows the sessions hold back because the database refused them.",
+                  static_cast<double>(sessions.rows_waiting()));
+        out.gauge("clicker_plans_cached", "Planning precomputations held in memory.",
+                  static_cast<double>(ctx.sessions->plans().size()));
+        out.histogram("clicker_step_lateness_seconds", "How late each step was sent after its absolute deadline.",
+                      step_lateness(sessions.lateness()));
+    }
     out.counter("clicker_websocket_messages_rejected_total",
                 "WebSocket messages refused (malformed, too large, over the rate limit).",
                 static_cast<double>(c.messages_rejected.load()));
-    out.gauge("clicker_plans_cached", "Planning precomputations held in memory.",
-              static_cast<double>(ctx.plans.size()));
-    out.histogram("clicker_step_lateness_seconds", "How late each step was sent after its absolute deadline.",
-                  step_lateness(ctx.step_lateness));
     if (ctx.writer != nullptr) {
         const auto s = ctx.writer->stats();
         out.gauge("clicker_writer_queue_jobs", "Writes waiting for the database writer.",
@@ -76,8 +82,8 @@ std::string server_metrics(const net::ServerContext& ctx)
                     static_cast<double>(s.transactions));
         out.histogram("clicker_writer_commit_seconds", "Time of one writer transaction, BEGIN to COMMIT.",
                       commit_times(s.commit_latency));
-        out.gauge("clicker_writer_healthy", "1 while the database accepts writes (as /healthz), else 0.",
-                  ctx.writer->healthy() ? 1 : 0);
+        out.gauge("clicker_writer_healthy", "1 while the database accepts writes and no rows wait (as /healthz), else 0.",
+                  ctx.sessions && net::healthy(ctx) ? 1 : 0);
     }
     return out.text();
 }

@@ -3,7 +3,7 @@
 #include "learner/burlap2015/burlap2015_task_policy.hpp"
 #include "learner/sabl/strategy_set.hpp"
 #include "learner/speed/entropy.hpp"
-#include "server/session/state_json.hpp"
+#include "server/training/state_json.hpp"
 
 #include <algorithm>
 #include <stdexcept>
@@ -107,7 +107,7 @@ Choice CleanupAgent::choose()
     if (sabl_) {
         c.distribution = sabl_->action_distribution(state_);
         c.num_applicable = plans_->space()->num_applicable(state_);
-        c.entropy = learner::speed::normalised_entropy(c.distribution, c.num_applicable);
+        c.entropy = learner::speed::action_entropy(c.distribution, c.num_applicable, spec_.speed.entropy);
         c.action = sabl_->choose_action(state_);
         return c;
     }
@@ -152,12 +152,12 @@ void CleanupAgent::credit(learner::Feedback feedback)
 
 nlohmann::json CleanupAgent::environment_json() const
 {
-    nlohmann::json out = session::layout_json(world_.layout());
+    nlohmann::json out = training::layout_json(world_.layout());
     out["domain"] = "cleanup";
     return out;
 }
 
-nlohmann::json CleanupAgent::state_json() const { return session::positions_json(positions_); }
+nlohmann::json CleanupAgent::state_json() const { return training::positions_json(positions_); }
 
 nlohmann::json CleanupAgent::step_fields() const { return {{"state", state_json()}}; }
 
@@ -177,7 +177,7 @@ std::string CleanupAgent::state_key() const
     if (sabl_) {
         return std::to_string(state_);
     }
-    return session::positions_json(positions_).dump();
+    return training::positions_json(positions_).dump();
 }
 
 bool CleanupAgent::at_target_goal() const { return target_ && target_->satisfied(world_, positions_); }
@@ -194,6 +194,21 @@ nlohmann::json CleanupAgent::beliefs() const
     for (std::size_t i = 0; i < sabl_->task_names().size(); ++i) {
         out[sabl_->task_names()[i]] = m[static_cast<Eigen::Index>(i)];
     }
+    return out;
+}
+
+nlohmann::json CleanupAgent::facts() const
+{
+    nlohmann::json out = nlohmann::json::object();
+    if (!sabl_) {
+        return out;
+    }
+    nlohmann::json strategies = nlohmann::json::object();
+    const Eigen::VectorXd m = sabl_->strategy_marginal();
+    for (std::size_t k = 0; k < sabl_->strategies().size(); ++k) {
+        strategies[sabl_->strategies()[k].name] = m[static_cast<Eigen::Index>(k)];
+    }
+    out["strategy_beliefs"] = std::move(strategies);
     return out;
 }
 

@@ -34,8 +34,8 @@ TEST(Metrics, ServedOnTheirOwnAddressInPrometheusText)
 {
     const auto dir = temp_dir("metrics");
     ServerProcess server(dir / "db.sqlite", {"--study", study, "--metrics-listen", "127.0.0.1:0"});
-    const unsigned short port = metrics_port(server.banner());
-    ASSERT_NE(port, 0) << server.banner();
+    const unsigned short port = metrics_port(server.output().tail());
+    ASSERT_NE(port, 0) << server.output().tail();
     ASSERT_NE(port, server.port());
 
     for (int i = 0; i < 3; ++i) {
@@ -76,6 +76,6 @@ TEST(Metrics, OffByDefault)
 {
     const auto dir = temp_dir("metrics-off");
     ServerProcess server(dir / "db.sqlite", {"--study", study});
-    EXPECT_EQ(server.banner().find("metrics:"), std::string::npos) << server.banner();
+    EXPECT_EQ(server.output().tail().find("metrics:"), std::string::npos) << server.output().tail();
     EXPECT_EQ(http_get(server.port(), "/metrics").result_int(), 404);
 }

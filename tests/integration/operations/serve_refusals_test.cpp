@@ -28,7 +28,7 @@ bool can_switch_user() { return ::geteuid() == 0 && ::access(as_service_user[0].
 
 std::vector<std::string> serve_args(const std::filesystem::path& db)
 {
-    return {CLICKER_BINARY, "serve", "--listen", "127.0.0.1:0", "--study", study, "--db", db.string()};
+    return {clicker::testing::clicker_binary(), "serve", "--listen", "127.0.0.1:0", "--study", study, "--db", db.string()};
 }
 
 // The lines a command printed that are not empty.
@@ -101,7 +101,7 @@ TEST(AdminAsRoot, LeavesTheDatabaseToTheServiceUser)
     ASSERT_EQ(::chown(state.c_str(), service_uid, service_uid), 0);
     const auto db = state / "study" / "clicker.sqlite";
     const auto added =
-        run_program({CLICKER_BINARY, "admin", "add-user", "alice", "--db", db.string()}, "a long enough password\n");
+        run_program({clicker::testing::clicker_binary(), "admin", "add-user", "alice", "--db", db.string()}, "a long enough password\n");
     ASSERT_EQ(added.exit_code, 0) << added.output;
     for (const auto& path : {db, db.parent_path()}) {
         struct stat st {};
@@ -109,7 +109,7 @@ TEST(AdminAsRoot, LeavesTheDatabaseToTheServiceUser)
         EXPECT_EQ(st.st_uid, service_uid) << path;
     }
     // The service user serves it and can store a participant.
-    ServerProcess server(db, {"--study", study}, "127.0.0.1:0", as_service_user);
+    ServerProcess server(db, clicker::testing::ServerOptions{{"--study", study}, "127.0.0.1:0", std::nullopt, as_service_user});
     const auto start = clicker::testing::http_send(server.port(), boost::beast::http::verb::post, "/api/participants",
                                                    R"({"query": "PROLIFIC_PID=p1&STUDY_ID=s&SESSION_ID=x"})");
     EXPECT_EQ(start.result_int(), 200) << start.body();

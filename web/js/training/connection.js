@@ -1,6 +1,6 @@
 // One training session's WebSocket, kept alive across drops: it reconnects
 // with a growing delay while the server may still resume the session, and
-// every client event that changes the record (feedback, finish) stays
+// every client event that changes the record (feedback, suggestions, finish) stays
 // pending until the server acknowledges it (only after it is committed), so
 // after a reconnect the unacknowledged ones are sent again. The server
 // deduplicates them by (session, seq).
@@ -12,7 +12,7 @@ const RECONNECT_DELAYS_MS = [250, 500, 1000, 2000, 4000];
 export class Connection extends EventTarget {
   #socket = null;
   #nextSeq = 0;
-  #pending = new Map(); // seq -> { body, sentAt }
+  #pending = new Map(); // seq -> { m: the message, sentAt }
   #resendTimer = null;
   #attempt = 0;
   #finished = false;
@@ -26,15 +26,13 @@ export class Connection extends EventTarget {
   open() {
     const socket = new WebSocket(this.url);
     this.#socket = socket;
-    socket.addEventListener('open', () => {
-      this.#attempt = 0;
-      this.#emit('open', {});
-    });
+    socket.addEventListener('open', () => this.#emit('open', {}));
     socket.addEventListener('close', (event) => {
       clearInterval(this.#resendTimer);
       this.#emit('close', { code: event.code, reason: event.reason });
       // 1000: the block ended; 4xxx: the server refused for good (no
-      // assignment, the session was abandoned): do not retry those.
+      // assignment, the session was abandoned); 1008: a rate limit: do not
+      // retry those. 1013 (reconnecting too fast) is retried, later.
       if (!this.#finished && event.code !== 1000 && event.code < 4000 && event.code !== 1008) {
         const delay = RECONNECT_DELAYS_MS[Math.min(this.#attempt, RECONNECT_DELAYS_MS.length - 1)];
         this.#attempt += 1;
@@ -103,6 +101,10 @@ export class Connection extends EventTarget {
     if (m.type === 'ack' && this.#pending.delete(m.seq)) {
       this.acknowledged += 1;
     }
+    // The back-off starts again only once the server took the connection
+    // (its welcome), not when the socket opened: a refusal (1013, too fast)
+    // comes after the open, and must make the page wait longer.
+    if (m.type === 'welcome') this.#attempt = 0;
     if (m.type === 'ping') {
       // Answer at once with our clock: the server estimates offset and RTT.
       this.sendPlain('pong', { id: m.id, t: performance.now() });

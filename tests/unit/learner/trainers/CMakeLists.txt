@@ -1,3 +1,3 @@
-clicker_add_test(NAME learner_trainers_test
-  SOURCES trainers_test.cpp
-  LIBS clicker::learner)
+target_sources(learner_tests PRIVATE
+  population_test.cpp
+  trainers_test.cpp)

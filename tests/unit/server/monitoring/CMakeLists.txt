@@ -1,4 +1,2 @@
-clicker_add_test(NAME monitoring_unit_test
-  SOURCES
-    prometheus_text_test.cpp
-  LIBS clicker::server_core SQLiteCpp)
+target_sources(server_tests PRIVATE
+  prometheus_text_test.cpp)

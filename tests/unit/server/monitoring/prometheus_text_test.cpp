@@ -3,9 +3,12 @@
 #include "server/monitoring/prometheus_text.hpp"
 #include "server/monitoring/server_metrics.hpp"
 #include "server/net/server_context.hpp"
+#include "server/session/lateness_histogram.hpp"
+#include "server/session/scheduler.hpp"
+#include "server/session/session_host.hpp"
 #include "server/storage/writer.hpp"
 
-#include "../temp_dir.hpp"
+#include "support/temp_dir.hpp"
 
 #include <gtest/gtest.h>
 
@@ -41,7 +44,7 @@ TEST(PrometheusText, HistogramBucketsAreCumulativeAndEndWithInfEqualToTheCount)
                           "lateness_seconds_count 6\n");
 }
 
-TEST(ServerMetrics, ReportsTheCountersTheLatenessHistogramAndTheWriter)
+TEST(ServerMetrics, ReportsTheCountersTheSessionsAndTheWriter)
 {
     const auto dir = clicker::testing::fresh_temp_dir("metrics");
     clicker::storage::Writer writer(dir / "m.sqlite", 100);
@@ -54,19 +57,18 @@ TEST(ServerMetrics, ReportsTheCountersTheLatenessHistogramAndTheWriter)
     ctx.writer = &writer;
     ctx.counters.http_requests = 7;
     ctx.counters.open_connections = 2;
-    ctx.step_lateness.add(50);     // first bucket
-    ctx.step_lateness.add(3000);   // 5 ms bucket
-    ctx.step_lateness.add(900000); // open bucket
+    // No session ever opens here: the factory is never called.
+    ctx.sessions = std::make_unique<clicker::session::SessionHost>(
+        clicker::session::SessionHost::Services{&writer, nullptr, &ctx.study.resources, nullptr},
+        [] { return std::shared_ptr<clicker::session::Scheduler>(); });
     const std::string text = clicker::monitoring::server_metrics(ctx);
     for (const std::string line :
          {"clicker_build_info{version=\"" CLICKER_VERSION "\",study=\"need-for-speed\"} 1\n",
           "clicker_http_requests_total 7\n", "clicker_open_connections 2\n", "clicker_live_sessions 0\n",
-          "clicker_step_lateness_seconds_bucket{le=\"0.0001\"} 1\n",
-          "clicker_step_lateness_seconds_bucket{le=\"0.005\"} 2\n",
-          "clicker_step_lateness_seconds_bucket{le=\"+Inf\"} 3\n", "clicker_step_lateness_seconds_sum 0.90305\n",
-          "clicker_step_lateness_seconds_count 3\n", "clicker_writer_committed_jobs_total 1\n",
-          "clicker_writer_failed_jobs_total 0\n", "clicker_writer_queue_jobs 0\n",
-          "clicker_writer_commit_seconds_count 1\n", "clicker_writer_healthy 1\n"}) {
+          "clicker_training_sessions_started_total 0\n", "clicker_rows_waiting 0\n",
+          "clicker_step_lateness_seconds_bucket{le=\"+Inf\"} 0\n", "clicker_step_lateness_seconds_count 0\n",
+          "clicker_writer_committed_jobs_total 1\n", "clicker_writer_failed_jobs_total 0\n",
+          "clicker_writer_queue_jobs 0\n", "clicker_writer_commit_seconds_count 1\n", "clicker_writer_healthy 1\n"}) {
         EXPECT_NE(text.find(line), std::string::npos) << line << "in:\n" << text;
     }
     // Every bucket the session's histogram has, plus +Inf.
@@ -75,4 +77,22 @@ TEST(ServerMetrics, ReportsTheCountersTheLatenessHistogramAndTheWriter)
         ++buckets;
     }
     EXPECT_EQ(buckets, clicker::session::LatenessHistogram::bounds_us.size() + 1);
+}
+
+TEST(ServerMetrics, StepLatenessInSecondsWithTheSessionsBuckets)
+{
+    clicker::session::LatenessHistogram lateness;
+    lateness.add(50);     // first bucket
+    lateness.add(3000);   // 5 ms bucket
+    lateness.add(900000); // open bucket
+    PrometheusText out;
+    out.histogram("clicker_step_lateness_seconds", "Late.", clicker::monitoring::step_lateness(lateness));
+    const std::string text = out.text();
+    for (const std::string line :
+         {"clicker_step_lateness_seconds_bucket{le=\"0.0001\"} 1\n",
+          "clicker_step_lateness_seconds_bucket{le=\"0.005\"} 2\n",
+          "clicker_step_lateness_seconds_bucket{le=\"+Inf\"} 3\n", "clicker_step_lateness_seconds_sum 0.90305\n",
+          "clicker_step_lateness_seconds_count 3\n"}) {
+        EXPECT_NE(text.find(line), std::string::npos) << line << "in:\n" << text;
+    }
 }

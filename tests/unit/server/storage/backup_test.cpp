@@ -6,7 +6,7 @@
 #include "server/storage/migrations.hpp"
 #include "server/storage/writer.hpp"
 
-#include "../temp_dir.hpp"
+#include "support/temp_dir.hpp"
 
 #include <SQLiteCpp/Database.h>
 #include <gtest/gtest.h>

@@ -1,6 +1,8 @@
-clicker_add_test(NAME study_unit_test
-  SOURCES
-    launch_check_test.cpp
-    page_words_test.cpp
-    unknown_keys_test.cpp
-  LIBS clicker::server_core)
+target_sources(server_tests PRIVATE
+  design_test.cpp
+  launch_check_test.cpp
+  page_words_test.cpp
+  resolver_test.cpp
+  study_check_test.cpp
+  study_test.cpp
+  unknown_keys_test.cpp)

@@ -2,10 +2,11 @@
 // ready (issue 14: `clicker check` passed it with its "[RESEARCHER: ...]"
 // placeholders and sample completion codes); filled in, it is.
 #include "server/study/launch_check.hpp"
+#include "server/phases/kinds.hpp"
 #include "server/study/study.hpp"
 #include "server/study/study_summary.hpp"
 
-#include "../temp_dir.hpp"
+#include "support/temp_dir.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -67,7 +68,7 @@ std::vector<std::string> paths(const std::vector<StudyError>& errors)
 TEST(LaunchCheck, TheShippedTemplateIsNotReady)
 {
     const auto dir = copy_of_default();
-    const auto load = load_study(dir);
+    const auto load = load_study(dir, clicker::phases::standard_catalog());
     ASSERT_TRUE(load.study) << format_errors(load.errors);
     const auto check = check_launch(*load.study, completion_codes_under(studies));
     const std::string text = format_errors(check.problems);
@@ -91,7 +92,7 @@ TEST(LaunchCheck, FilledInItIsReady)
 {
     const auto dir = copy_of_default();
     fill_in(dir);
-    const auto load = load_study(dir);
+    const auto load = load_study(dir, clicker::phases::standard_catalog());
     ASSERT_TRUE(load.study) << format_errors(load.errors);
     const auto check = check_launch(*load.study, completion_codes_under(studies));
     EXPECT_TRUE(check.problems.empty()) << format_errors(check.problems);
@@ -107,7 +108,7 @@ TEST(LaunchCheck, AConsentWithoutDurationAndNoEstimateAreProblems)
     json doc = json::parse(read(dir / "study.json"));
     doc.erase("estimated_minutes");
     std::ofstream(dir / "study.json") << doc.dump(2);
-    const auto load = load_study(dir);
+    const auto load = load_study(dir, clicker::phases::standard_catalog());
     ASSERT_TRUE(load.study) << format_errors(load.errors); // a draft may leave it out
     const auto check = check_launch(*load.study, completion_codes_under(studies));
     ASSERT_EQ(paths(check.problems), (std::vector<std::string>{"/estimated_minutes", "text/consent.md"}))
@@ -122,7 +123,7 @@ TEST(LaunchCheck, PlaceholdersInStudyJsonAreFoundToo)
     json doc = json::parse(read(dir / "study.json"));
     doc["title"] = "[TODO: a title participants understand]";
     std::ofstream(dir / "study.json") << doc.dump(2);
-    const auto load = load_study(dir);
+    const auto load = load_study(dir, clicker::phases::standard_catalog());
     ASSERT_TRUE(load.study);
     const auto check = check_launch(*load.study, completion_codes_under(studies));
     ASSERT_EQ(check.problems.size(), 1U) << format_errors(check.problems);
@@ -132,7 +133,7 @@ TEST(LaunchCheck, PlaceholdersInStudyJsonAreFoundToo)
 
 TEST(LaunchCheck, TheProlificSetUpNamesTheUrlAndEachOutcomesCode)
 {
-    const auto load = load_study(studies / "need-for-speed");
+    const auto load = load_study(studies / "need-for-speed", clicker::phases::standard_catalog());
     ASSERT_TRUE(load.study);
     const std::string setup = prolific_setup(*load.study, "https://studies.example.org/s/nfs/");
     EXPECT_NE(

@@ -1,11 +1,12 @@
 // Unknown keys anywhere in study.json are errors, with a "did you mean",
 // and every error comes in one run (issue 14: `titel`,
 // `recruitment.prolifc` and `design.asignment` passed `clicker check`).
+#include "server/phases/kinds.hpp"
 #include "server/study/study.hpp"
 #include "server/study/study_summary.hpp"
 #include "server/study/unknown_keys.hpp"
 
-#include "../flow/study_fixture.hpp"
+#include "support/study_fixture.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -92,7 +93,7 @@ TEST(UnknownKeys, CommentsAndTheSchemaLinkAreAllowed)
     doc["$comment"] = "a note for the next researcher";
     doc["phases"][1]["$comment"] = "from the 2015 study";
     doc["phases"][2]["block"]["$comment"] = "the paper's speeds";
-    const auto load = load_study(study_folder_with(doc.dump()));
+    const auto load = load_study(study_folder_with(doc.dump()), clicker::phases::standard_catalog());
     EXPECT_TRUE(load.study) << format_errors(load.errors);
 }
 
@@ -117,7 +118,7 @@ TEST(UnknownKeys, AKeyUnderASelectIsCheckedInTheCaseThatHasIt)
                            {"cases", {{"fast", json::array({"texts/consent.md"})}}},
                            {"default", json::array({"texts/consent.md"})}}}};
     phases.insert(phases.begin() + 1, instructions);
-    EXPECT_TRUE(load_study(study_folder_with(doc.dump())).study);
+    EXPECT_TRUE(load_study(study_folder_with(doc.dump()), clicker::phases::standard_catalog()).study);
     phases[1]["titel"] = "How";
     const auto errors = errors_of(doc);
     ASSERT_EQ(errors.size(), 1U) << format_errors(errors);
@@ -163,7 +164,7 @@ TEST(UnknownKeys, EveryShippedAndTestStudyHasOnlyKnownKeys)
             s.find("node_modules") != std::string::npos || s.find("/.git/") != std::string::npos) {
             continue;
         }
-        const auto load = load_study(p.parent_path());
+        const auto load = load_study(p.parent_path(), clicker::phases::standard_catalog());
         EXPECT_TRUE(load.study) << p << "\n" << format_errors(load.errors);
         ++checked;
     }
