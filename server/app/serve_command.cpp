@@ -160,16 +160,25 @@ std::optional<flow::FlowLimits> flow_limits(const cli::ParsedArgs& args)
 }
 
 // "/s/study" -> "/s/study/"; nullopt unless an absolute path of URL-safe
-// characters (it goes into Set-Cookie's Path).
+// characters (it goes into Set-Cookie's Path) whose segments are names: an
+// empty, "." or ".." segment would make the browser's URL and ours differ.
 std::optional<std::string> parse_path_prefix(const std::string& text)
 {
-    if (text.empty() || text.front() != '/' || text.find("//") != std::string::npos ||
-        text.find("/../") != std::string::npos ||
+    if (text.empty() || text.front() != '/' ||
         text.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-._~/") !=
             std::string::npos) {
         return std::nullopt;
     }
-    return text.back() == '/' ? text : text + "/";
+    std::string out = text.back() == '/' ? text : text + "/";
+    for (std::size_t at = 1; at < out.size();) {
+        const std::size_t end = out.find('/', at);
+        const std::string_view segment(out.data() + at, end - at);
+        if (segment.empty() || segment == "." || segment == "..") {
+            return std::nullopt;
+        }
+        at = end + 1;
+    }
+    return out;
 }
 
 std::string url_of(const net::tcp::endpoint& bound)

@@ -127,3 +127,16 @@ TEST(AdminAsRoot, LeavesTheDatabaseToTheServiceUser)
               std::string::npos)
         << refused.output;
 }
+
+// A prefix goes into every URL and the cookie's Path: one with an empty, "."
+// or ".." segment would name another place than the one the browser asks.
+TEST(ServeRefuses, APathPrefixThatIsNotAPlainPath)
+{
+    const auto dir = temp_dir("serve-prefix");
+    for (const std::string prefix : {"/s/../x/", "/s/./x", "/s//x", "/..", "s/x", "/s/x?y"}) {
+        const auto out = run_clicker({"serve", "--listen", "127.0.0.1:0", "--study", study, "--db",
+                                      (dir / "study.sqlite").string(), "--path-prefix", prefix});
+        EXPECT_EQ(out.exit_code, 2) << prefix << ": " << out.output;
+        EXPECT_NE(out.output.find("--path-prefix must be a path"), std::string::npos) << prefix << ": " << out.output;
+    }
+}
