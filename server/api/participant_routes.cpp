@@ -43,29 +43,31 @@ void add_wording(flow::Reply& reply, const study::Study& study)
     }
 }
 
-http::message_generator answer(const web::Request& req, flow::Reply reply, bool secure, const study::Study& study)
+http::message_generator answer(const web::Request& req, flow::Reply reply, bool secure, const study::Study& study,
+                               const std::string& cookie_path)
 {
     add_wording(reply, study);
     auto res = web::text_response(static_cast<http::status>(reply.status), req.version(), req.keep_alive(),
                                   reply.body.dump() + "\n", "application/json");
     res.set(http::field::cache_control, "no-store");
     if (!reply.token.empty()) {
-        res.set(http::field::set_cookie, web::participant_set_cookie(reply.token, secure));
+        res.set(http::field::set_cookie, web::participant_set_cookie(reply.token, secure, cookie_path));
     }
     return res;
 }
 
-flow::ReplyFn replier(const study::Study& served, const web::Request& req, web::Respond respond)
+flow::ReplyFn replier(const study::Study& served, const std::string& cookie_path, const web::Request& req,
+                     web::Respond respond)
 {
     // Keep what the answer needs; the request itself is moved away.
     auto shell = std::make_shared<web::Request>();
     shell->version(req.version());
     shell->keep_alive(req.keep_alive());
     const bool secure = secure_request(req);
-    // The study outlives every request.
+    // The study outlives every request; the cookie path is copied.
     const study::Study* study = &served;
-    return [shell, secure, study, respond = std::move(respond)](flow::Reply reply) {
-        respond(answer(*shell, std::move(reply), secure, *study));
+    return [shell, secure, study, cookie_path, respond = std::move(respond)](flow::Reply reply) {
+        respond(answer(*shell, std::move(reply), secure, *study, cookie_path));
     };
 }
 
@@ -80,11 +82,12 @@ std::string client_of(const web::Request& req)
 
 } // namespace
 
-void add_participant_routes(web::RouteTable& routes, flow::FlowEngine& engine, const study::Study& study)
+void add_participant_routes(web::RouteTable& routes, flow::FlowEngine& engine, const study::Study& study,
+                            const std::string& cookie_path)
 {
     routes.add(web::Route{http::verb::post, "/api/participants", false,
-                          [&engine, &study](web::Request&& req, web::Respond respond) {
-                              auto reply = replier(study, req, std::move(respond));
+                          [&engine, &study, cookie_path](web::Request&& req, web::Respond respond) {
+                              auto reply = replier(study, cookie_path, req, std::move(respond));
                               if (req.body().size() > max_body) {
                                   reply(bad("request too large"));
                                   return;
@@ -103,13 +106,13 @@ void add_participant_routes(web::RouteTable& routes, flow::FlowEngine& engine, c
                                            std::move(reply));
                           }});
     routes.add(web::Route{http::verb::get, "/api/flow", false,
-                          [&engine, &study](web::Request&& req, web::Respond respond) {
-                              auto reply = replier(study, req, std::move(respond));
+                          [&engine, &study, cookie_path](web::Request&& req, web::Respond respond) {
+                              auto reply = replier(study, cookie_path, req, std::move(respond));
                               engine.view(token_of(req), std::move(reply));
                           }});
     routes.add(web::Route{http::verb::post, "/api/phases/", true,
-                          [&engine, &study](web::Request&& req, web::Respond respond) {
-                              auto reply = replier(study, req, std::move(respond));
+                          [&engine, &study, cookie_path](web::Request&& req, web::Respond respond) {
+                              auto reply = replier(study, cookie_path, req, std::move(respond));
                               const std::string_view path = web::path_of(req.target());
                               const std::string_view tail = path.substr(std::string_view("/api/phases/").size());
                               int index = -1;

@@ -31,5 +31,7 @@ Command check_command();
 Command admin_command();
 Command simulate_command();
 Command fit_trainers_command();
+Command backup_command();
+Command health_command();
 
 } // namespace clicker::app

@@ -6,6 +6,8 @@
 #include "server/language/language_gateway.hpp"
 #include "server/http/router.hpp"
 #include "server/http/study_files.hpp"
+#include "server/monitoring/metrics_listener.hpp"
+#include "server/monitoring/server_metrics.hpp"
 #include "server/net/health.hpp"
 #include "server/net/listener.hpp"
 #include "server/net/open_files.hpp"
@@ -17,11 +19,14 @@
 #include "server/session/asio_scheduler.hpp"
 #include "server/session/session_host.hpp"
 #include "server/storage/database.hpp"
+#include "server/storage/database_lock.hpp"
 #include "server/storage/writer.hpp"
 #include "server/study/study.hpp"
 
 #include <SQLiteCpp/Database.h>
 #include <spdlog/spdlog.h>
+
+#include <unistd.h>
 
 #include <charconv>
 #include <iostream>
@@ -154,6 +159,40 @@ std::optional<flow::FlowLimits> flow_limits(const cli::ParsedArgs& args)
     return limits;
 }
 
+// "/s/study" -> "/s/study/"; nullopt unless an absolute path of URL-safe
+// characters (it goes into Set-Cookie's Path) whose segments are names: an
+// empty, "." or ".." segment would make the browser's URL and ours differ.
+std::optional<std::string> parse_path_prefix(const std::string& text)
+{
+    if (text.empty() || text.front() != '/' ||
+        text.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-._~/") !=
+            std::string::npos) {
+        return std::nullopt;
+    }
+    std::string out = text.back() == '/' ? text : text + "/";
+    for (std::size_t at = 1; at < out.size();) {
+        const std::size_t end = out.find('/', at);
+        const std::string_view segment(out.data() + at, end - at);
+        if (segment.empty() || segment == "." || segment == "..") {
+            return std::nullopt;
+        }
+        at = end + 1;
+    }
+    return out;
+}
+
+std::string url_of(const net::tcp::endpoint& bound)
+{
+    // Appended piece by piece: "[" + address trips GCC 12's -Wstringop-overflow.
+    std::string url = "http://";
+    const bool v6 = bound.address().is_v6();
+    url += v6 ? "[" : "";
+    url += bound.address().to_string();
+    url += v6 ? "]:" : ":";
+    url += std::to_string(bound.port());
+    return url;
+}
+
 int serve(const cli::ParsedArgs& args)
 {
     const auto root = find_resource_root();
@@ -165,6 +204,18 @@ int serve(const cli::ParsedArgs& args)
     const auto threads = parse_threads(args.get_or("threads", "2"));
     if (!threads) {
         std::cerr << "clicker serve: --threads must be a whole number from 1 to 64\n";
+        return 2;
+    }
+    const auto metrics_listen =
+        args.has("metrics-listen") ? parse_listen(*args.get("metrics-listen")) : std::optional<ListenAddress>();
+    if (args.has("metrics-listen") && !metrics_listen) {
+        std::cerr << "clicker serve: --metrics-listen must be HOST:PORT, e.g. 127.0.0.1:9100\n";
+        return 2;
+    }
+    const auto path_prefix = parse_path_prefix(args.get_or("path-prefix", "/"));
+    if (!path_prefix) {
+        std::cerr
+            << "clicker serve: --path-prefix must be a path such as /s/need-for-speed/ (letters, digits, - . _ ~ /)\n";
         return 2;
     }
     if (!root && (!args.has("web") || !args.has("study"))) {
@@ -198,6 +249,22 @@ int serve(const cli::ParsedArgs& args)
         return 2;
     }
 
+    // Refuse now, in one line, what would otherwise fail at the first
+    // participant's answer ("could not save") or corrupt the flow state.
+    if (const std::string problem = storage::write_access_problem(db_file); !problem.empty()) {
+        std::cerr << "clicker serve: cannot serve " << db_file.string() << ": " << problem << "\n";
+        return 1;
+    }
+    std::string lock_problem;
+    auto lock = storage::DatabaseLock::acquire(db_file,
+                                               "pid " + std::to_string(::getpid()) + ", clicker serve --listen " +
+                                                   args.get_or("listen", "127.0.0.1:8080"),
+                                               lock_problem);
+    if (!lock) {
+        std::cerr << "clicker serve: " << lock_problem << "\n";
+        return 1;
+    }
+
     // Declared before the context, and after a run never destroyed: its
     // abandoned handlers own connections and training sessions that point
     // into the context (the connection table, the host's counters), so
@@ -209,6 +276,7 @@ int serve(const cli::ParsedArgs& args)
     net::ServerContext context;
     context.web_root = web_root;
     context.db_file = db_file;
+    context.path_prefix = *path_prefix;
     context.study = std::move(*loaded.study);
     context.connections.configure(*policy);
     std::unique_ptr<storage::Writer> writer;
@@ -245,13 +313,13 @@ int serve(const cli::ParsedArgs& args)
         return 1;
     }
     context.training_gateway = language_gateway.get();
-    api::add_participant_routes(context.routes, *flow_engine, context.study);
+    api::add_participant_routes(context.routes, *flow_engine, context.study, context.path_prefix);
     practice::add_practice_routes(context.routes, *flow_engine, *writer, context.study);
     net::add_health_route(context.routes, context);
     web::add_study_file_routes(context.routes, context.study.folder);
     const auto researcher_area = researcher::add_researcher_routes(
         context.routes, {context.db_file, context.web_root, &context.study, context.writer,
-                         [&context] { return net::health_report(context); }});
+                         [&context] { return net::health_report(context); }, context.path_prefix});
     context.routes.set_fallback(web::static_site(context.web_root, context.study.recruitment.mturk));
 
     // Each training session runs on its own strand of the io_context.
@@ -267,16 +335,33 @@ int serve(const cli::ParsedArgs& args)
                   << "\n";
         return 1;
     }
+    std::shared_ptr<monitoring::MetricsListener> metrics;
+    if (metrics_listen) {
+        try {
+            metrics = std::make_shared<monitoring::MetricsListener>(
+                ioc, net::tcp::endpoint(net::asio::ip::make_address(metrics_listen->host), metrics_listen->port),
+                [&context] { return monitoring::server_metrics(context); });
+        } catch (const std::exception& e) {
+            std::cerr << "clicker serve: cannot listen on " << *args.get("metrics-listen")
+                      << " for /metrics: " << e.what() << "\n";
+            return 1;
+        }
+        metrics->run();
+    }
     listener->run();
 
-    const auto bound = listener->local_endpoint();
-    const std::string host = bound.address().is_v6() ? "[" + bound.address().to_string() + "]" : bound.address().to_string();
-    const std::string base = "http://" + host + ":" + std::to_string(bound.port());
+    const std::string base = url_of(listener->local_endpoint());
     std::cout << "clicker " << CLICKER_VERSION << " serving study '" << context.study.name << "'\n"
               << "  participant URL: " << base << "/\n"
               << "  researcher URL:  " << base << "/researcher/\n"
-              << "  health:          " << base << "/healthz\n"
-              << "  database:        " << std::filesystem::absolute(db_file).string() << "\n"
+              << "  health:          " << base << "/healthz\n";
+    if (metrics) {
+        std::cout << "  metrics:         " << url_of(metrics->local_endpoint()) << "/metrics\n";
+    }
+    if (context.path_prefix != "/") {
+        std::cout << "  path prefix:     " << context.path_prefix << " (what browsers see before these paths)\n";
+    }
+    std::cout << "  database:        " << std::filesystem::absolute(db_file).string() << "\n"
               << "  connections:     at most " << policy->max_connections << ", " << policy->per_address
               << " per client address (open-file limit " << descriptors.open_files
               << (descriptors.open_files > descriptors.soft_before
@@ -322,6 +407,11 @@ Command serve_command()
                 {"listen", "HOST:PORT", "the address to listen on; port 0 picks a free port (default: 127.0.0.1:8080)"},
                 {"web", "DIR", "the static front end (default: the shipped web/)"},
                 {"threads", "N", "I/O threads (default: 2)"},
+                {"metrics-listen", "HOST:PORT",
+                 "serve GET /metrics (Prometheus text) on this separate address, e.g. 127.0.0.1:9100 (default: off)"},
+                {"path-prefix", "PATH",
+                 "the path browsers see in front of this server's paths when a proxy strips it, e.g. "
+                 "/s/need-for-speed/ (scopes the cookies; default: /)"},
                 {"max-connections", "N",
                  "open connections at most (default: what the open-file limit leaves, which serve raises to the hard "
                  "limit first)"},

@@ -119,6 +119,7 @@ void HttpSession::handle()
     // The handler may answer from another thread (after a commit): hop back
     // to this connection's strand to write.
     auto self = shared_from_this();
+    context_.counters.http_requests.fetch_add(1, std::memory_order_relaxed); // GET /metrics
     web::handle_request(context_.routes, std::move(request), [self, keep_alive](http::message_generator response) {
         auto message = std::make_shared<http::message_generator>(std::move(response));
         asio::dispatch(self->stream_.get_executor(), [self, keep_alive, message] {

@@ -28,6 +28,7 @@ public:
         check_text_file(c, p, path, "text", true, files);
         c.field(p, path, "agree_label", Kind::string, "the agree button's label");
         c.field(p, path, "decline_label", Kind::string, "the decline button's label");
+        c.field(p, path, "title", Kind::string, "the page title", false);
     }
 
     void view(const study::ResolvedPhase&, const study::ViewContext& context, json& v) const override

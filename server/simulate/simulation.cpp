@@ -83,7 +83,7 @@ SimulationResult run_simulation(const SimulationConfig& config, const std::funct
         session::SessionHost::Services{&writer, &language, &ctx.study.resources, &ids,
                                        session::SessionStore::Mode::direct},
         [scheduler] { return scheduler; });
-    api::add_participant_routes(ctx.routes, engine, ctx.study);
+    api::add_participant_routes(ctx.routes, engine, ctx.study, ctx.path_prefix);
     // As clicker serve does: the practice phases behind the study engine itself.
     practice::add_practice_routes(ctx.routes, engine, writer, ctx.study, [scheduler] { return scheduler->wall_now_us(); });
     JudgeCache judges(ctx.sessions->plans(), ctx.study.resources);

@@ -5,6 +5,7 @@
 #include "server/study/phase_kind.hpp"
 #include "server/study/rich_text.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -270,6 +271,7 @@ void check_structure(Checker& c, const json& phases, const std::string& path, co
             continue;
         }
         const json* type = c.field(p, here, "type", Kind::string, "a phase type");
+        c.field(p, here, "id", Kind::string, "the phase's id (stored with its results)", false);
         if (!type) {
             continue;
         }
@@ -293,6 +295,85 @@ void check_structure(Checker& c, const json& phases, const std::string& path, co
     }
 }
 
+// Resolves the flow of every cell (two seeds, so random orders differ) and
+// checks each resolved phase with its kind: a reference valid in one
+// condition only is caught. Errors are reported once per path and message.
+void check_flows(Checker& c, Study& study, std::set<std::string>& files)
+{
+    study.cells = enumerate_cells(study.design);
+    std::set<std::pair<std::string, std::string>> seen;
+    auto add_unique = [&](std::vector<StudyError>& found) {
+        for (auto& e : found) {
+            if (seen.insert({e.path, e.message}).second) {
+                c.fail(std::move(e.path), std::move(e.message));
+            }
+        }
+    };
+    {
+        std::vector<StudyError> first;
+        (void)resolve_first_phase(study, 0, first);
+        for (auto& e : first) {
+            e.message += " (the consent comes before assignment and cannot use conditions)";
+        }
+        add_unique(first);
+    }
+    std::set<std::pair<std::string, std::string>> needed_outcomes; // (outcome, phase type) the flows' kinds need
+    for (std::size_t cell = 0; cell < study.cells.size(); ++cell) {
+        for (const std::uint64_t seed : {0ULL, 1ULL}) {
+            std::vector<StudyError> found;
+            const ResolvedFlow flow = resolve_flow(study, study.cells[cell], seed, found);
+            Checker phase_checker;
+            for (const auto& phase : flow.phases) {
+                const PhaseKind* kind = study.phase_kinds->find(phase.type);
+                if (!kind) {
+                    continue; // reported by the structure check
+                }
+                kind->check(phase, study, phase_checker, files);
+                for (const auto& outcome : kind->required_outcomes()) {
+                    needed_outcomes.insert({outcome, phase.type});
+                }
+            }
+            if (flow.phases.empty() || flow.phases.back().type != "completion") {
+                found.push_back({"/phases", "the flow must end with a completion phase"});
+            }
+            for (std::size_t i = 0; i + 1 < flow.phases.size(); ++i) {
+                if (flow.phases[i].type == "completion") {
+                    found.push_back({flow.phases[i].source_path, "only the last phase may be the completion"});
+                }
+            }
+            add_unique(found);
+            add_unique(phase_checker.errors);
+            c.merge_keys(phase_checker);
+        }
+    }
+    for (const auto& [outcome, type] : needed_outcomes) {
+        if (!study.outcomes.count(outcome)) {
+            c.fail("/outcomes/" + outcome, "missing; a " + type + " phase needs the " + outcome + " outcome");
+        }
+    }
+}
+
+// Reads every text file the study names into study.texts.
+void read_texts(Checker& c, Study& study, const std::set<std::string>& files)
+{
+    for (const auto& file : files) {
+        if (!safe_relative(file)) {
+            c.fail("/", "the text file '" + file + "' must be a relative path inside the study folder");
+            continue;
+        }
+        const auto content = read_file(study.folder / file);
+        if (!content) {
+            c.fail("/", "cannot read the text file '" + file + "' in " + study.folder.string());
+            continue;
+        }
+        if (!is_valid_utf8(*content)) {
+            c.fail("/", "the text file '" + file + "' is not UTF-8 text; save it as UTF-8");
+            continue;
+        }
+        study.texts[file] = *content;
+    }
+}
+
 } // namespace
 
 nlohmann::json rendered_text(const Study& study, const std::string& file)
@@ -310,21 +391,34 @@ const std::vector<std::string>& required_string_keys()
     return keys;
 }
 
+const std::vector<std::string>& optional_string_keys()
+{
+    // web/js/flow/strings.js has a generic fall-back for each (a test compares the two).
+    static const std::vector<std::string> keys{"back",         "next",           "optional",
+                                               "link_refused", "no_participant", "plate_of"};
+    return keys;
+}
+
 StudyLoad load_study(const std::filesystem::path& folder, const PhaseCatalog& phase_kinds)
 {
     Checker c;
     const auto text = read_file(folder / "study.json");
     if (!text) {
-        return {std::nullopt, {{"", "cannot read " + (folder / "study.json").string()}}};
+        StudyLoad failed;
+        failed.errors.push_back({"", "cannot read " + (folder / "study.json").string()});
+        return failed;
     }
     const json doc = json::parse(*text, nullptr, false);
     if (doc.is_discarded() || !doc.is_object()) {
-        return {std::nullopt, {{"", (folder / "study.json").string() + " is not a JSON object"}}};
+        StudyLoad failed;
+        failed.errors.push_back({"", (folder / "study.json").string() + " is not a JSON object"});
+        return failed;
     }
     Study study;
     study.phase_kinds = &phase_kinds;
     study.folder = folder;
     study.resources.folder = folder;
+    c.known(doc, "", {"$schema"}); // docs/study.schema.json, for editors
     if (const json* format = c.field(doc, "", "format", Kind::integer, "the format number 2")) {
         if (format->get<std::int64_t>() != supported_format) {
             c.fail("/format", "this clicker reads study format 2");
@@ -343,8 +437,13 @@ StudyLoad load_study(const std::filesystem::path& folder, const PhaseCatalog& ph
             c.fail("/timeout_minutes", "expected minutes from 5 to 1440");
         }
     }
-    if (const json* e = c.field(doc, "", "estimated_minutes", Kind::integer, "the expected duration in minutes")) {
+    // Optional while drafting; clicker check --launch requires it.
+    if (const json* e = c.field(doc, "", "estimated_minutes", Kind::integer,
+                                "the expected duration in minutes (1 to 1440)", false)) {
         study.estimated_minutes = static_cast<int>(e->get<std::int64_t>());
+        if (study.estimated_minutes < 1 || study.estimated_minutes > 1440) {
+            c.fail("/estimated_minutes", "expected minutes from 1 to 1440");
+        }
     }
     if (const json* file = c.field(doc, "", "environments", Kind::string, "a file name in the study folder", false)) {
         try {
@@ -372,6 +471,9 @@ StudyLoad load_study(const std::filesystem::path& folder, const PhaseCatalog& ph
     if (const json* strings = c.field(doc, "", "strings", Kind::object, "the shell's wording")) {
         for (const auto& key : required_string_keys()) {
             c.field(*strings, "/strings", key, Kind::string, "text participants see");
+        }
+        for (const auto& key : optional_string_keys()) {
+            c.field(*strings, "/strings", key, Kind::string, "text participants see", false);
         }
         study.strings = *strings;
     }
@@ -401,83 +503,30 @@ StudyLoad load_study(const std::filesystem::path& folder, const PhaseCatalog& ph
             c.fail("/phases/0/type", "the first phase must be the consent (nothing is stored before it)");
         }
     }
+    // Every error in one run: the phases are resolved and checked unless the
+    // design or the phases' own structure is broken (a flow cannot be
+    // resolved then); typos, missing fields and texts are all reported.
+    const bool resolvable = std::none_of(c.errors.begin(), c.errors.end(), [](const StudyError& e) {
+        return e.path.rfind("/design", 0) == 0 || e.path.rfind("/phases", 0) == 0;
+    });
+    if (resolvable) {
+        check_flows(c, study, files);
+    }
+    read_texts(c, study, files);
+    for (auto& e : c.unknown_keys()) {
+        // Unresolved phases were looked into for their structure only.
+        if (resolvable || e.path.rfind("/phases", 0) != 0) {
+            c.fail(std::move(e.path), std::move(e.message));
+        }
+    }
+    StudyLoad out;
     if (!c.errors.empty()) {
-        return {std::nullopt, std::move(c.errors)};
+        out.errors = std::move(c.errors);
+        out.draft = std::move(study);
+        return out;
     }
-
-    // Resolve the flow of every cell (two seeds, so random orders differ) and
-    // check each resolved phase: a reference valid in one condition only is
-    // caught. Errors are reported once per path and message.
-    study.cells = enumerate_cells(study.design);
-    std::set<std::pair<std::string, std::string>> seen;
-    auto add_unique = [&](std::vector<StudyError>& found) {
-        for (auto& e : found) {
-            if (seen.insert({e.path, e.message}).second) {
-                c.fail(std::move(e.path), std::move(e.message));
-            }
-        }
-    };
-    {
-        std::vector<StudyError> first;
-        (void)resolve_first_phase(study, 0, first);
-        for (auto& e : first) {
-            e.message += " (the consent comes before assignment and cannot use conditions)";
-        }
-        add_unique(first);
-    }
-    std::set<std::pair<std::string, std::string>> needed_outcomes; // (outcome, phase type) the flows' kinds need
-    for (std::size_t cell = 0; cell < study.cells.size(); ++cell) {
-        for (const std::uint64_t seed : {0ULL, 1ULL}) {
-            std::vector<StudyError> found;
-            const ResolvedFlow flow = resolve_flow(study, study.cells[cell], seed, found);
-            Checker phase_checker;
-            for (const auto& phase : flow.phases) {
-                const PhaseKind* kind = phase_kinds.find(phase.type);
-                if (!kind) {
-                    continue; // reported by the structure check
-                }
-                kind->check(phase, study, phase_checker, files);
-                for (const auto& outcome : kind->required_outcomes()) {
-                    needed_outcomes.insert({outcome, phase.type});
-                }
-            }
-            if (flow.phases.empty() || flow.phases.back().type != "completion") {
-                found.push_back({"/phases", "the flow must end with a completion phase"});
-            }
-            for (std::size_t i = 0; i + 1 < flow.phases.size(); ++i) {
-                if (flow.phases[i].type == "completion") {
-                    found.push_back({flow.phases[i].source_path, "only the last phase may be the completion"});
-                }
-            }
-            add_unique(found);
-            add_unique(phase_checker.errors);
-        }
-    }
-    for (const auto& [outcome, type] : needed_outcomes) {
-        if (!study.outcomes.count(outcome)) {
-            c.fail("/outcomes/" + outcome, "missing; a " + type + " phase needs the " + outcome + " outcome");
-        }
-    }
-    for (const auto& file : files) {
-        if (!safe_relative(file)) {
-            c.fail("/", "the text file '" + file + "' must be a relative path inside the study folder");
-            continue;
-        }
-        const auto content = read_file(folder / file);
-        if (!content) {
-            c.fail("/", "cannot read the text file '" + file + "' in " + folder.string());
-            continue;
-        }
-        if (!is_valid_utf8(*content)) {
-            c.fail("/", "the text file '" + file + "' is not UTF-8 text; save it as UTF-8");
-            continue;
-        }
-        study.texts[file] = *content;
-    }
-    if (!c.errors.empty()) {
-        return {std::nullopt, std::move(c.errors)};
-    }
-    return {std::move(study), {}};
+    out.study = std::move(study);
+    return out;
 }
 
 } // namespace clicker::study

@@ -78,6 +78,9 @@ struct Study {
 struct StudyLoad {
     std::optional<Study> study;
     std::vector<StudyError> errors; // empty when study is set
+    // With errors: as much of the study as was read (its texts among it),
+    // for checks that still make sense (clicker check --launch).
+    std::optional<Study> draft;
 };
 
 // Never throws: every problem becomes a StudyError. `phase_kinds` (the app
@@ -87,7 +90,9 @@ struct StudyLoad {
 // A text file of the study (read at load) as rich-text nodes; empty for none.
 [[nodiscard]] nlohmann::json rendered_text(const Study& study, const std::string& file);
 
-// The keys "strings" must define (the wording of the participant shell).
+// The keys "strings" must define (the wording of the participant shell),
+// and those it may define (the shell has a generic fall-back for each).
 [[nodiscard]] const std::vector<std::string>& required_string_keys();
+[[nodiscard]] const std::vector<std::string>& optional_string_keys();
 
 } // namespace clicker::study

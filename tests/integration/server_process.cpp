@@ -23,8 +23,10 @@ using tcp = asio::ip::tcp;
 
 namespace {
 
-// fork + exec with stdout (and stderr) on a pipe; returns the pid and the read end.
-std::pair<pid_t, int> spawn(const std::vector<std::string>& args, std::optional<unsigned long> open_files = {})
+// fork + exec with stdout (and stderr) on a pipe; returns the pid and the
+// read end. `stdin_fd`: the child's stdin (-1: inherited).
+std::pair<pid_t, int> spawn(const std::vector<std::string>& args, std::optional<unsigned long> open_files = {},
+                            int stdin_fd = -1)
 {
     int fds[2];
     if (::pipe(fds) != 0) {
@@ -32,6 +34,10 @@ std::pair<pid_t, int> spawn(const std::vector<std::string>& args, std::optional<
     }
     const pid_t pid = ::fork();
     if (pid == 0) {
+        if (stdin_fd >= 0) {
+            ::dup2(stdin_fd, STDIN_FILENO);
+            ::close(stdin_fd);
+        }
         ::dup2(fds[1], STDOUT_FILENO);
         ::dup2(fds[1], STDERR_FILENO);
         ::close(fds[0]);
@@ -98,13 +104,14 @@ std::string ServerOutput::tail() const
 }
 
 ServerProcess::ServerProcess(std::filesystem::path db_file, std::vector<std::string> extra_args, const std::string& listen)
-    : ServerProcess(std::move(db_file), ServerOptions{std::move(extra_args), listen, std::nullopt})
+    : ServerProcess(std::move(db_file), ServerOptions{std::move(extra_args), listen, std::nullopt, {}})
 {
 }
 
 ServerProcess::ServerProcess(std::filesystem::path db_file, ServerOptions options) : db_file_(std::move(db_file))
 {
-    std::vector<std::string> args{clicker_binary(), "serve", "--listen", options.listen, "--db", db_file_.string()};
+    std::vector<std::string> args = options.launcher;
+    args.insert(args.end(), {clicker_binary(), "serve", "--listen", options.listen, "--db", db_file_.string()});
     args.insert(args.end(), options.args.begin(), options.args.end());
     auto [pid, fd] = spawn(args, options.open_files);
     pid_ = pid;
@@ -172,7 +179,23 @@ CommandResult run_clicker(const std::vector<std::string>& args)
 {
     std::vector<std::string> argv{clicker_binary()};
     argv.insert(argv.end(), args.begin(), args.end());
-    auto [pid, fd] = spawn(argv);
+    return run_program(argv);
+}
+
+CommandResult run_program(const std::vector<std::string>& argv, const std::string& input)
+{
+    int in[2] = {-1, -1};
+    if (!input.empty()) {
+        // Small inputs (a password line) fit the pipe's buffer: written before the child reads.
+        if (::pipe(in) != 0 || ::write(in[1], input.data(), input.size()) != static_cast<ssize_t>(input.size())) {
+            throw std::runtime_error("cannot pass stdin");
+        }
+        ::close(in[1]);
+    }
+    auto [pid, fd] = spawn(argv, std::nullopt, in[0]);
+    if (in[0] >= 0) {
+        ::close(in[0]);
+    }
     CommandResult result;
     std::array<char, 4096> buf{};
     ssize_t n = 0;

@@ -23,6 +23,7 @@ struct ServerOptions {
     std::vector<std::string> args;         // after --listen and --db
     std::string listen = "127.0.0.1:0";    // a fixed address, to restart a server where its clients expect it
     std::optional<unsigned long> open_files; // RLIMIT_NOFILE (soft and hard) of the child, as systemd's default would
+    std::vector<std::string> launcher;       // a command the server runs under (e.g. setpriv as another user)
 };
 
 // What the server printed (stdout and stderr together): every byte counted,
@@ -76,6 +77,8 @@ struct CommandResult {
     std::string output;
 };
 CommandResult run_clicker(const std::vector<std::string>& args);
+// Any program (argv[0] a path), with `input` on its stdin.
+CommandResult run_program(const std::vector<std::string>& argv, const std::string& input = "");
 
 // One HTTP GET on a fresh connection.
 boost::beast::http::response<boost::beast::http::string_body> http_get(unsigned short port, const std::string& target);

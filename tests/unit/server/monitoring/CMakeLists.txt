@@ -1,0 +1,2 @@
+target_sources(server_tests PRIVATE
+  prometheus_text_test.cpp)
