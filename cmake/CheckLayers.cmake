@@ -14,7 +14,7 @@ set(layers
   "phases"                                   # one file per phase kind, and their catalog
   "api researcher"                           # the participant API; the researcher area
   "net"                                      # listener, HTTP and WebSocket connections
-  "simulate"                                 # clicker simulate (in process and --connect)
+  "simulate monitoring"                      # clicker simulate (in process and --connect); GET /metrics
   "app")                                     # the commands; wires everything together
 
 set(bad "")

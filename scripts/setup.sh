@@ -12,7 +12,8 @@ packages=(g++ cmake ninja-build pkgconf libboost1.81-dev nlohmann-json3-dev libs
           libeigen3-dev libspdlog-dev libjemalloc-dev sqlite3)
 if [ "$mode" = test ]; then
   # clang and its runtime libraries: the libFuzzer targets (scripts/fuzz.sh).
-  packages+=(libgtest-dev libbenchmark-dev chromium clang libclang-rt-14-dev)
+  # python3-jsonschema, python3-yaml: tests/schema and tests/deploy.
+  packages+=(libgtest-dev libbenchmark-dev chromium clang libclang-rt-14-dev python3-jsonschema python3-yaml)
 fi
 
 missing=()

@@ -6,6 +6,8 @@
 
 #include "server/http/route_table.hpp"
 
+#include <string>
+
 namespace clicker::flow {
 class FlowEngine;
 }
@@ -15,7 +17,9 @@ struct Study;
 
 namespace clicker::api {
 
-// `engine` and `study` (the served study) must outlive the routes.
-void add_participant_routes(web::RouteTable& routes, flow::FlowEngine& engine, const study::Study& study);
+// `engine` and `study` (the served study) must outlive the routes;
+// `cookie_path` scopes the participant cookie (serve --path-prefix, else "/").
+void add_participant_routes(web::RouteTable& routes, flow::FlowEngine& engine, const study::Study& study,
+                            const std::string& cookie_path);
 
 } // namespace clicker::api

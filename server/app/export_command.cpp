@@ -7,6 +7,7 @@
 #include "server/export/study_targets.hpp"
 #include "server/export/table_export.hpp"
 #include "server/phases/kinds.hpp"
+#include "server/storage/file_owner.hpp"
 #include "server/study/study.hpp"
 
 #include <unistd.h>
@@ -76,9 +77,11 @@ int run_export(const cli::ParsedArgs& args)
             std::cout << table.file.string() << ": " << table.rows << " rows\n";
         }
     } catch (const std::exception& e) {
+        storage::give_to_folder_owner(*db);
         std::cerr << "\nclicker export: " << e.what() << "\n";
         return 1;
     }
+    storage::give_to_folder_owner(*db); // a root run may have made its -shm
     return 0;
 }
 

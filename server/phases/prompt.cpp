@@ -26,6 +26,11 @@ public:
         c.field(p, path, "question", Kind::string, "the question participants see");
         c.field(p, path, "required", Kind::boolean, "true or false", false);
         c.field(p, path, "title", Kind::string, "the page title");
+        if (const json* m = c.field(p, path, "max_length", Kind::integer, "a length from 1 to 20000", false)) {
+            if (m->get<std::int64_t>() < 1 || m->get<std::int64_t>() > 20000) {
+                c.fail(path + "/max_length", "expected a length from 1 to 20000");
+            }
+        }
     }
 
     study::Submission validate(const study::ResolvedPhase& phase, const study::Study& s, const json& body) const override

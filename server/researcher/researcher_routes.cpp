@@ -132,7 +132,7 @@ void check_password(const Area& area, RequestPtr req, Respond respond, const std
             spdlog::info("researcher '{}' signed in", issued->session.researcher);
             auto res = json_answer(*req, http::status::ok,
                                    {{"researcher", issued->session.researcher}, {"csrf_token", issued->session.csrf_token}});
-            res.set(http::field::set_cookie, session_set_cookie(issued->token, secure));
+            res.set(http::field::set_cookie, session_set_cookie(issued->token, secure, area->cookie_path));
             respond(std::move(res));
         }});
     if (!queued) {
@@ -190,18 +190,18 @@ void sign_out(const Area& area, const Request& req, const auth::SignInSession& s
     const bool secure = over_tls(req);
     const bool queued = area->writer->submit(storage::WriteJob{
         [hash](SQLite::Database& db) { auth::end_session(db, hash, now_us()); },
-        [respond, version, keep_alive, secure](bool ok, const std::string& error) {
+        [respond, version, keep_alive, secure, path = area->cookie_path](bool ok, const std::string& error) {
             if (!ok) {
                 spdlog::error("ending a sign-in session failed: {}", error);
             }
             auto res = web::text_response(http::status::ok, version, keep_alive, "{\"signed_out\":true}\n",
                                           "application/json");
-            res.set(http::field::set_cookie, session_clear_cookie(secure));
+            res.set(http::field::set_cookie, session_clear_cookie(secure, path));
             respond(std::move(res));
         }});
     if (!queued) {
         auto res = web::text_response(http::status::ok, version, keep_alive, "{\"signed_out\":true}\n", "application/json");
-        res.set(http::field::set_cookie, session_clear_cookie(secure));
+        res.set(http::field::set_cookie, session_clear_cookie(secure, area->cookie_path));
         respond(std::move(res));
     }
 }
@@ -296,6 +296,7 @@ std::shared_ptr<ResearcherArea> add_researcher_routes(web::RouteTable& routes, c
     area->web_root = setup.web_root;
     area->study = setup.study;
     area->writer = setup.writer;
+    area->cookie_path = setup.cookie_path;
     load_sessions(*area);
     // The refusal summaries are written from the password-check thread,
     // which the area owns (so a raw pointer cannot outlive it).

@@ -34,6 +34,7 @@ struct ResearcherSetup {
     const study::Study* study = nullptr;
     storage::Writer* writer = nullptr;
     std::function<nlohmann::json()> health_report; // GET /api/researcher/health (net/health.hpp)
+    std::string cookie_path = "/";                 // the server's path prefix (serve --path-prefix)
 };
 
 struct ResearcherArea;

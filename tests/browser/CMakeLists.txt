@@ -23,6 +23,7 @@ foreach(name
     practice
     shipped_studies
     tutorial
+    path_prefix
     )
   add_test(NAME browser_${name}
     COMMAND ${NODE_EXECUTABLE} --test ${CMAKE_CURRENT_SOURCE_DIR}/${name}.test.js)

@@ -1,7 +1,7 @@
 # Integration tests: real `clicker serve` processes on 127.0.0.1 (ephemeral
 # ports), real SQLite files, a Beast client; one executable, each area's
 # files from its folder. server_process.* is shared by every area.
-add_library(clicker_test_support STATIC server_process.cpp study_walk.cpp)
+add_library(clicker_test_support STATIC quick_study.cpp server_process.cpp study_walk.cpp)
 target_link_libraries(clicker_test_support
   PUBLIC clicker::server_core GTest::gtest
   PRIVATE clicker::warnings)
@@ -17,6 +17,6 @@ target_sources(integration_tests PRIVATE
   replay_burlap_test.cpp
   websocket_test.cpp)
 
-foreach(area export net participants practice researcher simulate studies training)
+foreach(area export net operations participants practice researcher simulate studies training)
   add_subdirectory(${area})
 endforeach()
