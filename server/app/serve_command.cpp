@@ -291,8 +291,8 @@ int serve(const cli::ParsedArgs& args)
         // The fault tests' stand-in for a full disk where no small file
         // system can be mounted: while the file exists, every write fails.
         writer->inject_faults([file = std::filesystem::path(*fault_file)]() -> std::optional<std::string> {
-            std::error_code ec;
-            if (std::filesystem::exists(file, ec)) {
+            std::error_code exists_ec;
+            if (std::filesystem::exists(file, exists_ec)) {
                 return "database or disk is full (test fault: " + file.string() + " exists)";
             }
             return std::nullopt;

@@ -395,7 +395,9 @@ const std::vector<std::string>& optional_string_keys()
 {
     // web/js/flow/strings.js has a generic fall-back for each (a test compares the two).
     static const std::vector<std::string> keys{"back",         "next",           "optional",
-                                               "link_refused", "no_participant", "plate_of"};
+                                               "link_refused", "no_participant", "plate_of",
+                                               "exclusive_choice", "not_asked", "copy_code",
+                                               "code_copied",  "swatch_name"};
     return keys;
 }
 

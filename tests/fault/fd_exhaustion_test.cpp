@@ -62,7 +62,7 @@ TEST(FdExhaustion, IdleConnectionsBeyondTheOpenFileLimitLeaveTheServerAnswering)
 {
     ASSERT_GE(raise_own_open_file_limit(), attackers + 200) << "this test holds 1,100 sockets itself";
     const auto dir = temp_dir("fault-fd");
-    ServerProcess server(dir / "db.sqlite", ServerOptions{{}, "127.0.0.1:0", 1024});
+    ServerProcess server(dir / "db.sqlite", ServerOptions{{}, "127.0.0.1:0", 1024, {}});
     // The cap follows the limit: 1024 less the descriptors kept for the rest.
     EXPECT_NE(server.output().tail().find("connections:     at most 896, 64 per client address (open-file limit 1024)"),
               std::string::npos)
@@ -78,7 +78,7 @@ TEST(FdExhaustion, AcceptOutOfDescriptorsBacksOffAndFreesIdleOnes)
     ASSERT_GE(raise_own_open_file_limit(), attackers + 200) << "this test holds 1,100 sockets itself";
     const auto dir = temp_dir("fault-fd");
     // A cap the descriptors cannot back: accept() itself fails with EMFILE.
-    ServerProcess server(dir / "db.sqlite", ServerOptions{{"--max-connections", "5000"}, "127.0.0.1:0", 1024});
+    ServerProcess server(dir / "db.sqlite", ServerOptions{{"--max-connections", "5000"}, "127.0.0.1:0", 1024, {}});
     const Watched w = attack(server, 4s);
     EXPECT_EQ(w.answered_in_2s, w.probes) << "slowest answer " << w.slowest_s << " s";
     EXPECT_LT(w.cores, 0.5);

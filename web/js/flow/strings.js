@@ -14,6 +14,8 @@ const fallbacks = {
   copy_code: 'Copy the code',
   code_copied: 'The code is copied.',
   swatch_name: 'Colour square {n} of {count}',
+  // The server's refusal of an answer to a question its show_if hid (the page never sends one).
+  not_asked: 'This question was not asked: please leave it empty.',
   // Required keys, used here only before any wording arrived (a network failure on the first load).
   loading: 'Loading…',
   save_failed: 'The connection failed. Please check your connection and try again.',
