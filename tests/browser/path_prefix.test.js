@@ -130,6 +130,7 @@ test('participant pages, training and the dashboard work under a path prefix', a
     await page.getByRole('button', { name: 'Reward' }).click();
     await page.waitForFunction(() => document.body.dataset.acknowledged === '1', null, { timeout: 10000 });
     await page.getByRole('button', { name: 'Finish training' }).click({ timeout: 10000 });
+    await page.getByRole('dialog').getByRole('button', { name: 'Yes, finish' }).click({ timeout: 10000 });
     await page.waitForFunction(() => document.body.dataset.phase === 'completion', null, { timeout: 20000 });
     assert.equal(await page.locator('#completion-code').textContent(), 'C1NFSDONE');
 

@@ -97,7 +97,7 @@ void expect_nothing_lost(const std::filesystem::path& db_file, const CommandResu
     const int stored_inputs = count(db, "SELECT COUNT(*) FROM training_feedback") +
                               count(db, "SELECT COUNT(*) FROM training_suggestions") +
                               count(db, "SELECT COUNT(*) FROM training_inputs_after_end") +
-                              count(db, "SELECT COUNT(*) FROM training_sessions WHERE stop_reason = 'finish_button'");
+                              count(db, "SELECT COUNT(*) FROM training_finish_requests"); // accepted or too early
     EXPECT_GE(acknowledged, 0) << run.output;
     EXPECT_GE(stored_inputs, acknowledged) << run.output;
 }
@@ -277,7 +277,7 @@ TEST(StorageFaults, TwoHundredParticipantsSurviveTwentyKillsInARow)
     const int stored_inputs = count(db, "SELECT COUNT(*) FROM training_feedback") +
                               count(db, "SELECT COUNT(*) FROM training_suggestions") +
                               count(db, "SELECT COUNT(*) FROM training_inputs_after_end") +
-                              count(db, "SELECT COUNT(*) FROM training_sessions WHERE stop_reason = 'finish_button'");
+                              count(db, "SELECT COUNT(*) FROM training_finish_requests"); // accepted or too early
     EXPECT_GT(acknowledged, 0) << run.output;
     EXPECT_GE(stored_inputs, acknowledged) << run.output;
 }
