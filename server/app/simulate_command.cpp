@@ -82,9 +82,11 @@ std::string ms(double v)
     return buf;
 }
 
-std::string bucket(std::int64_t le_us)
+std::string micros(std::int64_t us)
 {
-    return le_us < 0 ? std::string("> 50 ms") : "<= " + ms(static_cast<double>(le_us) / 1000.0) + " ms";
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3f ms", static_cast<double>(us) / 1000.0);
+    return buf;
 }
 
 int run_connected(const cli::ParsedArgs& args, simulate::SimulationConfig& config, bool terminal)
@@ -159,7 +161,8 @@ int run_connected(const cli::ParsedArgs& args, simulate::SimulationConfig& confi
     if (result.server_side) {
         const auto& s = result.server_lateness;
         std::cout << "server send lateness (health report, due to sent): " << s.steps << " steps, p50 "
-                  << bucket(s.p50_le_us) << ", p99 " << bucket(s.p99_le_us) << "\n";
+                  << micros(s.p50_us) << ", p99 " << micros(s.p99_us) << ", p99.9 " << micros(s.p999_us)
+                  << " (each at most 6.25% high), max since start " << micros(s.max_us) << "\n";
         std::cout << "server: " << run.write_jobs << " write jobs in " << run.transactions << " transactions, "
                   << result.server_failed_writes << " failed writes, " << result.server_rejected_messages
                   << " rejected messages\n";

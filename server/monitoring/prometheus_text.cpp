@@ -55,6 +55,15 @@ void PrometheusText::gauge(const std::string& name, const std::string& help, dou
     text_ += name + (labels.empty() ? "" : "{" + labels + "}") + " " + number(value) + "\n";
 }
 
+void PrometheusText::gauges(const std::string& name, const std::string& help,
+                            const std::vector<std::pair<std::string, double>>& samples)
+{
+    header(name, help, "gauge");
+    for (const auto& [labels, value] : samples) {
+        text_ += name + "{" + labels + "} " + number(value) + "\n";
+    }
+}
+
 void PrometheusText::histogram(const std::string& name, const std::string& help, const Histogram& h)
 {
     header(name, help, "histogram");

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace clicker::monitoring {
@@ -22,6 +23,9 @@ class PrometheusText {
 public:
     void counter(const std::string& name, const std::string& help, double value);
     void gauge(const std::string& name, const std::string& help, double value, const std::string& labels = "");
+    // One gauge with several labelled samples: {labels, value}, under one HELP and TYPE.
+    void gauges(const std::string& name, const std::string& help,
+                const std::vector<std::pair<std::string, double>>& samples);
     void histogram(const std::string& name, const std::string& help, const Histogram& h);
     [[nodiscard]] const std::string& text() const { return text_; }
 

@@ -64,6 +64,15 @@ std::string server_metrics(const net::ServerContext& ctx)
                   static_cast<double>(ctx.sessions->plans().size()));
         out.histogram("clicker_step_lateness_seconds", "How late each step was sent after its absolute deadline.",
                       step_lateness(sessions.lateness()));
+        const nlohmann::json late = sessions.lateness().to_json();
+        const auto seconds = [&](const char* key) { return late.value(key, 0.0) / 1e6; };
+        out.gauges("clicker_step_lateness_quantile_seconds",
+                   "Step lateness quantiles since start, from fine log-linear buckets (each at most 6.25% above the "
+                   "true value).",
+                   {{"quantile=\"0.5\"", seconds("p50_us")},
+                    {"quantile=\"0.9\"", seconds("p90_us")},
+                    {"quantile=\"0.99\"", seconds("p99_us")},
+                    {"quantile=\"0.999\"", seconds("p999_us")}});
     }
     out.counter("clicker_websocket_messages_rejected_total",
                 "WebSocket messages refused (malformed, too large, over the rate limit).",

@@ -1,6 +1,7 @@
 #include "server/simulate/network_simulation.hpp"
 
 #include "server/session/asio_scheduler.hpp"
+#include "server/session/lateness_histogram.hpp"
 #include "server/simulate/http_exchange.hpp"
 #include "server/simulate/judge_cache.hpp"
 #include "server/simulate/network_transport.hpp"
@@ -13,6 +14,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <future>
+#include <map>
 #include <mutex>
 #include <random>
 #include <stdexcept>
@@ -86,41 +88,6 @@ json get_health(asio::io_context& ioc, const WsTarget& server, const std::string
 std::int64_t counter(const json& j, const json::json_pointer& at)
 {
     return j.contains(at) && j[at].is_number_integer() ? j[at].get<std::int64_t>() : 0;
-}
-
-ServerLateness lateness_between(const json& before, const json& after)
-{
-    static const json::json_pointer buckets_at("/training/step_lateness/buckets");
-    ServerLateness s;
-    if (!after.contains(buckets_at) || !after[buckets_at].is_array()) {
-        return s;
-    }
-    const json& b1 = after[buckets_at];
-    const json empty = json::array();
-    const json& b0 = before.contains(buckets_at) && before[buckets_at].is_array() ? before[buckets_at] : empty;
-    std::vector<std::pair<std::int64_t, std::int64_t>> counts; // (le_us or -1, steps in the run)
-    for (std::size_t i = 0; i < b1.size(); ++i) {
-        const auto c1 = counter(b1[i], json::json_pointer("/count"));
-        const auto c0 = i < b0.size() ? counter(b0[i], json::json_pointer("/count")) : 0;
-        const bool open = !b1[i].contains("le_us") || !b1[i]["le_us"].is_number_integer();
-        counts.emplace_back(open ? -1 : b1[i]["le_us"].get<std::int64_t>(), c1 - c0);
-        s.steps += c1 - c0;
-    }
-    const auto bound_at = [&](double q) {
-        std::int64_t seen = 0;
-        for (const auto& [le, n] : counts) {
-            seen += n;
-            if (static_cast<double>(seen) >= q * static_cast<double>(s.steps)) {
-                return le;
-            }
-        }
-        return std::int64_t{-1};
-    };
-    if (s.steps > 0) {
-        s.p50_le_us = bound_at(0.50);
-        s.p99_le_us = bound_at(0.99);
-    }
-    return s;
 }
 
 // Joins the client's I/O threads however the run ends.
@@ -310,6 +277,47 @@ NetworkSimulationResult run_network_simulation(const SimulationConfig& config, c
     run.virtual_seconds = std::chrono::duration<double>(last_end - start).count();
     run.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     return result;
+}
+
+ServerLateness lateness_between(const json& before, const json& after)
+{
+    static const json::json_pointer fine_at("/training/step_lateness/fine");
+    static const json::json_pointer max_at("/training/step_lateness/max_us");
+    ServerLateness s;
+    // (upper bound, count) of each fine bucket, after less before; the open bucket separately.
+    const auto read = [](const json& report, std::map<std::int64_t, std::int64_t>& into, std::int64_t sign) {
+        if (!report.contains(fine_at) || !report[fine_at].is_object()) {
+            return std::int64_t{0};
+        }
+        const json& fine = report[fine_at];
+        if (fine.contains("counts") && fine["counts"].is_array()) {
+            for (const auto& pair : fine["counts"]) {
+                if (pair.is_array() && pair.size() == 2 && pair[0].is_number_integer() && pair[1].is_number_integer()) {
+                    into[pair[0].get<std::int64_t>()] += sign * pair[1].get<std::int64_t>();
+                }
+            }
+        }
+        return sign * (fine.contains("open") && fine["open"].is_number_integer() ? fine["open"].get<std::int64_t>() : 0);
+    };
+    std::map<std::int64_t, std::int64_t> counts;
+    const std::int64_t open = read(after, counts, 1) + read(before, counts, -1);
+    s.max_us = counter(after, max_at);
+    std::vector<std::pair<std::int64_t, std::int64_t>> run;
+    for (const auto& [le, n] : counts) {
+        if (n > 0) {
+            run.emplace_back(le, n);
+            s.steps += n;
+        }
+    }
+    s.steps += std::max<std::int64_t>(open, 0);
+    const auto q = [&](double p) {
+        return std::min(session::LatenessHistogram::quantile_us(run, std::max<std::int64_t>(open, 0), s.max_us, p),
+                        s.max_us);
+    };
+    s.p50_us = q(0.50);
+    s.p99_us = q(0.99);
+    s.p999_us = q(0.999);
+    return s;
 }
 
 } // namespace clicker::simulate

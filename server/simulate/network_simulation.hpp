@@ -32,12 +32,19 @@ struct NetworkOptions {
 [[nodiscard]] std::optional<NetworkOptions> parse_connect_url(const std::string& url);
 
 // The server's own step send lateness (due -> handed to the connection)
-// over the run, from the difference of the health report's histograms before and after.
+// over the run, from the difference of the health report's fine histograms
+// before and after: each quantile is the upper bound of the fine bucket that
+// holds it, at most 6.25% above the true value (session::LatenessHistogram).
 struct ServerLateness {
     std::int64_t steps = 0;
-    std::int64_t p50_le_us = 0; // the bucket bounds holding the median and the 99th percentile;
-    std::int64_t p99_le_us = 0; // -1: above the last bound (50 ms)
+    std::int64_t p50_us = 0;
+    std::int64_t p99_us = 0;
+    std::int64_t p999_us = 0;
+    std::int64_t max_us = 0; // the largest since the server started (the report keeps no maximum per run)
 };
+
+// The run's lateness from two health reports (exposed for its unit test).
+[[nodiscard]] ServerLateness lateness_between(const nlohmann::json& before, const nlohmann::json& after);
 
 struct NetworkSimulationResult {
     // virtual_seconds is real time here; write_jobs and transactions are the

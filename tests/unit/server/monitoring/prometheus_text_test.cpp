@@ -67,6 +67,8 @@ TEST(ServerMetrics, ReportsTheCountersTheSessionsAndTheWriter)
           "clicker_http_requests_total 7\n", "clicker_open_connections 2\n", "clicker_live_sessions 0\n",
           "clicker_training_sessions_started_total 0\n", "clicker_rows_waiting 0\n",
           "clicker_step_lateness_seconds_bucket{le=\"+Inf\"} 0\n", "clicker_step_lateness_seconds_count 0\n",
+          "clicker_step_lateness_quantile_seconds{quantile=\"0.99\"} 0\n",
+          "clicker_step_lateness_quantile_seconds{quantile=\"0.999\"} 0\n",
           "clicker_writer_committed_jobs_total 1\n", "clicker_writer_failed_jobs_total 0\n",
           "clicker_writer_queue_jobs 0\n", "clicker_writer_commit_seconds_count 1\n", "clicker_writer_healthy 1\n"}) {
         EXPECT_NE(text.find(line), std::string::npos) << line << "in:\n" << text;

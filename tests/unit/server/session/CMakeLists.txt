@@ -1,5 +1,6 @@
 target_sources(server_tests PRIVATE
   domains_test.cpp
+  lateness_histogram_test.cpp
   session_host_test.cpp
   session_store_test.cpp
   step_arithmetic_test.cpp

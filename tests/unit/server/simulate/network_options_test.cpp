@@ -1,5 +1,6 @@
 // The pieces of `clicker simulate --connect` that need no server: the
 // ws://HOST:PORT address and the load numbers' percentiles.
+#include "server/session/lateness_histogram.hpp"
 #include "server/simulate/load_stats.hpp"
 #include "server/simulate/network_simulation.hpp"
 
@@ -63,4 +64,32 @@ TEST(LoadStats, StepLatenessIsMeasuredFromEachBlocksMostPunctualStep)
     EXPECT_DOUBLE_EQ(r.step_lateness_ms.max, 10.0);
     EXPECT_DOUBLE_EQ(r.step_lateness_ms.p50, 0.0);
     EXPECT_EQ(r.failures.at("http connect"), 2);
+}
+
+// The load generator's server lateness is the run's: the fine histogram
+// after the run less the one before, read with the histogram's own rule.
+TEST(NetworkSimulation, ServerLatenessIsTheDifferenceOfTheFineHistograms)
+{
+    clicker::session::LatenessHistogram before_run;
+    for (int i = 0; i < 1000; ++i) {
+        before_run.add(30000); // 30 ms: late steps before the run, not of it
+    }
+    const nlohmann::json before = {{"training", {{"step_lateness", before_run.to_json()}}}};
+    clicker::session::LatenessHistogram during;
+    for (int i = 0; i < 1000; ++i) {
+        during.add(30000);
+    }
+    for (std::int64_t i = 1; i <= 1000; ++i) {
+        during.add(i); // the run: 1 us ... 1 ms
+    }
+    const nlohmann::json after = {{"training", {{"step_lateness", during.to_json()}}}};
+    const auto s = clicker::simulate::lateness_between(before, after);
+    EXPECT_EQ(s.steps, 1000);
+    EXPECT_GE(s.p50_us, 500);
+    EXPECT_LE(s.p50_us, 532);
+    EXPECT_GE(s.p99_us, 990);
+    EXPECT_LE(s.p99_us, 1052);
+    EXPECT_EQ(s.max_us, 30000); // since the server started
+    // A report without fine buckets (an older server) gives no steps, not a wrong figure.
+    EXPECT_EQ(clicker::simulate::lateness_between(before, nlohmann::json::object()).steps, 0);
 }
