@@ -27,7 +27,7 @@ TEST(SimulationConfig, JsonOverridesOnlyTheFieldsItNames)
     const auto error = apply_trainer_json(json::parse(R"({
         "strategies": [{"name": "eager", "mu_plus": 0.1, "mu_minus": 0.2, "epsilon": 0.05, "weight": 2}],
         "delay": {"distribution": "uniform", "low": 0.3, "high": 0.9},
-        "verification_pass": 1, "patience_steps": 40, "page_seconds": [1, 2]})"),
+        "verification_pass": 1, "verification_attention": 0.8, "patience_steps": 40, "page_seconds": [1, 2]})"),
                                           t);
     ASSERT_EQ(error, "");
     ASSERT_EQ(t.strategies.size(), 1u);
@@ -36,9 +36,11 @@ TEST(SimulationConfig, JsonOverridesOnlyTheFieldsItNames)
     EXPECT_EQ(t.delay.distribution, "uniform");
     EXPECT_DOUBLE_EQ(t.delay.high, 0.9);
     EXPECT_DOUBLE_EQ(t.verification_pass, 1.0);
+    EXPECT_DOUBLE_EQ(t.verification_attention, 0.8);
     EXPECT_EQ(t.patience_steps, 40);
     EXPECT_DOUBLE_EQ(t.page_seconds_max, 2.0);
     EXPECT_DOUBLE_EQ(t.screening_pass, 0.97); // untouched
+    EXPECT_DOUBLE_EQ(default_trainers().verification_attention, 0.0); // off: as in training
 }
 
 TEST(SimulationConfig, EachBadFieldIsNamed)
@@ -47,6 +49,8 @@ TEST(SimulationConfig, EachBadFieldIsNamed)
     EXPECT_EQ(apply_trainer_json(json::parse(R"({"screening_pass": 1.5})"), t),
               "screening_pass: expected a probability from 0 to 1");
     EXPECT_EQ(apply_trainer_json(json::parse(R"({"patience": 3})"), t), "patience: unknown field");
+    EXPECT_EQ(apply_trainer_json(json::parse(R"({"verification_attention": 2})"), t),
+              "verification_attention: expected a probability from 0 to 1");
     EXPECT_EQ(apply_trainer_json(json::parse(R"({"strategies": [{"name": "x", "epsilon": -1}]})"), t),
               "strategies/0/epsilon: expected a probability from 0 to 1");
     EXPECT_EQ(apply_trainer_json(json::parse(R"({"delay": {"low": 2, "high": 1}})"), t), "delay: low must not exceed high");
