@@ -98,6 +98,9 @@ SimulationResult run_simulation(const SimulationConfig& config, const std::funct
     std::vector<std::shared_ptr<SimulatedParticipant>> people;
     std::vector<std::unique_ptr<session::Timer>> arrivals;
     std::mt19937_64 rng(config.seed);
+    // Built by appending: "S" + std::to_string(...) trips GCC 12's -Wstringop-overflow.
+    std::string id_prefix = "S";
+    id_prefix += std::to_string(config.seed);
     std::exponential_distribution<double> gap(config.trainers.arrival_seconds > 0 ? 1.0 / config.trainers.arrival_seconds
                                                                                    : 1.0);
     double arrival_s = 0.0;
@@ -113,7 +116,7 @@ SimulationResult run_simulation(const SimulationConfig& config, const std::funct
                     progress(finished, config.participants);
                 }
             },
-            "S" + std::to_string(config.seed));
+            id_prefix);
         people.push_back(person);
         auto timer = scheduler->make_timer();
         timer->wait_until(start + std::chrono::microseconds(static_cast<std::int64_t>(arrival_s * 1e6)),

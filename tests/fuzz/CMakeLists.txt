@@ -58,15 +58,18 @@ add_library(fuzz_study_sources STATIC
   ${CLICKER_ROOT}/server/phases/simulated_text.cpp
   ${CLICKER_ROOT}/server/phases/standard_catalog.cpp
   ${CLICKER_ROOT}/server/phases/survey.cpp
+  ${CLICKER_ROOT}/server/phases/survey_rules.cpp
   ${CLICKER_ROOT}/server/phases/training.cpp
   ${CLICKER_ROOT}/server/phases/wording.cpp
   ${CLICKER_ROOT}/server/practice/practice_block.cpp
+  ${CLICKER_ROOT}/server/study/checker.cpp
   ${CLICKER_ROOT}/server/study/design.cpp
   ${CLICKER_ROOT}/server/study/flow_resolver.cpp
   ${CLICKER_ROOT}/server/study/phase_kind.cpp
   ${CLICKER_ROOT}/server/study/rich_text.cpp
   ${CLICKER_ROOT}/server/study/study.cpp
   ${CLICKER_ROOT}/server/study/substitution.cpp
+  ${CLICKER_ROOT}/server/study/unknown_keys.cpp
   ${CLICKER_ROOT}/server/training/block_spec.cpp)
 target_include_directories(fuzz_study_sources PUBLIC ${CLICKER_ROOT})
 # The phase kinds write their rows through SQLiteCpp (never called here).
