@@ -7,6 +7,7 @@ target_sources(clicker_server_core PRIVATE
   resource_paths.cpp
   serve_command.cpp
   export_command.cpp
+  folder_name.cpp
   health_command.cpp
   replay_burlap_command.cpp
   simulate_command.cpp

@@ -7,6 +7,7 @@
 // simulation.json: an existing file keeps its other settings). The logic is
 // in learner/; this file maps arguments, files and the report.
 #include "server/app/commands.hpp"
+#include "server/app/folder_name.hpp"
 
 #include "learner/replay/feedback_counts.hpp"
 #include "learner/trainers/population_fit.hpp"
@@ -32,7 +33,7 @@ namespace fs = std::filesystem;
 namespace lt = learner::trainers;
 using nlohmann::json;
 
-int usage_error(const std::string& message)
+int fit_usage_error(const std::string& message)
 {
     std::cerr << "clicker fit-trainers: " << message << "\n";
     return 2;
@@ -43,16 +44,6 @@ std::string fixed(double v, int decimals = 3)
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
     return buf;
-}
-
-// The folder's own name, also for "dir/".
-std::string folder_name(const fs::path& dir)
-{
-    fs::path p = dir.lexically_normal();
-    while (!p.empty() && p.filename().empty()) {
-        p = p.parent_path();
-    }
-    return p.filename().string();
 }
 
 // A 2015 worker's sessions are <worker>_1, <worker>_2 (one dog each): one trainer.
@@ -157,20 +148,20 @@ lt::TrainerPopulation population_of(const lt::PopulationFit& fit, lt::TrainerPop
     return base;
 }
 
-int run(const cli::ParsedArgs& args)
+int run_fit_trainers(const cli::ParsedArgs& args)
 {
     const auto out = args.get("out");
     if (!out) {
-        return usage_error("--out FILE is required (see 'clicker fit-trainers --help')");
+        return fit_usage_error("--out FILE is required (see 'clicker fit-trainers --help')");
     }
     if (args.positionals().empty()) {
-        return usage_error("give at least one SESSION_DIR");
+        return fit_usage_error("give at least one SESSION_DIR");
     }
     int holdout = 2;
     if (const auto h = args.get("holdout")) {
         const auto [end, ec] = std::from_chars(h->data(), h->data() + h->size(), holdout);
         if (ec != std::errc{} || end != h->data() + h->size() || holdout < 0 || holdout > 100 || holdout == 1) {
-            return usage_error("--holdout takes 0 (no check) or a whole number K from 2 to 100 (1 in K trainers held out)");
+            return fit_usage_error("--holdout takes 0 (no check) or a whole number K from 2 to 100 (1 in K trainers held out)");
         }
     }
     // Read every session first, so that a bad folder writes nothing.
@@ -179,7 +170,7 @@ int run(const cli::ParsedArgs& args)
     for (const std::string& dir : args.positionals()) {
         std::error_code ec;
         if (!fs::is_directory(dir, ec)) {
-            return usage_error("'" + dir + "' is not a readable folder");
+            return fit_usage_error("'" + dir + "' is not a readable folder");
         }
         try {
             lt::TrainerCounts c = learner::replay::read_feedback_counts(dir);
@@ -191,7 +182,7 @@ int run(const cli::ParsedArgs& args)
             }
             ++sessions;
         } catch (const std::exception& e) {
-            return usage_error("'" + dir + "': " + e.what());
+            return fit_usage_error("'" + dir + "': " + e.what());
         }
     }
     std::vector<lt::TrainerCounts> trainers;
@@ -229,7 +220,7 @@ int run(const cli::ParsedArgs& args)
         simulate::TrainerConfig existing = simulate::default_trainers();
         if (fs::exists(*out)) {
             if (const std::string e = simulate::apply_trainer_file(*out, existing); !e.empty()) {
-                return usage_error(e);
+                return fit_usage_error(e);
             }
         }
         population = population_of(fit, existing.population.value_or(lt::TrainerPopulation{}));
@@ -295,7 +286,7 @@ int run(const cli::ParsedArgs& args)
         std::ifstream in(*out);
         file = json::parse(in, nullptr, false);
         if (!file.is_object()) {
-            return usage_error(*out + " exists but is not a JSON object");
+            return fit_usage_error(*out + " exists but is not a JSON object");
         }
     }
     file.erase("strategies");
@@ -365,7 +356,7 @@ Command fit_trainers_command()
     c.spec.positional_name = "SESSION_DIR...";
     c.spec.positional_help = "session folders of the 2015 logs (episodeNNN.episode, allFeedbackNNN.feedback, "
                              "optimalNNN.opt); a worker's <id>_1 and <id>_2 folders count as one trainer";
-    c.run = run;
+    c.run = run_fit_trainers;
     return c;
 }
 

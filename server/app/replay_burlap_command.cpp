@@ -8,6 +8,7 @@
 // predicted priors are to the logged ones. The logic is in learner/replay;
 // this file only maps arguments, files and exit codes.
 #include "server/app/commands.hpp"
+#include "server/app/folder_name.hpp"
 
 #include "learner/replay/session_replay.hpp"
 
@@ -28,33 +29,20 @@ namespace replay = clicker::learner::replay;
 
 constexpr double tolerance = 1e-9;
 
-// The folder's own name, also for "dir/" and "dir/.".
-std::string folder_name(const fs::path& dir)
-{
-    fs::path p = dir.lexically_normal();
-    while (!p.empty() && p.filename().empty()) {
-        p = p.parent_path();
-    }
-    if (p.filename() == "." || p.filename() == "..") {
-        p = fs::absolute(p).lexically_normal();
-    }
-    return p.filename().string();
-}
-
-int usage_error(const std::string& message)
+int replay_usage_error(const std::string& message)
 {
     std::cerr << "clicker replay-burlap: " << message << "\n";
     return 2;
 }
 
-int run(const cli::ParsedArgs& args)
+int run_replay_burlap(const cli::ParsedArgs& args)
 {
     const auto out = args.get("out");
     if (!out) {
-        return usage_error("--out DIR is required (see 'clicker replay-burlap --help')");
+        return replay_usage_error("--out DIR is required (see 'clicker replay-burlap --help')");
     }
     if (args.positionals().empty()) {
-        return usage_error("give at least one SESSION_DIR");
+        return replay_usage_error("give at least one SESSION_DIR");
     }
     replay::ReplayOptions options;
     options.tolerance = tolerance;
@@ -62,7 +50,7 @@ int run(const cli::ParsedArgs& args)
     if (priors == "language") {
         options.priors = replay::PriorSource::language;
     } else if (priors != "log") {
-        return usage_error("--priors takes 'log' or 'language', not '" + priors + "'");
+        return replay_usage_error("--priors takes 'log' or 'language', not '" + priors + "'");
     }
 
     // Read every session first, so that a bad folder writes nothing.
@@ -74,12 +62,12 @@ int run(const cli::ParsedArgs& args)
     for (const std::string& dir : args.positionals()) {
         std::error_code ec;
         if (!fs::is_directory(dir, ec)) {
-            return usage_error("'" + dir + "' is not a readable folder");
+            return replay_usage_error("'" + dir + "' is not a readable folder");
         }
         try {
             sessions.push_back(Session{folder_name(dir), replay::read_session(dir)});
         } catch (const std::exception& e) {
-            return usage_error("'" + dir + "': " + e.what());
+            return replay_usage_error("'" + dir + "': " + e.what());
         }
     }
 
@@ -155,7 +143,7 @@ Command replay_burlap_command()
     c.spec.positional_name = "SESSION_DIR...";
     c.spec.positional_help = "session folders of the 2015 logs (episodeNNN.episode, commandsNNN.commands, "
                              "beliefsNNN.tbeliefs/.sbeliefs); each is replayed from its first episode";
-    c.run = run;
+    c.run = run_replay_burlap;
     return c;
 }
 

@@ -18,16 +18,16 @@ namespace {
 
 std::vector<ColumnSpec> codebook_columns()
 {
-    using T = ColumnType;
+    using Type = ColumnType;
     return {
-        {"file", T::text, "", "a file name of this export", "The CSV file the column is in."},
-        {"column", T::text, "", "", "The column's header."},
-        {"type", T::text, "", "integer, real, text, boolean",
+        {"file", Type::text, "", "a file name of this export", "The CSV file the column is in."},
+        {"column", Type::text, "", "", "The column's header."},
+        {"type", Type::text, "", "integer, real, text, boolean",
          "integer/real: plain decimal numbers; boolean: 0 or 1; text: UTF-8, where a value beginning with "
          "= + - @ tab CR LF or an apostrophe carries one extra leading apostrophe (remove it when reading)."},
-        {"unit", T::text, "", "", "The unit of a number; empty when it has none."},
-        {"allowed", T::text, "", "", "The values or range the column takes; an empty cell means missing."},
-        {"meaning", T::text, "", "", "What the column records."},
+        {"unit", Type::text, "", "", "The unit of a number; empty when it has none."},
+        {"allowed", Type::text, "", "", "The values or range the column takes; an empty cell means missing."},
+        {"meaning", Type::text, "", "", "What the column records."},
     };
 }
 

@@ -9,6 +9,7 @@ target_sources(clicker_server_core PRIVATE
   in_process_api.cpp
   in_process_transport.cpp
   judge_cache.cpp
+  fixed_number.cpp
   learner_table.cpp
   load_stats.cpp
   metrics_table.cpp

@@ -1,11 +1,11 @@
 #include "server/simulate/learner_table.hpp"
 
+#include "server/simulate/fixed_number.hpp"
 #include "server/storage/database.hpp"
 
 #include <SQLiteCpp/Database.h>
 #include <SQLiteCpp/Statement.h>
 
-#include <cstdio>
 #include <map>
 #include <sstream>
 #include <utility>
@@ -24,15 +24,6 @@ std::optional<double> optional_double(const SQLite::Column& c)
 {
     return c.isNull() ? std::nullopt : std::optional(c.getDouble());
 }
-
-std::string number(double v, int decimals)
-{
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-    return buf;
-}
-
-std::string number(const std::optional<double>& v, int decimals) { return v ? number(*v, decimals) : "-"; }
 
 } // namespace
 
@@ -80,10 +71,10 @@ std::string format_learner_table(const std::vector<LearnerRow>& rows)
     o << "| domain | learner | blocks | steps | final accuracy | wins | losses | inputs | correct inputs |\n"
          "|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
     for (const auto& r : rows) {
-        o << "| " << r.domain << " | " << r.learner << " | " << r.blocks << " | " << number(r.mean_steps, 1) << " | "
-          << (r.mean_accuracy ? number(100.0 * *r.mean_accuracy, 1) + "%" : std::string("-")) << " | "
-          << number(r.mean_wins, 2) << " | " << number(r.mean_losses, 2) << " | " << number(r.mean_inputs, 1) << " | "
-          << (r.correct_share ? number(100.0 * *r.correct_share, 1) + "%" : std::string("-")) << " |\n";
+        o << "| " << r.domain << " | " << r.learner << " | " << r.blocks << " | " << fixed_number(r.mean_steps, 1) << " | "
+          << (r.mean_accuracy ? fixed_number(100.0 * *r.mean_accuracy, 1) + "%" : std::string("-")) << " | "
+          << fixed_number(r.mean_wins, 2) << " | " << fixed_number(r.mean_losses, 2) << " | " << fixed_number(r.mean_inputs, 1) << " | "
+          << (r.correct_share ? fixed_number(100.0 * *r.correct_share, 1) + "%" : std::string("-")) << " |\n";
     }
     return o.str();
 }

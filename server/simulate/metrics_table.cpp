@@ -2,28 +2,19 @@
 
 #include "server/export/block_summary.hpp"
 #include "server/export/study_targets.hpp"
+#include "server/simulate/fixed_number.hpp"
 #include "server/storage/database.hpp"
 #include "server/study/study.hpp"
 
 #include <SQLiteCpp/Database.h>
 
 #include <algorithm>
-#include <cstdio>
 #include <map>
 #include <sstream>
 
 namespace clicker::simulate {
 
 namespace {
-
-std::string number(double v, int decimals)
-{
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-    return buf;
-}
-
-std::string number(const std::optional<double>& v, int decimals) { return v ? number(*v, decimals) : "-"; }
 
 struct Sums {
     int blocks = 0, trained = 0, reached = 0, stable = 0, ties = 0;
@@ -95,10 +86,10 @@ std::string format_metrics_table(const std::vector<MetricsRow>& rows)
          "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     for (const auto& r : rows) {
         o << "| " << r.condition << " | " << r.environment << " | " << r.blocks << " | "
-          << number(100.0 * r.trained / std::max(r.blocks, 1), 1) << "% | " << number(r.mean_seconds_to_optimal, 1)
-          << " | " << number(r.mean_actions_to_optimal, 1) << " | " << r.reached_optimal << " | "
-          << number(r.mean_seconds_to_stable, 1) << " | " << number(r.mean_actions_to_stable, 1) << " | "
-          << number(r.mean_actions, 1) << " | " << number(r.mean_explicit_feedback, 1) << " |\n";
+          << fixed_number(100.0 * r.trained / std::max(r.blocks, 1), 1) << "% | " << fixed_number(r.mean_seconds_to_optimal, 1)
+          << " | " << fixed_number(r.mean_actions_to_optimal, 1) << " | " << r.reached_optimal << " | "
+          << fixed_number(r.mean_seconds_to_stable, 1) << " | " << fixed_number(r.mean_actions_to_stable, 1) << " | "
+          << fixed_number(r.mean_actions, 1) << " | " << fixed_number(r.mean_explicit_feedback, 1) << " |\n";
     }
     return o.str();
 }

@@ -6,6 +6,7 @@
 // (fullwidth ＝, a leading space, a zero-width space, U+202E); the colour
 // plates' answers sent to the page.
 #include "fault_support.hpp"
+#include "support/query_int.hpp"
 #include "study_walk.hpp"
 
 #include "server/phases/plate_reader.hpp"
@@ -23,8 +24,6 @@ namespace http = boost::beast::http;
 using nlohmann::json;
 
 namespace {
-
-int count(SQLite::Database& db, const std::string& sql) { return db.execAndGet(sql).getInt(); }
 
 std::string start_direct(unsigned short port)
 {
@@ -49,8 +48,8 @@ TEST(LowFindings, AnAttemptThatIsNotTheShownOneIsRefused)
     EXPECT_EQ(ok.result_int(), 200U) << ok.body();
     EXPECT_EQ(server.stop(), 0);
     SQLite::Database db(server.db_file().string(), SQLite::OPEN_READONLY);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM phase_results"), 1);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM phase_results WHERE attempt = 0"), 1);
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM phase_results"), 1);
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM phase_results WHERE attempt = 0"), 1);
 }
 
 TEST(LowFindings, OtherTextIsKeptOnlyWhereTheItemOffersOtherAndItWasChosen)
@@ -71,7 +70,7 @@ TEST(LowFindings, OtherTextIsKeptOnlyWhereTheItemOffersOtherAndItWasChosen)
     ASSERT_EQ(http_send(server.port(), http::verb::post, "/api/phases/1", body.dump(), second).result_int(), 200U);
     EXPECT_EQ(server.stop(), 0);
     SQLite::Database db(server.db_file().string(), SQLite::OPEN_READONLY);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM survey_responses WHERE other_text IS NOT NULL"), 1);
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM survey_responses WHERE other_text IS NOT NULL"), 1);
     EXPECT_EQ(db.execAndGet("SELECT other_text FROM survey_responses WHERE other_text IS NOT NULL").getString(),
               "self-described");
 }
@@ -93,8 +92,8 @@ TEST(LowFindings, ARenderedReportForAStepNeverSentIsRefused)
     std::this_thread::sleep_for(300ms);
     EXPECT_EQ(server.stop(), 0);
     SQLite::Database db(server.db_file().string(), SQLite::OPEN_READONLY);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_renders WHERE step_index = " + std::to_string(index + 1000)), 0);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_renders WHERE step_index = " + std::to_string(index)), 1);
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM training_renders WHERE step_index = " + std::to_string(index + 1000)), 0);
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM training_renders WHERE step_index = " + std::to_string(index)), 1);
 }
 
 TEST(LowFindings, AWebSocketUpgradeFromAnotherSitesPageIsRefused)

@@ -5,6 +5,7 @@
 // a restart does not load them back; a known PROLIFIC_PID with another
 // SESSION_ID gets no token, moves no data and is recorded.
 #include "fault_support.hpp"
+#include "support/query_int.hpp"
 
 #include <SQLiteCpp/Database.h>
 #include <boost/beast/core.hpp>
@@ -20,8 +21,6 @@ namespace http = boost::beast::http;
 using nlohmann::json;
 
 namespace {
-
-int count(SQLite::Database& db, const std::string& sql) { return db.execAndGet(sql).getInt(); }
 
 // POST /api/participants from `source` (a loopback address): the answer.
 http::response<http::string_body> start_from(unsigned short port, const std::string& source, const std::string& query,
@@ -68,7 +67,7 @@ TEST(StartFlood, OneAddressIsRefusedWith429AfterItsBucketWhileAnotherStartsNorma
     EXPECT_EQ(other.result_int(), 200U) << other.body();
     EXPECT_EQ(server.stop(), 0);
     SQLite::Database db(server.db_file().string(), SQLite::OPEN_READONLY);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM participants"), 21);
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM participants"), 21);
 }
 
 TEST(StartFlood, ParticipantsWhoNeverConsentedAreCappedAndNotLoadedAtARestart)
@@ -101,7 +100,7 @@ TEST(StartFlood, ParticipantsWhoNeverConsentedAreCappedAndNotLoadedAtARestart)
     EXPECT_EQ(back.result_int(), 200U) << back.body();
     EXPECT_EQ(server->stop(), 0);
     SQLite::Database db(server->db_file().string(), SQLite::OPEN_READONLY);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM participants WHERE status = 'started'"), 31);
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM participants WHERE status = 'started'"), 31);
 }
 
 TEST(PanelIds, AKnownProlificIdWithAnotherSessionGetsNoTokenAndIsRecorded)
@@ -132,7 +131,7 @@ TEST(PanelIds, AKnownProlificIdWithAnotherSessionGetsNoTokenAndIsRecorded)
     EXPECT_EQ(server.stop(), 0);
 
     SQLite::Database db(server.db_file().string(), SQLite::OPEN_READONLY);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM participants"), 1);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM flow_events WHERE event = 'start_refused'"), 1);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM consents"), 1);
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM participants"), 1);
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM flow_events WHERE event = 'start_refused'"), 1);
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM consents"), 1);
 }

@@ -7,6 +7,7 @@
 // with every step the page saw stored once, and every acknowledged press
 // stored.
 #include "fault_support.hpp"
+#include "support/query_int.hpp"
 #include "study_walk.hpp"
 
 #include <SQLiteCpp/Database.h>
@@ -25,14 +26,12 @@ using nlohmann::json;
 
 namespace {
 
-int count(SQLite::Database& db, const std::string& sql) { return db.execAndGet(sql).getInt(); }
-
 // Stored steps so far, read beside the running server (WAL: readers never block its writer).
 int stored_steps(const std::filesystem::path& db_file)
 {
     try {
         SQLite::Database db(db_file.string(), SQLite::OPEN_READONLY);
-        return count(db, "SELECT COUNT(*) FROM training_steps");
+        return query_int(db, "SELECT COUNT(*) FROM training_steps");
     } catch (const SQLite::Exception&) {
         return 0; // not created yet
     }
@@ -86,18 +85,18 @@ std::future<CommandResult> simulate_against(const std::string& address, const st
 void expect_nothing_lost(const std::filesystem::path& db_file, const CommandResult& run, int participants)
 {
     SQLite::Database db(db_file.string(), SQLite::OPEN_READONLY);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM participants WHERE status = 'completed'"), participants) << run.output;
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM (SELECT session_id FROM training_steps GROUP BY session_id "
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM participants WHERE status = 'completed'"), participants) << run.output;
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM (SELECT session_id FROM training_steps GROUP BY session_id "
                         "HAVING MAX(step_index) + 1 <> COUNT(*))"),
               0);
     const long long seen = number_after(run.output, "training: ");
     EXPECT_GT(seen, 0) << run.output;
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_steps"), seen) << run.output;
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM training_steps"), seen) << run.output;
     const long long acknowledged = number_after(run.output, R"(suggestions, )");
-    const int stored_inputs = count(db, "SELECT COUNT(*) FROM training_feedback") +
-                              count(db, "SELECT COUNT(*) FROM training_suggestions") +
-                              count(db, "SELECT COUNT(*) FROM training_inputs_after_end") +
-                              count(db, "SELECT COUNT(*) FROM training_finish_requests"); // accepted or too early
+    const int stored_inputs = query_int(db, "SELECT COUNT(*) FROM training_feedback") +
+                              query_int(db, "SELECT COUNT(*) FROM training_suggestions") +
+                              query_int(db, "SELECT COUNT(*) FROM training_inputs_after_end") +
+                              query_int(db, "SELECT COUNT(*) FROM training_finish_requests"); // accepted or too early
     EXPECT_GE(acknowledged, 0) << run.output;
     EXPECT_GE(stored_inputs, acknowledged) << run.output;
 }
@@ -153,8 +152,8 @@ TEST(StorageFaults, WhileTheDiskIsFullTheBlockPausesWithinTwoStepsAndResumesAfte
     EXPECT_EQ(server.stop(), 0);
 
     SQLite::Database db(server.db_file().string(), SQLite::OPEN_READONLY);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_pauses WHERE reason = 'saving'"), 1);
-    EXPECT_EQ(count(db, "SELECT MAX(step_index) + 1 - COUNT(*) FROM training_steps"), 0);
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM training_pauses WHERE reason = 'saving'"), 1);
+    EXPECT_EQ(query_int(db, "SELECT MAX(step_index) + 1 - COUNT(*) FROM training_steps"), 0);
 }
 
 TEST(StorageFaults, ParticipantsTrainingThroughAFullDiskAllCompleteWithNothingLost)
@@ -175,7 +174,7 @@ TEST(StorageFaults, ParticipantsTrainingThroughAFullDiskAllCompleteWithNothingLo
     EXPECT_EQ(server.stop(), 0);
     expect_nothing_lost(server.db_file(), run, 4);
     SQLite::Database db(server.db_file().string(), SQLite::OPEN_READONLY);
-    EXPECT_GE(count(db, "SELECT COUNT(*) FROM training_pauses WHERE reason = 'saving'"), 1);
+    EXPECT_GE(query_int(db, "SELECT COUNT(*) FROM training_pauses WHERE reason = 'saving'"), 1);
 }
 
 TEST(StorageFaults, AnExternalWriteLockPausesTrainingUntilItIsReleased)
@@ -224,8 +223,8 @@ TEST(StorageFaults, AServerKilledWhileWritesFailRebuildsEverySessionExactly)
     EXPECT_EQ(run.output.find("problem:"), std::string::npos) << run.output;
     EXPECT_EQ(server->stop(), 0);
     SQLite::Database db(db_file.string(), SQLite::OPEN_READONLY);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM participants WHERE status = 'completed'"), 3) << run.output;
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM (SELECT session_id FROM training_steps GROUP BY session_id "
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM participants WHERE status = 'completed'"), 3) << run.output;
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM (SELECT session_id FROM training_steps GROUP BY session_id "
                         "HAVING MAX(step_index) + 1 <> COUNT(*))"),
               0);
     // No block failed to rebuild from its rows (that closes the page with 4002 and logs an error).
@@ -269,15 +268,15 @@ TEST(StorageFaults, TwoHundredParticipantsSurviveTwentyKillsInARow)
     errors += server->output().tail().find("[error]") != std::string::npos ? server->output().tail() : "";
     EXPECT_EQ(errors, "") << "a block failed to rebuild after a kill";
     SQLite::Database db(db_file.string(), SQLite::OPEN_READONLY);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM participants WHERE status = 'completed'"), 200) << run.output;
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM (SELECT session_id FROM training_steps GROUP BY session_id "
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM participants WHERE status = 'completed'"), 200) << run.output;
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM (SELECT session_id FROM training_steps GROUP BY session_id "
                         "HAVING MAX(step_index) + 1 <> COUNT(*))"),
               0);
     const long long acknowledged = number_after(run.output, R"(suggestions, )");
-    const int stored_inputs = count(db, "SELECT COUNT(*) FROM training_feedback") +
-                              count(db, "SELECT COUNT(*) FROM training_suggestions") +
-                              count(db, "SELECT COUNT(*) FROM training_inputs_after_end") +
-                              count(db, "SELECT COUNT(*) FROM training_finish_requests"); // accepted or too early
+    const int stored_inputs = query_int(db, "SELECT COUNT(*) FROM training_feedback") +
+                              query_int(db, "SELECT COUNT(*) FROM training_suggestions") +
+                              query_int(db, "SELECT COUNT(*) FROM training_inputs_after_end") +
+                              query_int(db, "SELECT COUNT(*) FROM training_finish_requests"); // accepted or too early
     EXPECT_GT(acknowledged, 0) << run.output;
     EXPECT_GE(stored_inputs, acknowledged) << run.output;
 }
@@ -350,6 +349,6 @@ TEST(StorageFaults, ADatabaseMadeReadOnlyMidBlockPausesItUntilWritableAgain)
     page.stream().close(boost::beast::websocket::close_code::normal);
     EXPECT_EQ(server.stop(), 0);
     SQLite::Database db(db_file.string(), SQLite::OPEN_READONLY);
-    EXPECT_EQ(count(db, "SELECT MAX(step_index) + 1 - COUNT(*) FROM training_steps"), 0);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_pauses WHERE reason = 'saving'"), 1);
+    EXPECT_EQ(query_int(db, "SELECT MAX(step_index) + 1 - COUNT(*) FROM training_steps"), 0);
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM training_pauses WHERE reason = 'saving'"), 1);
 }

@@ -248,6 +248,28 @@ http::response<http::string_body> http_send(unsigned short port, http::verb verb
     return res;
 }
 
+http::response<http::string_body> http_request(unsigned short port, http::verb verb, const std::string& target,
+                                               const std::vector<std::pair<std::string, std::string>>& headers,
+                                               const std::string& body)
+{
+    asio::io_context ioc;
+    tcp::socket socket(ioc);
+    socket.connect(tcp::endpoint(asio::ip::make_address("127.0.0.1"), port));
+    http::request<http::string_body> req{verb, target, 11};
+    req.set(http::field::host, "127.0.0.1:" + std::to_string(port));
+    for (const auto& [k, v] : headers) {
+        req.set(k, v);
+    }
+    req.body() = body;
+    req.prepare_payload();
+    http::write(socket, req);
+    beast::flat_buffer buffer;
+    http::response_parser<http::string_body> parser;
+    parser.body_limit(64 * 1024 * 1024);
+    http::read(socket, buffer, parser);
+    return parser.release();
+}
+
 std::string set_cookie_pair(const http::response<http::string_body>& res)
 {
     const std::string set(res[http::field::set_cookie]);

@@ -110,6 +110,11 @@ std::filesystem::path temp_dir(const std::string& tag);
 boost::beast::http::response<boost::beast::http::string_body>
 http_send(unsigned short port, boost::beast::http::verb verb, const std::string& target, const std::string& body,
              const std::string& cookie = "");
+// One HTTP request with the given headers on a fresh connection; the Host is
+// 127.0.0.1:port, and answers up to 64 MiB (exports) are read.
+boost::beast::http::response<boost::beast::http::string_body>
+http_request(unsigned short port, boost::beast::http::verb verb, const std::string& target,
+             const std::vector<std::pair<std::string, std::string>>& headers = {}, const std::string& body = "");
 // The "name=value" part of a response's Set-Cookie.
 std::string set_cookie_pair(const boost::beast::http::response<boost::beast::http::string_body>& res);
 

@@ -4,6 +4,7 @@
 
 #include "server/phases/kinds.hpp"
 #include "server/study/study.hpp"
+#include "support/read_text.hpp"
 #include "support/temp_dir.hpp"
 
 #include <nlohmann/json.hpp>
@@ -25,12 +26,6 @@ inline std::filesystem::path study_folder_with(const std::string& study_json)
     std::filesystem::copy(shipped_study(), dir, std::filesystem::copy_options::recursive);
     std::ofstream(dir / "study.json") << study_json;
     return dir;
-}
-
-inline std::string read_text(const std::filesystem::path& f)
-{
-    std::ifstream in(f);
-    return {std::istreambuf_iterator<char>(in), {}};
 }
 
 // The fixture's study.json, to change and check with errors_of.

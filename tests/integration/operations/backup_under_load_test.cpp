@@ -25,7 +25,7 @@ namespace {
 
 using StepKey = std::pair<std::string, long long>;
 
-std::set<StepKey> committed_steps(const std::filesystem::path& db_file)
+std::set<StepKey> committed_step_keys(const std::filesystem::path& db_file)
 {
     SQLite::Database db(db_file.string(), SQLite::OPEN_READONLY);
     SQLite::Statement rows(db, "SELECT session_id, step_index FROM training_steps");
@@ -55,7 +55,7 @@ TEST(Backup, ACopyTakenUnderLoadRestoresServesAndExportsWhatWasCommittedBeforeIt
     while (before.size() < 12 && std::chrono::steady_clock::now() < give_up) {
         std::this_thread::sleep_for(std::chrono::milliseconds(100));
         try {
-            before = committed_steps(live);
+            before = committed_step_keys(live);
         } catch (const SQLite::Exception&) {
             // the tables are not there yet
         }
@@ -72,8 +72,8 @@ TEST(Backup, ACopyTakenUnderLoadRestoresServesAndExportsWhatWasCommittedBeforeIt
     EXPECT_EQ(run.exit_code, 0) << run.output; // the load went on undisturbed
     ASSERT_EQ(server->stop(), 0);
     server.reset();
-    const auto after = committed_steps(live);
-    const auto in_copy = committed_steps(dir / "backups" / "copy.sqlite");
+    const auto after = committed_step_keys(live);
+    const auto in_copy = committed_step_keys(dir / "backups" / "copy.sqlite");
     EXPECT_GT(after.size(), before.size()); // the backup was taken mid-run
     for (const auto& step : before) {
         EXPECT_TRUE(in_copy.count(step)) << step.first << " step " << step.second;

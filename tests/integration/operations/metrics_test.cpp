@@ -12,7 +12,7 @@ using clicker::testing::temp_dir;
 
 namespace {
 
-const std::string study = std::string(CLICKER_SOURCE_DIR) + "/tests/fixtures/one-block-study";
+const std::string metrics_study = std::string(CLICKER_SOURCE_DIR) + "/tests/fixtures/one-block-study";
 
 unsigned short metrics_port(const std::string& banner)
 {
@@ -33,7 +33,7 @@ double sample(const std::string& text, const std::string& name)
 TEST(Metrics, ServedOnTheirOwnAddressInPrometheusText)
 {
     const auto dir = temp_dir("metrics");
-    ServerProcess server(dir / "db.sqlite", {"--study", study, "--metrics-listen", "127.0.0.1:0"});
+    ServerProcess server(dir / "db.sqlite", {"--study", metrics_study, "--metrics-listen", "127.0.0.1:0"});
     const unsigned short port = metrics_port(server.output().tail());
     ASSERT_NE(port, 0) << server.output().tail();
     ASSERT_NE(port, server.port());
@@ -75,7 +75,7 @@ TEST(Metrics, ServedOnTheirOwnAddressInPrometheusText)
 TEST(Metrics, OffByDefault)
 {
     const auto dir = temp_dir("metrics-off");
-    ServerProcess server(dir / "db.sqlite", {"--study", study});
+    ServerProcess server(dir / "db.sqlite", {"--study", metrics_study});
     EXPECT_EQ(server.output().tail().find("metrics:"), std::string::npos) << server.output().tail();
     EXPECT_EQ(http_get(server.port(), "/metrics").result_int(), 404);
 }

@@ -16,32 +16,8 @@ using nlohmann::json;
 
 namespace {
 
-http::response<http::string_body> request(unsigned short port, http::verb verb, const std::string& target,
-                                          const std::string& body, const std::string& cookie = "")
-{
-    boost::asio::io_context ioc;
-    boost::asio::ip::tcp::socket socket(ioc);
-    socket.connect({boost::asio::ip::make_address("127.0.0.1"), port});
-    http::request<http::string_body> req{verb, target, 11};
-    req.set(http::field::host, "127.0.0.1");
-    req.set(http::field::content_type, "application/json");
-    if (!cookie.empty()) {
-        req.set(http::field::cookie, cookie);
-    }
-    req.body() = body;
-    req.prepare_payload();
-    http::write(socket, req);
-    beast::flat_buffer buffer;
-    http::response<http::string_body> res;
-    http::read(socket, buffer, res);
-    return res;
-}
-
-std::string cookie_of(const http::response<http::string_body>& res)
-{
-    const std::string set = std::string(res[http::field::set_cookie]);
-    return set.substr(0, set.find(';'));
-}
+using clicker::testing::http_send;
+using clicker::testing::set_cookie_pair;
 
 } // namespace
 
@@ -55,10 +31,10 @@ TEST(Participants, FiftyConcurrentStartsWithOnePidGiveOneParticipant)
     std::vector<int> statuses(50, 0);
     for (int i = 0; i < 50; ++i) {
         threads.emplace_back([&, i] {
-            const auto res = request(server.port(), http::verb::post, "/api/participants",
+            const auto res = http_send(server.port(), http::verb::post, "/api/participants",
                                      R"({"query":"PROLIFIC_PID=pid-1&STUDY_ID=s&SESSION_ID=x"})");
             statuses[static_cast<std::size_t>(i)] = static_cast<int>(res.result_int());
-            cookies[static_cast<std::size_t>(i)] = cookie_of(res);
+            cookies[static_cast<std::size_t>(i)] = set_cookie_pair(res);
         });
     }
     for (auto& t : threads) {
@@ -71,15 +47,15 @@ TEST(Participants, FiftyConcurrentStartsWithOnePidGiveOneParticipant)
     EXPECT_EQ(cookies[0].rfind("clicker_participant=", 0), 0u);
 
     // The cookie carries the flow: consent, then the survey's validation.
-    const auto flow = request(server.port(), http::verb::get, "/api/flow", "", cookies[0]);
+    const auto flow = http_send(server.port(), http::verb::get, "/api/flow", "", cookies[0]);
     ASSERT_EQ(flow.result_int(), 200u);
     EXPECT_EQ(json::parse(flow.body())["phase"]["type"], "consent");
-    const auto consent = request(server.port(), http::verb::post, "/api/phases/0", R"({"agree":true})", cookies[0]);
+    const auto consent = http_send(server.port(), http::verb::post, "/api/phases/0", R"({"agree":true})", cookies[0]);
     ASSERT_EQ(consent.result_int(), 200u) << consent.body();
     EXPECT_EQ(json::parse(consent.body())["view"]["phase"]["type"], "survey");
-    const auto bad = request(server.port(), http::verb::post, "/api/phases/1", R"({"answers":{}})", cookies[0]);
+    const auto bad = http_send(server.port(), http::verb::post, "/api/phases/1", R"({"answers":{}})", cookies[0]);
     EXPECT_EQ(bad.result_int(), 422u);
-    EXPECT_EQ(request(server.port(), http::verb::get, "/api/flow", "").result_int(), 401u);
+    EXPECT_EQ(http_send(server.port(), http::verb::get, "/api/flow", "").result_int(), 401u);
     server.stop();
 
     SQLite::Database db((dir / "db.sqlite").string(), SQLite::OPEN_READONLY);

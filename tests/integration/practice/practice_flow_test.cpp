@@ -4,6 +4,7 @@
 // with the learner's own Sokoban world, makes a mistake on purpose, resends
 // an input, survives a server restart, and the rows are in SQLite.
 #include "server_process.hpp"
+#include "support/query_int.hpp"
 
 #include "learner/sokoban/raza_layout.hpp"
 #include "learner/sokoban/world.hpp"
@@ -24,7 +25,7 @@ using nlohmann::json;
 
 namespace {
 
-const std::filesystem::path study_dir = std::filesystem::path(CLICKER_SOURCE_DIR) / "tests/integration/practice/study";
+const std::filesystem::path practice_study_dir = std::filesystem::path(CLICKER_SOURCE_DIR) / "tests/integration/practice/study";
 
 struct Response {
     unsigned status = 0;
@@ -126,19 +127,13 @@ json move_body(int phase, std::int64_t seq, clicker::learner::ActionId m)
             {"client_time_ms", 100.0 + static_cast<double>(seq)}};
 }
 
-int count(const std::filesystem::path& db, const std::string& sql)
-{
-    SQLite::Database d(db.string(), SQLite::OPEN_READONLY);
-    return d.execAndGet(sql).getInt();
-}
-
 } // namespace
 
 TEST(PracticeFlow, AScriptedParticipantPassesAllThreePracticePhases)
 {
     const auto dir = temp_dir("practice");
     const sokoban::World world(sokoban::raza_layout());
-    auto server = std::make_unique<ServerProcess>(dir / "db.sqlite", std::vector<std::string>{"--study", study_dir.string()});
+    auto server = std::make_unique<ServerProcess>(dir / "db.sqlite", std::vector<std::string>{"--study", practice_study_dir.string()});
     Participant p = join(server->port(), "pid-practice");
     ASSERT_EQ(p.get("/api/flow").body["phase"]["type"], "practice_control");
 
@@ -172,7 +167,7 @@ TEST(PracticeFlow, AScriptedParticipantPassesAllThreePracticePhases)
             // A restart loses nothing: the game is rebuilt from its rows.
             restarted = true;
             server->stop();
-            server = std::make_unique<ServerProcess>(dir / "db.sqlite", std::vector<std::string>{"--study", study_dir.string()});
+            server = std::make_unique<ServerProcess>(dir / "db.sqlite", std::vector<std::string>{"--study", practice_study_dir.string()});
             p.port = server->port();
             const auto back = p.get("/api/practice");
             ASSERT_EQ(back.status, 200u) << back.body.dump();
@@ -242,18 +237,18 @@ TEST(PracticeFlow, AScriptedParticipantPassesAllThreePracticePhases)
 
     const auto db = dir / "db.sqlite";
     const std::string mine = "(SELECT participant_id FROM external_ids WHERE external_id = 'pid-practice')";
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM practice_moves WHERE participant_id = " + mine), moves);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM practice_moves WHERE result = 'win' AND participant_id = " + mine), 2);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM practice_moves WHERE result = 'loss' AND participant_id = " + mine), 2);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM practice_answers WHERE phase_index = 2 AND method = 'sfra'"), answers);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM practice_answers WHERE phase_index = 2 AND correct = 0"), 1);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM practice_answers WHERE phase_index = 3 AND method = 'sfaa' AND correct = 1 "
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM practice_moves WHERE participant_id = " + mine), moves);
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM practice_moves WHERE result = 'win' AND participant_id = " + mine), 2);
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM practice_moves WHERE result = 'loss' AND participant_id = " + mine), 2);
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM practice_answers WHERE phase_index = 2 AND method = 'sfra'"), answers);
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM practice_answers WHERE phase_index = 2 AND correct = 0"), 1);
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM practice_answers WHERE phase_index = 3 AND method = 'sfaa' AND correct = 1 "
                         "AND instr(',' || optimal_actions || ',', ',' || answer || ',') > 0"),
               suggestions);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM phase_results WHERE phase_type LIKE 'practice_%' AND outcome = 'next' AND "
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM phase_results WHERE phase_type LIKE 'practice_%' AND outcome = 'next' AND "
                         "json_extract(result, '$.stop_reason') = 'passed' AND participant_id = " + mine),
               3);
-    EXPECT_EQ(count(db, "SELECT json_extract(result, '$.summary.wins') FROM phase_results WHERE phase_index = 1 AND "
+    EXPECT_EQ(query_int(db, "SELECT json_extract(result, '$.summary.wins') FROM phase_results WHERE phase_index = 1 AND "
                         "participant_id = " + mine),
               2);
 }

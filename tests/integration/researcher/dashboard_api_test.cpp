@@ -25,26 +25,8 @@ using Headers = std::vector<std::pair<std::string, std::string>>;
 
 namespace {
 
-http::response<http::string_body> request(unsigned short port, http::verb verb, const std::string& target,
-                                          const Headers& headers = {}, const std::string& body = "")
-{
-    boost::asio::io_context ioc;
-    boost::asio::ip::tcp::socket socket(ioc);
-    socket.connect({boost::asio::ip::make_address("127.0.0.1"), port});
-    http::request<http::string_body> req{verb, target, 11};
-    req.set(http::field::host, "127.0.0.1:" + std::to_string(port));
-    for (const auto& [k, v] : headers) {
-        req.set(k, v);
-    }
-    req.body() = body;
-    req.prepare_payload();
-    http::write(socket, req);
-    boost::beast::flat_buffer buffer;
-    http::response_parser<http::string_body> parser;
-    parser.body_limit(64 * 1024 * 1024);
-    http::read(socket, buffer, parser);
-    return parser.release();
-}
+using clicker::testing::http_request;
+using clicker::testing::set_cookie_pair;
 
 std::int64_t wall_us()
 {
@@ -150,7 +132,7 @@ std::filesystem::path study_db(const std::filesystem::path& dir)
 
 std::string sign_in(unsigned short port, const std::string& name, const std::string& password, std::string& csrf)
 {
-    const auto res = request(port, http::verb::post, "/api/researcher/sign-in", {{"Content-Type", "application/json"}},
+    const auto res = http_request(port, http::verb::post, "/api/researcher/sign-in", {{"Content-Type", "application/json"}},
                              nlohmann::json{{"name", name}, {"password", password}}.dump());
     EXPECT_EQ(res.result(), http::status::ok) << res.body();
     csrf = nlohmann::json::parse(res.body()).value("csrf_token", "");
@@ -183,7 +165,7 @@ TEST(DashboardApi, EveryDashboardRouteRefusesWithoutASession)
             if (!cookie.empty()) {
                 headers.emplace_back("Cookie", cookie);
             }
-            const auto res = request(server.port(), verb, target, headers, R"({"file":"blocks.csv"})");
+            const auto res = http_request(server.port(), verb, target, headers, R"({"file":"blocks.csv"})");
             EXPECT_EQ(res.result(), http::status::unauthorized) << target << " answered " << res.result_int();
             EXPECT_EQ(res.body().find("p3-train"), std::string::npos) << target;
         }
@@ -197,7 +179,7 @@ TEST(DashboardApi, SnapshotCountsStatesCellsFunnelAndTheLiveParticipant)
     ServerProcess server(study_db(dir), {"--study", std::string(CLICKER_SOURCE_DIR) + "/tests/fixtures/one-block-study"});
     std::string csrf;
     const std::string cookie = sign_in(server.port(), "alice", "a long enough password", csrf);
-    const auto res = request(server.port(), http::verb::get, "/api/researcher/dashboard", {{"Cookie", cookie}});
+    const auto res = http_request(server.port(), http::verb::get, "/api/researcher/dashboard", {{"Cookie", cookie}});
     ASSERT_EQ(res.result(), http::status::ok) << res.body();
     EXPECT_EQ(res.body().find("PROLIFICSECRET123"), std::string::npos);
     const auto snap = nlohmann::json::parse(res.body());
@@ -244,17 +226,17 @@ TEST(DashboardApi, ExportJobReportsProgressThenServesTheFileOnceAndOnlyToItsOwne
     const std::string cookie = sign_in(server.port(), "alice", "a long enough password", csrf);
     const Headers json{{"Cookie", cookie}, {"Content-Type", "application/json"}};
     // No CSRF token: refused.
-    EXPECT_EQ(request(server.port(), http::verb::post, "/api/researcher/export-jobs", json, R"({"file":"blocks.csv"})")
+    EXPECT_EQ(http_request(server.port(), http::verb::post, "/api/researcher/export-jobs", json, R"({"file":"blocks.csv"})")
                   .result(),
               http::status::forbidden);
     Headers with_csrf = json;
     with_csrf.emplace_back("X-CSRF-Token", csrf);
-    EXPECT_EQ(request(server.port(), http::verb::post, "/api/researcher/export-jobs", with_csrf, R"({"file":"nope.csv"})")
+    EXPECT_EQ(http_request(server.port(), http::verb::post, "/api/researcher/export-jobs", with_csrf, R"({"file":"nope.csv"})")
                   .result(),
               http::status::not_found);
-    EXPECT_EQ(request(server.port(), http::verb::post, "/api/researcher/export-jobs", with_csrf, R"([1,2)").result(),
+    EXPECT_EQ(http_request(server.port(), http::verb::post, "/api/researcher/export-jobs", with_csrf, R"([1,2)").result(),
               http::status::bad_request);
-    const auto started = request(server.port(), http::verb::post, "/api/researcher/export-jobs", with_csrf,
+    const auto started = http_request(server.port(), http::verb::post, "/api/researcher/export-jobs", with_csrf,
                                  R"({"file":"blocks.csv","study":"need-for-speed"})");
     ASSERT_EQ(started.result(), http::status::accepted) << started.body();
     const std::string id = nlohmann::json::parse(started.body())["id"];
@@ -262,7 +244,7 @@ TEST(DashboardApi, ExportJobReportsProgressThenServesTheFileOnceAndOnlyToItsOwne
     // Polled every 50 ms for up to 30 s (a loaded machine may be slow).
     const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(30);
     while (std::chrono::steady_clock::now() < give_up) {
-        const auto polled = request(server.port(), http::verb::get, "/api/researcher/export-jobs/" + id, {{"Cookie", cookie}});
+        const auto polled = http_request(server.port(), http::verb::get, "/api/researcher/export-jobs/" + id, {{"Cookie", cookie}});
         ASSERT_EQ(polled.result(), http::status::ok);
         status = nlohmann::json::parse(polled.body());
         if (status["state"] != "running") {
@@ -276,12 +258,12 @@ TEST(DashboardApi, ExportJobReportsProgressThenServesTheFileOnceAndOnlyToItsOwne
     // Another researcher sees no such job.
     std::string bob_csrf;
     const std::string bob = sign_in(server.port(), "bob", "another long password", bob_csrf);
-    EXPECT_EQ(request(server.port(), http::verb::get, "/api/researcher/export-jobs/" + id, {{"Cookie", bob}}).result(),
+    EXPECT_EQ(http_request(server.port(), http::verb::get, "/api/researcher/export-jobs/" + id, {{"Cookie", bob}}).result(),
               http::status::not_found);
-    EXPECT_EQ(request(server.port(), http::verb::get, "/api/researcher/export-jobs/" + id + "/file", {{"Cookie", bob}})
+    EXPECT_EQ(http_request(server.port(), http::verb::get, "/api/researcher/export-jobs/" + id + "/file", {{"Cookie", bob}})
                   .result(),
               http::status::not_found);
-    const auto file = request(server.port(), http::verb::get, "/api/researcher/export-jobs/" + id + "/file", {{"Cookie", cookie}});
+    const auto file = http_request(server.port(), http::verb::get, "/api/researcher/export-jobs/" + id + "/file", {{"Cookie", cookie}});
     ASSERT_EQ(file.result(), http::status::ok);
     EXPECT_NE(std::string(file[http::field::content_disposition]).find("blocks.csv"), std::string::npos);
     std::vector<std::vector<std::string>> rows;
@@ -289,11 +271,11 @@ TEST(DashboardApi, ExportJobReportsProgressThenServesTheFileOnceAndOnlyToItsOwne
     ASSERT_EQ(rows.size(), 4u); // header + three blocks
     EXPECT_EQ(rows[0][0], "participant_id");
     // The same bytes as the direct download (one implementation).
-    const auto direct = request(server.port(), http::verb::get, "/api/researcher/export/blocks.csv?study=need-for-speed",
+    const auto direct = http_request(server.port(), http::verb::get, "/api/researcher/export/blocks.csv?study=need-for-speed",
                                 {{"Cookie", cookie}});
     EXPECT_EQ(direct.body(), file.body());
     // A finished file is served once.
-    EXPECT_EQ(request(server.port(), http::verb::get, "/api/researcher/export-jobs/" + id + "/file", {{"Cookie", cookie}})
+    EXPECT_EQ(http_request(server.port(), http::verb::get, "/api/researcher/export-jobs/" + id + "/file", {{"Cookie", cookie}})
                   .result(),
               http::status::not_found);
 }
@@ -304,7 +286,7 @@ TEST(DashboardApi, PlotDataAreTheRowsOfBlocksCsv)
     ServerProcess server(study_db(dir));
     std::string csrf;
     const std::string cookie = sign_in(server.port(), "alice", "a long enough password", csrf);
-    const auto res = request(server.port(), http::verb::get, "/api/researcher/plots", {{"Cookie", cookie}});
+    const auto res = http_request(server.port(), http::verb::get, "/api/researcher/plots", {{"Cookie", cookie}});
     ASSERT_EQ(res.result(), http::status::ok) << res.body();
     const auto plots = nlohmann::json::parse(res.body());
     EXPECT_EQ(plots["study"], "need-for-speed");
@@ -328,6 +310,6 @@ TEST(DashboardApi, PlotDataAreTheRowsOfBlocksCsv)
     }
     EXPECT_EQ(actions, (std::map<std::string, std::int64_t>{{"s3", 3}, {"s4", 0}, {"s6", 0}}));
     EXPECT_EQ(plots["likert"], nlohmann::json::array());
-    EXPECT_EQ(request(server.port(), http::verb::get, "/api/researcher/plots?study=%zz", {{"Cookie", cookie}}).result(),
+    EXPECT_EQ(http_request(server.port(), http::verb::get, "/api/researcher/plots?study=%zz", {{"Cookie", cookie}}).result(),
               http::status::bad_request);
 }

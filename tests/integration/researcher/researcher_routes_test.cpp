@@ -22,27 +22,8 @@ using clicker::testing::ServerProcess;
 
 namespace {
 
-http::response<http::string_body> request(unsigned short port, http::verb verb, const std::string& target,
-                                          const std::vector<std::pair<std::string, std::string>>& headers = {},
-                                          const std::string& body = "")
-{
-    boost::asio::io_context ioc;
-    boost::asio::ip::tcp::socket socket(ioc);
-    socket.connect({boost::asio::ip::make_address("127.0.0.1"), port});
-    http::request<http::string_body> req{verb, target, 11};
-    req.set(http::field::host, "127.0.0.1:" + std::to_string(port));
-    for (const auto& [k, v] : headers) {
-        req.set(k, v);
-    }
-    req.body() = body;
-    req.prepare_payload();
-    http::write(socket, req);
-    boost::beast::flat_buffer buffer;
-    http::response_parser<http::string_body> parser;
-    parser.body_limit(64 * 1024 * 1024);
-    http::read(socket, buffer, parser);
-    return parser.release();
-}
+using clicker::testing::http_request;
+using clicker::testing::set_cookie_pair;
 
 // A database with every listed migration plus the researcher tables, and
 // one account: alice / "a long enough password".
@@ -58,12 +39,6 @@ std::filesystem::path prepared_db(const std::filesystem::path& dir)
     }
     auth::add_researcher(*db, "alice", auth::hash_password("a long enough password"), 1);
     return file;
-}
-
-std::string cookie_of(const http::response<http::string_body>& res)
-{
-    const std::string set(res[http::field::set_cookie]);
-    return set.substr(0, set.find(';'));
 }
 
 const std::vector<std::pair<http::verb, std::string>> guarded_routes{
@@ -93,7 +68,7 @@ TEST(ResearcherRoutes, EveryRouteRefusesWithoutASession)
             if (!cookie.empty()) {
                 headers.emplace_back("Cookie", cookie);
             }
-            const auto res = request(server.port(), verb, target, headers);
+            const auto res = http_request(server.port(), verb, target, headers);
             EXPECT_TRUE(res.result() == http::status::unauthorized || res.result() == http::status::forbidden)
                 << target << " with '" << cookie << "' answered " << res.result_int();
             EXPECT_EQ(res.body().find("session_id"), std::string::npos);
@@ -101,7 +76,7 @@ TEST(ResearcherRoutes, EveryRouteRefusesWithoutASession)
     }
     // Other spellings of the area's path never reach its files through the static fallback.
     for (const std::string target : {"/%72esearcher/index.html", "//researcher/index.html", "/./researcher/index.html"}) {
-        const auto res = request(server.port(), http::verb::get, target);
+        const auto res = http_request(server.port(), http::verb::get, target);
         EXPECT_NE(res.result(), http::status::ok) << target;
     }
 }
@@ -111,12 +86,12 @@ TEST(ResearcherRoutes, SignInCookieCsrfAndSignOut)
     const auto dir = clicker::testing::temp_dir("researcher");
     ServerProcess server(prepared_db(dir));
     const std::vector<std::pair<std::string, std::string>> json{{"Content-Type", "application/json"}};
-    auto wrong = request(server.port(), http::verb::post, "/api/researcher/sign-in", json,
+    auto wrong = http_request(server.port(), http::verb::post, "/api/researcher/sign-in", json,
                          R"({"name":"alice","password":"wrong password!"})");
     EXPECT_EQ(wrong.result(), http::status::unauthorized);
     EXPECT_TRUE(wrong[http::field::set_cookie].empty());
 
-    auto ok = request(server.port(), http::verb::post, "/api/researcher/sign-in", json,
+    auto ok = http_request(server.port(), http::verb::post, "/api/researcher/sign-in", json,
                       R"({"name":"alice","password":"a long enough password"})");
     ASSERT_EQ(ok.result(), http::status::ok) << ok.body();
     const std::string set(ok[http::field::set_cookie]);
@@ -125,27 +100,27 @@ TEST(ResearcherRoutes, SignInCookieCsrfAndSignOut)
     EXPECT_EQ(set.find("Secure"), std::string::npos); // plain HTTP here
     const auto body = nlohmann::json::parse(ok.body());
     const std::string csrf = body.at("csrf_token");
-    const std::string cookie = cookie_of(ok);
+    const std::string cookie = set_cookie_pair(ok);
 
-    const auto dash = request(server.port(), http::verb::get, "/api/researcher/dashboard", {{"Cookie", cookie}});
+    const auto dash = http_request(server.port(), http::verb::get, "/api/researcher/dashboard", {{"Cookie", cookie}});
     ASSERT_EQ(dash.result(), http::status::ok) << dash.body();
     EXPECT_TRUE(nlohmann::json::parse(dash.body()).contains("studies"));
     // The dashboard page for a signed-in researcher; the sign-in page (status 401) for anyone else.
-    const auto page = request(server.port(), http::verb::get, "/researcher/", {{"Cookie", cookie}});
+    const auto page = http_request(server.port(), http::verb::get, "/researcher/", {{"Cookie", cookie}});
     EXPECT_EQ(page.result(), http::status::ok);
     EXPECT_NE(page.body().find("dashboard.js"), std::string::npos);
-    const auto anonymous = request(server.port(), http::verb::get, "/researcher/");
+    const auto anonymous = http_request(server.port(), http::verb::get, "/researcher/");
     EXPECT_EQ(anonymous.result(), http::status::unauthorized);
     EXPECT_NE(anonymous.body().find("sign-in-form"), std::string::npos);
     EXPECT_EQ(anonymous.body().find("dashboard.js"), std::string::npos);
-    EXPECT_EQ(request(server.port(), http::verb::get, "/researcher/sign_in.js").result(), http::status::ok);
+    EXPECT_EQ(http_request(server.port(), http::verb::get, "/researcher/sign_in.js").result(), http::status::ok);
     // The plotting library from our own origin (scripts/setup.sh runs npm ci in web/).
-    const auto uplot = request(server.port(), http::verb::get, "/vendor/uPlot.esm.js");
+    const auto uplot = http_request(server.port(), http::verb::get, "/vendor/uPlot.esm.js");
     EXPECT_EQ(uplot.result(), http::status::ok);
     EXPECT_NE(std::string(uplot[http::field::content_type]).find("javascript"), std::string::npos);
-    EXPECT_NE(request(server.port(), http::verb::get, "/vendor/../package.json").result(), http::status::ok);
+    EXPECT_NE(http_request(server.port(), http::verb::get, "/vendor/../package.json").result(), http::status::ok);
 
-    const auto codebook = request(server.port(), http::verb::get, "/api/researcher/export/codebook.csv", {{"Cookie", cookie}});
+    const auto codebook = http_request(server.port(), http::verb::get, "/api/researcher/export/codebook.csv", {{"Cookie", cookie}});
     ASSERT_EQ(codebook.result(), http::status::ok);
     std::vector<std::vector<std::string>> rows;
     ASSERT_TRUE(exporting::parse_csv(codebook.body(), rows));
@@ -153,22 +128,22 @@ TEST(ResearcherRoutes, SignInCookieCsrfAndSignOut)
     EXPECT_NE(std::string(codebook[http::field::content_disposition]).find("codebook.csv"), std::string::npos);
 
     // Sign-out without, then with a wrong, then from another origin with the right CSRF token: 403.
-    EXPECT_EQ(request(server.port(), http::verb::post, "/api/researcher/sign-out", {{"Cookie", cookie}}).result(),
+    EXPECT_EQ(http_request(server.port(), http::verb::post, "/api/researcher/sign-out", {{"Cookie", cookie}}).result(),
               http::status::forbidden);
-    EXPECT_EQ(request(server.port(), http::verb::post, "/api/researcher/sign-out",
+    EXPECT_EQ(http_request(server.port(), http::verb::post, "/api/researcher/sign-out",
                       {{"Cookie", cookie}, {"X-CSRF-Token", std::string(64, '0')}})
                   .result(),
               http::status::forbidden);
-    EXPECT_EQ(request(server.port(), http::verb::post, "/api/researcher/sign-out",
+    EXPECT_EQ(http_request(server.port(), http::verb::post, "/api/researcher/sign-out",
                       {{"Cookie", cookie}, {"X-CSRF-Token", csrf}, {"Origin", "https://evil.example"}})
                   .result(),
               http::status::forbidden);
-    EXPECT_EQ(request(server.port(), http::verb::get, "/api/researcher/session", {{"Cookie", cookie}}).result(),
+    EXPECT_EQ(http_request(server.port(), http::verb::get, "/api/researcher/session", {{"Cookie", cookie}}).result(),
               http::status::ok);
-    const auto out = request(server.port(), http::verb::post, "/api/researcher/sign-out",
+    const auto out = http_request(server.port(), http::verb::post, "/api/researcher/sign-out",
                              {{"Cookie", cookie}, {"X-CSRF-Token", csrf}});
     EXPECT_EQ(out.result(), http::status::ok);
-    EXPECT_EQ(request(server.port(), http::verb::get, "/api/researcher/session", {{"Cookie", cookie}}).result(),
+    EXPECT_EQ(http_request(server.port(), http::verb::get, "/api/researcher/session", {{"Cookie", cookie}}).result(),
               http::status::unauthorized);
 }
 
@@ -179,18 +154,18 @@ TEST(ResearcherRoutes, SignInIsLimitedToThreeAttemptsPerMinuteAndFailuresAreReco
     ServerProcess server(db_file);
     const std::vector<std::pair<std::string, std::string>> json{{"Content-Type", "application/json"}};
     for (int i = 0; i < 3; ++i) {
-        EXPECT_EQ(request(server.port(), http::verb::post, "/api/researcher/sign-in", json,
+        EXPECT_EQ(http_request(server.port(), http::verb::post, "/api/researcher/sign-in", json,
                           R"({"name":"alice","password":"guess number )" + std::to_string(i) + "\"}")
                       .result(),
                   http::status::unauthorized);
     }
     // The fourth attempt is refused, even with the right password.
-    const auto limited = request(server.port(), http::verb::post, "/api/researcher/sign-in", json,
+    const auto limited = http_request(server.port(), http::verb::post, "/api/researcher/sign-in", json,
                                  R"({"name":"alice","password":"a long enough password"})");
     EXPECT_EQ(limited.result(), http::status::too_many_requests);
     EXPECT_TRUE(limited[http::field::set_cookie].empty());
     // Another name from the same address still may try.
-    EXPECT_EQ(request(server.port(), http::verb::post, "/api/researcher/sign-in", json,
+    EXPECT_EQ(http_request(server.port(), http::verb::post, "/api/researcher/sign-in", json,
                       R"({"name":"bob","password":"whatever it is"})")
                   .result(),
               http::status::unauthorized);

@@ -6,6 +6,7 @@
 // reports the server's own side from its health report. The options that make no sense against
 // a server are refused.
 #include "quick_study.hpp"
+#include "support/query_int.hpp"
 #include "server_process.hpp"
 
 #include "server/auth/password_hash.hpp"
@@ -32,6 +33,8 @@ using clicker::testing::temp_dir;
 
 namespace {
 
+using clicker::testing::query_int;
+
 // The number after `prefix` in the summary, or -1.
 long long number_after(const std::string& output, const std::string& prefix)
 {
@@ -39,8 +42,6 @@ long long number_after(const std::string& output, const std::string& prefix)
     std::smatch m;
     return std::regex_search(output, m, pattern) ? std::stoll(m[1].str()) : -1;
 }
-
-int count(SQLite::Database& db, const std::string& sql) { return db.execAndGet(sql).getInt(); }
 
 } // namespace
 
@@ -79,16 +80,16 @@ TEST(SimulateConnect, FiveParticipantsCompleteInRealTimeAgainstARunningServer)
 
     SQLite::Database db(server.db_file().string(), SQLite::OPEN_READONLY);
     // Ids carry the seed (S7) and the run (R<unix seconds>).
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM external_ids WHERE external_id LIKE 'SIMS7R%'"), 5);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM participants WHERE status = 'completed'"), 5);
-    EXPECT_EQ(count(db, "SELECT COUNT(DISTINCT cell) FROM participants"), 2); // balanced over both speeds
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_sessions WHERE stop_reason = 'finish_button'"), 5);
-    EXPECT_EQ(count(db, "SELECT COUNT(DISTINCT session_id) FROM training_steps"), 5);
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM external_ids WHERE external_id LIKE 'SIMS7R%'"), 5);
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM participants WHERE status = 'completed'"), 5);
+    EXPECT_EQ(query_int(db, "SELECT COUNT(DISTINCT cell) FROM participants"), 2); // balanced over both speeds
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM training_sessions WHERE stop_reason = 'finish_button'"), 5);
+    EXPECT_EQ(query_int(db, "SELECT COUNT(DISTINCT session_id) FROM training_steps"), 5);
     // Every step the pages drew is a stored step (the page sees a step only after the server sent it).
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_steps"), steps);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_renders"), steps);
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM training_steps"), steps);
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM training_renders"), steps);
     // A press sent after the block ended is not stored, so at most as many as were sent.
-    const int stored = count(db, "SELECT COUNT(*) FROM training_feedback");
+    const int stored = query_int(db, "SELECT COUNT(*) FROM training_feedback");
     EXPECT_GT(stored, 0);
     EXPECT_LE(stored, presses);
 }
@@ -117,7 +118,7 @@ TEST(SimulateConnect, APageReconnectsAfterTheServerRestartsAndTheBlockCompletes)
         std::this_thread::sleep_for(std::chrono::milliseconds(50));
         try {
             SQLite::Database db(db_file.string(), SQLite::OPEN_READONLY);
-            steps_before = count(db, "SELECT COUNT(*) FROM training_steps");
+            steps_before = query_int(db, "SELECT COUNT(*) FROM training_steps");
         } catch (const SQLite::Exception&) {
             // not created yet
         }
@@ -140,12 +141,12 @@ TEST(SimulateConnect, APageReconnectsAfterTheServerRestartsAndTheBlockCompletes)
     EXPECT_EQ(server->stop(), 0);
 
     SQLite::Database db(db_file.string(), SQLite::OPEN_READONLY);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM participants WHERE status = 'completed'"), 1);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_sessions WHERE stop_reason = 'finish_button'"), 1);
-    EXPECT_GT(count(db, "SELECT COUNT(*) FROM training_steps"), steps_before);
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM participants WHERE status = 'completed'"), 1);
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM training_sessions WHERE stop_reason = 'finish_button'"), 1);
+    EXPECT_GT(query_int(db, "SELECT COUNT(*) FROM training_steps"), steps_before);
     // Steps are numbered without a gap across the restart.
-    EXPECT_EQ(count(db, "SELECT MAX(step_index) + 1 - COUNT(*) FROM training_steps"), 0);
-    EXPECT_GT(count(db, "SELECT COUNT(*) FROM training_feedback"), 0);
+    EXPECT_EQ(query_int(db, "SELECT MAX(step_index) + 1 - COUNT(*) FROM training_steps"), 0);
+    EXPECT_GT(query_int(db, "SELECT COUNT(*) FROM training_feedback"), 0);
 }
 
 TEST(SimulateConnect, RefusesOptionsThatBelongToTheServer)

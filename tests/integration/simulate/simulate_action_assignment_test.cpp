@@ -9,6 +9,7 @@
 // SfAA at least 4 points more correct than SfRA (H1), Q1-Q7 are answered,
 // and `clicker export` writes every row it stores.
 #include "server/simulate/learner_table.hpp"
+#include "support/query_int.hpp"
 #include "server/simulate/simulation.hpp"
 #include "support/temp_dir.hpp"
 #include "simulate_test_support.hpp"
@@ -19,7 +20,7 @@
 #include <map>
 
 using namespace clicker;
-using clicker::testing::count;
+using clicker::testing::query_int;
 
 TEST(ActionAssignmentSimulation, TwoHundredParticipantsLeaveEveryRowAndExportCompletely)
 {
@@ -35,59 +36,59 @@ TEST(ActionAssignmentSimulation, TwoHundredParticipantsLeaveEveryRowAndExportCom
     EXPECT_EQ(result.cell_fill[0] + result.cell_fill[1], 200);
 
     SQLite::Database db(c.db_file.string(), SQLite::OPEN_READONLY);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM participants WHERE status = 'completed' AND study = 'action-assignment'"), 200);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM consents WHERE agreed = 1"), 200);
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM participants WHERE status = 'completed' AND study = 'action-assignment'"), 200);
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM consents WHERE agreed = 1"), 200);
     // 12 phases submitted: consent, instructions, 2 x (practice, intro, training, done/survey), two more pages.
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM phase_results"), 200 * 12);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM phase_results WHERE phase_type IN ('practice_control', 'practice_feedback') "
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM phase_results"), 200 * 12);
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM phase_results WHERE phase_type IN ('practice_control', 'practice_feedback') "
                         "AND json_extract(result, '$.stop_reason') = 'passed'"),
               200 * 3);
 
     // Direct control: exactly two wins and two losses each, all moves stored.
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM (SELECT participant_id FROM practice_moves GROUP BY participant_id "
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM (SELECT participant_id FROM practice_moves GROUP BY participant_id "
                         "HAVING SUM(result = 'win') = 2 AND SUM(result = 'loss') = 2)"),
               200);
     // Feedback practice: each of the two ends at the seventh right answer in a row.
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM (SELECT participant_id, phase_index FROM practice_answers "
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM (SELECT participant_id, phase_index FROM practice_answers "
                         "GROUP BY participant_id, phase_index HAVING MAX(streak) = 7 AND "
                         "SUM(streak = 7) = 1)"),
               200 * 2);
     EXPECT_NEAR(db.execAndGet("SELECT AVG(correct) FROM practice_answers").getDouble(), 0.9, 0.03);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM practice_moves") + count(db, "SELECT COUNT(*) FROM practice_answers"),
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM practice_moves") + query_int(db, "SELECT COUNT(*) FROM practice_answers"),
               result.practice_inputs);
     // Each practice is of the method the next training block uses.
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM (SELECT a.participant_id, a.phase_index FROM practice_answers a "
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM (SELECT a.participant_id, a.phase_index FROM practice_answers a "
                         "JOIN training_sessions s ON s.participant_id = a.participant_id AND s.phase_index = a.phase_index + 2 "
                         "WHERE json_extract(s.block, '$.learner.type') = 'q_' || a.method "
                         "GROUP BY a.participant_id, a.phase_index)"),
               200 * 2);
 
     // Two blocks of 200 steps each, one per method.
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM (SELECT participant_id FROM training_sessions GROUP BY participant_id "
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM (SELECT participant_id FROM training_sessions GROUP BY participant_id "
                         "HAVING SUM(json_extract(block, '$.learner.type') = 'q_sfra') = 1 AND "
                         "SUM(json_extract(block, '$.learner.type') = 'q_sfaa') = 1)"),
               200);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_sessions WHERE stop_reason = 'step_limit' AND "
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM training_sessions WHERE stop_reason = 'step_limit' AND "
                         "json_extract(summary, '$.steps') = 200"),
               200 * 2);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_steps"), 200 * 2 * 200);
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM training_steps"), 200 * 2 * 200);
     EXPECT_EQ(result.steps, 200 * 2 * 200);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_renders"), result.steps);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_feedback"), result.presses);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_suggestions"), result.suggestions);
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM training_renders"), result.steps);
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM training_feedback"), result.presses);
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM training_suggestions"), result.suggestions);
     // Only the exit steps are unscored (the paper leaves them out).
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_steps WHERE optimal IS NULL"),
-              count(db, "SELECT COUNT(*) FROM training_steps WHERE action = 'exit'"));
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM training_steps WHERE optimal IS NULL"),
+              query_int(db, "SELECT COUNT(*) FROM training_steps WHERE action = 'exit'"));
     // Presses only in SfRA blocks, suggestions only in SfAA blocks.
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_feedback f JOIN training_sessions s USING (session_id) "
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM training_feedback f JOIN training_sessions s USING (session_id) "
                         "WHERE json_extract(s.block, '$.learner.type') <> 'q_sfra'"),
               0);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_suggestions g JOIN training_sessions s USING (session_id) "
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM training_suggestions g JOIN training_sessions s USING (session_id) "
                         "WHERE json_extract(s.block, '$.learner.type') <> 'q_sfaa'"),
               0);
     // SfRA: exit steps get no press.
     EXPECT_GT(result.presses, 200 * 200 / 2);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_feedback f JOIN training_steps t ON t.session_id = f.session_id "
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM training_feedback f JOIN training_steps t ON t.session_id = f.session_id "
                         "AND t.step_index = f.shown_step WHERE t.action = 'exit'"),
               0);
     // Raza et al. Table 2 and H1, measured as blocks.csv measures them (a late
@@ -95,10 +96,10 @@ TEST(ActionAssignmentSimulation, TwoHundredParticipantsLeaveEveryRowAndExportCom
     clicker::testing::expect_paper_statistics(c, "action-assignment");
 
     // Q1-Q7 and the two attention checks: everything but the optional Q7 answered.
-    EXPECT_EQ(count(db, "SELECT COUNT(DISTINCT participant_id) FROM survey_responses"), 200);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM survey_responses WHERE item_id <> 'q7_comments' AND value IS NOT NULL"),
+    EXPECT_EQ(query_int(db, "SELECT COUNT(DISTINCT participant_id) FROM survey_responses"), 200);
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM survey_responses WHERE item_id <> 'q7_comments' AND value IS NOT NULL"),
               200 * 8);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM survey_responses WHERE attention_check = 1 AND attention_pass = 1"), 200 * 2);
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM survey_responses WHERE attention_check = 1 AND attention_pass = 1"), 200 * 2);
 
     // --table's per-learner rows: SfAA and SfRA, 200 blocks of 200 steps each, with the Sokoban columns.
     const auto table = simulate::learner_table(c.db_file);

@@ -8,6 +8,7 @@
 // paper's strategy shares within 10 points and its trainer error within
 // 0.03, stop by their rule, and `clicker export` writes every row it stores.
 #include "server/simulate/learner_table.hpp"
+#include "support/query_int.hpp"
 #include "server/simulate/simulation.hpp"
 #include "support/temp_dir.hpp"
 #include "simulate_test_support.hpp"
@@ -19,7 +20,7 @@
 #include <numeric>
 
 using namespace clicker;
-using clicker::testing::count;
+using clicker::testing::query_int;
 
 TEST(LearningFromNothingSimulation, TwoHundredParticipantsLeaveEveryRowAndExportCompletely)
 {
@@ -40,49 +41,49 @@ TEST(LearningFromNothingSimulation, TwoHundredParticipantsLeaveEveryRowAndExport
     EXPECT_EQ(result.practice_inputs, 0);
 
     SQLite::Database db(c.db_file.string(), SQLite::OPEN_READONLY);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM participants WHERE status = 'completed' AND study = 'learning-from-nothing'"),
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM participants WHERE status = 'completed' AND study = 'learning-from-nothing'"),
               200);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM consents WHERE agreed = 1"), 200);
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM consents WHERE agreed = 1"), 200);
     // 16 phases are submitted: consent, survey, tutorial, 4 x (intro, training, prompt), end check.
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM phase_results"), 200 * 16);
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM phase_results"), 200 * 16);
     // Background: 7 required items, end check: 1; attention checks answered as instructed.
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM survey_responses WHERE value IS NOT NULL"), 200 * 8);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM survey_responses WHERE attention_check = 1 AND attention_pass = 1"), 200 * 2);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM phase_results WHERE phase_type = 'prompt' AND "
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM survey_responses WHERE value IS NOT NULL"), 200 * 8);
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM survey_responses WHERE attention_check = 1 AND attention_pass = 1"), 200 * 2);
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM phase_results WHERE phase_type = 'prompt' AND "
                         "length(json_extract(result, '$.text')) > 0"),
               200 * 4);
 
     // Four chase sessions each, one per learner, each ended by "Finish training".
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM (SELECT participant_id FROM training_sessions GROUP BY participant_id "
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM (SELECT participant_id FROM training_sessions GROUP BY participant_id "
                         "HAVING COUNT(*) = 4 AND COUNT(DISTINCT json_extract(block, '$.learner.type')) = 4)"),
               200);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_sessions WHERE json_extract(block, '$.domain') = 'chase' AND "
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM training_sessions WHERE json_extract(block, '$.domain') = 'chase' AND "
                         "stop_reason = 'finish_button' AND ended_us IS NOT NULL"),
               200 * 4);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_steps"), result.steps);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_renders"), result.steps);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_feedback"), result.presses);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_suggestions"), 0);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_steps WHERE optimal IS NULL"), 0);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_feedback WHERE correct IS NULL"), 0);
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM training_steps"), result.steps);
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM training_renders"), result.steps);
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM training_feedback"), result.presses);
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM training_suggestions"), 0);
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM training_steps WHERE optimal IS NULL"), 0);
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM training_feedback WHERE correct IS NULL"), 0);
     // Loftin et al. Table I and section V.C, measured as blocks.csv measures them.
     clicker::testing::expect_paper_statistics(c, "learning-from-nothing");
     // The stopping rule: patience (150 steps; the finish is pressed one response
     // delay later, within the next window at the latest), or a run of ten
     // optimal actions just before the finish.
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_sessions WHERE json_extract(summary, '$.steps') > 151"), 0);
-    const int early = count(db, "SELECT COUNT(*) FROM training_sessions WHERE json_extract(summary, '$.steps') < 150");
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM training_sessions WHERE json_extract(summary, '$.steps') > 151"), 0);
+    const int early = query_int(db, "SELECT COUNT(*) FROM training_sessions WHERE json_extract(summary, '$.steps') < 150");
     EXPECT_GT(early, 100);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_sessions s WHERE json_extract(s.summary, '$.steps') < 150 AND ("
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM training_sessions s WHERE json_extract(s.summary, '$.steps') < 150 AND ("
                         "(SELECT SUM(optimal) FROM training_steps t WHERE t.session_id = s.session_id AND "
                         " t.step_index BETWEEN json_extract(s.summary, '$.steps') - 10 AND json_extract(s.summary, '$.steps') - 1) = 10 OR "
                         "(SELECT SUM(optimal) FROM training_steps t WHERE t.session_id = s.session_id AND "
                         " t.step_index BETWEEN json_extract(s.summary, '$.steps') - 11 AND json_extract(s.summary, '$.steps') - 2) = 10)"),
               early);
     // The bonus rule (accuracy above 0.9 in every session) was evaluated for everyone, as the summaries say.
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM bonuses WHERE rule_id = 'policy_correct_over_90'"), 200);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM bonuses WHERE eligible = 1"),
-              count(db, "SELECT COUNT(*) FROM (SELECT participant_id FROM training_sessions GROUP BY participant_id "
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM bonuses WHERE rule_id = 'policy_correct_over_90'"), 200);
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM bonuses WHERE eligible = 1"),
+              query_int(db, "SELECT COUNT(*) FROM (SELECT participant_id FROM training_sessions GROUP BY participant_id "
                         "HAVING MIN(json_extract(summary, '$.accuracy')) > 0.9)"));
 
     // --table's per-learner rows: one per learner, 200 blocks each, with the chase columns.

@@ -1,4 +1,5 @@
 #include "simulate_test_support.hpp"
+#include "support/query_int.hpp"
 
 #include "server_process.hpp"
 #include "server/simulate/paper_comparison.hpp"
@@ -10,8 +11,6 @@
 #include <regex>
 
 namespace clicker::testing {
-
-int count(SQLite::Database& db, const std::string& sql) { return db.execAndGet(sql).getInt(); }
 
 void expect_complete_export(const std::filesystem::path& db_file, const std::filesystem::path& dir,
                             const std::vector<std::string>& tables, std::map<std::string, int>& analysis)
@@ -34,7 +33,7 @@ void expect_complete_export(const std::filesystem::path& db_file, const std::fil
     for (const auto& table : tables) {
         const auto it = rows.find(table);
         ASSERT_NE(it, rows.end()) << table << " was not exported:\n" << exported.output;
-        EXPECT_EQ(it->second, count(db, "SELECT COUNT(*) FROM " + table)) << table;
+        EXPECT_EQ(it->second, query_int(db, "SELECT COUNT(*) FROM " + table)) << table;
         EXPECT_GT(it->second, 0) << table << " is empty";
     }
 }

@@ -4,6 +4,7 @@
 // the tables a study fills.
 
 #include "server/simulate/simulation_config.hpp"
+#include "support/query_int.hpp"
 
 #include <SQLiteCpp/Database.h>
 
@@ -14,8 +15,6 @@
 #include <vector>
 
 namespace clicker::testing {
-
-[[nodiscard]] int count(SQLite::Database& db, const std::string& sql);
 
 // A run of the shipped study studies/<study> into `db_file` with the study's
 // own trainers (its simulation.json over the defaults), as clicker simulate runs it.

@@ -3,6 +3,7 @@
 // answers, phase results, training sessions with steps and feedback), and
 // `clicker export` writes every row it stores.
 #include "support/temp_dir.hpp"
+#include "support/query_int.hpp"
 #include "server/simulate/simulation.hpp"
 #include "server_process.hpp"
 #include "../simulate/simulate_test_support.hpp"
@@ -21,6 +22,8 @@ using namespace clicker;
 
 namespace {
 
+using clicker::testing::query_int;
+
 simulate::SimulationConfig config(const std::filesystem::path& db, int participants, std::uint64_t seed)
 {
     simulate::SimulationConfig c;
@@ -34,8 +37,6 @@ simulate::SimulationConfig config(const std::filesystem::path& db, int participa
     EXPECT_TRUE(found); // the population fitted to the 2015 people
     return c;
 }
-
-int count(SQLite::Database& db, const std::string& sql) { return db.execAndGet(sql).getInt(); }
 
 // "out/tables/participants.csv: 200 rows" lines of `clicker export`.
 std::map<std::string, int> exported_rows(const std::string& output)
@@ -79,59 +80,59 @@ TEST(NeedForSpeedSimulation, TwoHundredParticipantsLeaveEveryRowAndExportComplet
     EXPECT_EQ(std::accumulate(result.cell_fill.begin(), result.cell_fill.end(), 0), n);
 
     SQLite::Database db(c.db_file.string(), SQLite::OPEN_READONLY);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM participants WHERE status = 'completed' AND study = 'need-for-speed'"), n);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM consents WHERE agreed = 1"), 200);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM screenings WHERE passed = 1"), 200);
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM participants WHERE status = 'completed' AND study = 'need-for-speed'"), n);
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM consents WHERE agreed = 1"), 200);
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM screenings WHERE passed = 1"), 200);
     const std::string of_completed = " participant_id IN (SELECT participant_id FROM participants WHERE status = 'completed')";
     // A trainer who understood may still see the dog miss the blue room within
     // 60 steps: that attempt fails and the second follows (one more result and block).
-    const int retries = count(db, "SELECT COUNT(*) FROM training_sessions WHERE phase_type = 'verification' AND passed = 0");
+    const int retries = query_int(db, "SELECT COUNT(*) FROM training_sessions WHERE phase_type = 'verification' AND passed = 0");
     EXPECT_LE(retries, 20);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_sessions WHERE phase_type = 'verification' AND passed = 0 AND "
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM training_sessions WHERE phase_type = 'verification' AND passed = 0 AND "
                         "participant_id IN (SELECT participant_id FROM participants WHERE status = 'excluded')"),
               2 * x);
     // 23 phases; the completion is shown, not submitted: 22 results each.
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM phase_results WHERE" + of_completed), n * 22 + retries - 2 * x);
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM phase_results WHERE" + of_completed), n * 22 + retries - 2 * x);
     // Background: 7 required items; post-training: 6 items, `comments` optional.
-    EXPECT_EQ(count(db, "SELECT COUNT(DISTINCT participant_id) FROM survey_responses"), 200);
-    EXPECT_GE(count(db, "SELECT COUNT(*) FROM survey_responses"), n * (7 + 5) + x * 7);
-    EXPECT_LE(count(db, "SELECT COUNT(*) FROM survey_responses"), n * (7 + 6) + x * 7);
+    EXPECT_EQ(query_int(db, "SELECT COUNT(DISTINCT participant_id) FROM survey_responses"), 200);
+    EXPECT_GE(query_int(db, "SELECT COUNT(*) FROM survey_responses"), n * (7 + 5) + x * 7);
+    EXPECT_LE(query_int(db, "SELECT COUNT(*) FROM survey_responses"), n * (7 + 6) + x * 7);
     // Tutorial, verification and six training blocks each (the excluded: a tutorial and two verifications).
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_sessions WHERE ended_us IS NOT NULL"), n * 8 + x + retries);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_sessions WHERE phase_type = 'training'"), n * 6);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_sessions WHERE phase_type = 'verification' AND passed = 1"), n);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_sessions s WHERE NOT EXISTS "
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM training_sessions WHERE ended_us IS NOT NULL"), n * 8 + x + retries);
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM training_sessions WHERE phase_type = 'training'"), n * 6);
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM training_sessions WHERE phase_type = 'verification' AND passed = 1"), n);
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM training_sessions s WHERE NOT EXISTS "
                         "(SELECT 1 FROM training_steps t WHERE t.session_id = s.session_id)"),
               0);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_steps"), result.steps);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_feedback"), result.presses);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_renders"), result.steps);
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM training_steps"), result.steps);
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM training_feedback"), result.presses);
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM training_renders"), result.steps);
     // Every training block ended with the participant's "Finish training".
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_sessions WHERE phase_type = 'training' AND "
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM training_sessions WHERE phase_type = 'training' AND "
                         "stop_reason = 'finish_button'"),
               n * 6);
     // Each participant's two dogs: one constant (fixed) and one adaptive (sigmoid) speed, three blocks each.
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM (SELECT participant_id FROM training_sessions WHERE phase_type = 'training' "
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM (SELECT participant_id FROM training_sessions WHERE phase_type = 'training' "
                         "GROUP BY participant_id HAVING SUM(json_extract(block, '$.speed.model') = 'fixed') = 3 AND "
                         "SUM(json_extract(block, '$.speed.model') = 'sigmoid') = 3)"),
               n);
     // Every training block's prior came from a dog's language model, and each of the two sequence dogs
     // learned after each of its three blocks. The tutorial and verification dogs have the study's fixed
     // priors (they first head for the wrong room, so the participant's feedback is needed) and no model.
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_sessions WHERE "
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM training_sessions WHERE "
                         "json_extract(block, '$.learner.task_prior.source') = 'given' AND "
                         "json_extract(block, '$.learner.task_prior.language.dog') IS NOT NULL"),
               n * 6);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_sessions WHERE phase_type IN ('tutorial', 'verification') AND "
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM training_sessions WHERE phase_type IN ('tutorial', 'verification') AND "
                         "json_extract(block, '$.learner.task_prior.source') = 'given' AND "
                         "json_extract(block, '$.learner.task_prior.language') IS NULL"),
               200 + n + retries);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM language_models WHERE dog IN ('first', 'second')"), n * 6);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM (SELECT participant_id FROM language_models GROUP BY participant_id "
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM language_models WHERE dog IN ('first', 'second')"), n * 6);
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM (SELECT participant_id FROM language_models GROUP BY participant_id "
                         "HAVING COUNT(DISTINCT dog) = 2)"),
               n);
     // Every tutorial showed its prompts as the dogs made them happen, and stored them.
-    EXPECT_EQ(count(db, "SELECT COUNT(DISTINCT session_id) FROM training_tutorial_prompts"), 200);
+    EXPECT_EQ(query_int(db, "SELECT COUNT(DISTINCT session_id) FROM training_tutorial_prompts"), 200);
 
     // The 2015 people's per-step feedback rates, within 0.03 (the fitted population, simulation.json).
     clicker::testing::expect_paper_statistics(c, "need-for-speed");
@@ -143,7 +144,7 @@ TEST(NeedForSpeedSimulation, TwoHundredParticipantsLeaveEveryRowAndExportComplet
                               "training_sessions", "training_steps", "training_feedback", "training_renders"}) {
         const auto it = rows.find(std::string(table) + ".csv@tables");
         ASSERT_NE(it, rows.end()) << table << " was not exported:\n" << exported.output;
-        EXPECT_EQ(it->second, count(db, std::string("SELECT COUNT(*) FROM ") + table)) << table;
+        EXPECT_EQ(it->second, query_int(db, std::string("SELECT COUNT(*) FROM ") + table)) << table;
     }
 }
 
@@ -158,14 +159,14 @@ TEST(NeedForSpeedSimulation, ScreenedOutAndExcludedParticipantsEndWithTheirOutco
     ASSERT_TRUE(result.statuses.count("screened_out"));
     ASSERT_TRUE(result.statuses.count("excluded"));
     SQLite::Database db(c.db_file.string(), SQLite::OPEN_READONLY);
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM participants WHERE status = 'screened_out'"), result.statuses.at("screened_out"));
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM screenings WHERE passed = 0"), result.statuses.at("screened_out"));
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM participants WHERE status = 'screened_out'"), result.statuses.at("screened_out"));
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM screenings WHERE passed = 0"), result.statuses.at("screened_out"));
     // Excluded: both verification attempts failed, and no training block followed.
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM (SELECT s.participant_id FROM training_sessions s JOIN participants p "
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM (SELECT s.participant_id FROM training_sessions s JOIN participants p "
                         "ON p.participant_id = s.participant_id WHERE p.status = 'excluded' AND "
                         "s.phase_type = 'verification' AND s.passed = 0 GROUP BY s.participant_id HAVING COUNT(*) = 2)"),
               result.statuses.at("excluded"));
-    EXPECT_EQ(count(db, "SELECT COUNT(*) FROM training_sessions s JOIN participants p ON p.participant_id = "
+    EXPECT_EQ(query_int(db, "SELECT COUNT(*) FROM training_sessions s JOIN participants p ON p.participant_id = "
                         "s.participant_id WHERE p.status <> 'completed' AND s.phase_type = 'training'"),
               0);
 }

@@ -20,7 +20,7 @@ using nlohmann::json;
 
 namespace {
 
-const std::filesystem::path study_dir =
+const std::filesystem::path domains_study_dir =
     std::filesystem::path(CLICKER_SOURCE_DIR) / "tests/integration/training/domains_study";
 
 // Reads one block's messages until `ended`, answering each `step` with `answer`
@@ -68,7 +68,7 @@ clicker::learner::StateId sokoban_state(const ls::World& w, const json& position
 TEST(LiveTrainingDomains, AChaseBlockThenASokobanBlockOverTheWire)
 {
     const auto dir = temp_dir("domains");
-    ServerProcess server(dir / "db.sqlite", {"--study", study_dir.string()});
+    ServerProcess server(dir / "db.sqlite", {"--study", domains_study_dir.string()});
     const auto start = http_send(server.port(), http::verb::post, "/api/participants", R"({"query":""})");
     ASSERT_EQ(start.result_int(), 200U) << start.body();
     const std::string cookie = set_cookie_pair(start);

@@ -16,7 +16,7 @@ using namespace clicker::learner::burlap2015;
 namespace {
 
 // Two rooms, two doors and a chair: both task kinds plan through regions.
-cleanup::Layout chair_map()
+cleanup::Layout two_room_chair_map()
 {
     return cleanup::layout_from_ascii({"#########",
                                        "#mmmmmmm#",
@@ -50,7 +50,7 @@ std::vector<std::optional<ActionId>> actions_in_order(const std::shared_ptr<cons
 // state, asked in the same order, with the policy's own cache history.
 TEST(Burlap2015PlanMemo, APolicyWithTheMemoActsExactlyAsOneWithout)
 {
-    const auto space = std::make_shared<const cleanup::StateSpace>(cleanup::CleanupWorld(chair_map()));
+    const auto space = std::make_shared<const cleanup::StateSpace>(cleanup::CleanupWorld(two_room_chair_map()));
     for (const char* name : {"agentInRoom(agent0, room1)", "blockInRoom(block0, room1)"}) {
         const auto task = cleanup::GoalTask::parse(space->world().layout(), name);
         const auto alone = actions_in_order(space, task, nullptr);

@@ -55,14 +55,14 @@ cleanup::Layout chair_map()
                                       "rgbm");
 }
 
-struct Fixture {
+struct PlannerFixture {
     std::shared_ptr<const cleanup::StateSpace> space;
     std::shared_ptr<const cleanup::CleanupWorld> planner_world;
 };
 
-Fixture make(const cleanup::Layout& layout)
+PlannerFixture make(const cleanup::Layout& layout)
 {
-    Fixture f;
+    PlannerFixture f;
     f.space = std::make_shared<const cleanup::StateSpace>(cleanup::CleanupWorld(layout));
     f.planner_world = planning_world(f.space->world());
     return f;
@@ -138,7 +138,7 @@ TEST(Burlap2015Regions, BfsTakesTheFirstDoorInObjectOrder)
 // the room, the only shortest path to door0 (north anywhere else hits wall).
 TEST(Burlap2015Planner, FollowsTheAbstractRouteNotTheShortestPath)
 {
-    const Fixture f = make(two_door_map());
+    const PlannerFixture f = make(two_door_map());
     const cleanup::GoalTask task = cleanup::GoalTask::parse(f.space->world().layout(), "agentInRoom(agent0, room1)");
     Burlap2015TaskPolicy pi(f.space, f.planner_world, task, f.space->start());
     EXPECT_EQ(exact_steps(*f.space, f.space->start(), task), 2);
@@ -166,7 +166,7 @@ TEST(Burlap2015Planner, FollowsTheAbstractRouteNotTheShortestPath)
 // counted the trainer's pull as wrong.
 TEST(Burlap2015Planner, TieBetweenWestAndPullGoesToWest)
 {
-    const Fixture f = make(chair_map());
+    const PlannerFixture f = make(chair_map());
     const cleanup::GoalTask task = cleanup::GoalTask::parse(f.space->world().layout(), "blockInRoom(block0, room2)");
     const StateId s0 = f.space->start();
     const StateId after_west = f.space->next(s0, id(Action::west));
@@ -189,7 +189,7 @@ TEST(Burlap2015Planner, TieBetweenWestAndPullGoesToWest)
 // answer the states that follow; a cached state never replans.
 TEST(Burlap2015Planner, ReplansOnlyOnACacheMiss)
 {
-    const Fixture f = make(two_door_map());
+    const PlannerFixture f = make(two_door_map());
     const cleanup::GoalTask task = cleanup::GoalTask::parse(f.space->world().layout(), "agentInRoom(agent0, room1)");
     Burlap2015TaskPolicy pi(f.space, f.planner_world, task, f.space->start());
     ASSERT_EQ(pi.num_plans(), 1U);

@@ -4,6 +4,7 @@
 // it (empty start, a fresh model per session folder, learning once per run
 // of a command from the run's final posterior, 10 EM rounds, pseudo-count 0.1).
 #include "learner/language/language_model.hpp"
+#include "support/fixture_sessions.hpp"
 #include "learner/replay/session_replay.hpp"
 
 #include <gtest/gtest.h>
@@ -18,20 +19,6 @@ using namespace clicker::learner;
 namespace fs = std::filesystem;
 
 namespace {
-
-const fs::path sessions = fs::path(CLICKER_FIXTURES_DIR) / "lambdas-2015" / "sessions";
-
-std::vector<fs::path> session_dirs()
-{
-    std::vector<fs::path> dirs;
-    for (const auto& entry : fs::directory_iterator(sessions)) {
-        if (entry.is_directory()) {
-            dirs.push_back(entry.path());
-        }
-    }
-    std::sort(dirs.begin(), dirs.end());
-    return dirs;
-}
 
 struct Closeness {
     std::size_t predicted = 0;   // fresh episodes (a prior was computed)
@@ -49,7 +36,7 @@ Closeness closeness(const language::LanguageModelOptions& lm, bool learn_once_pe
     options.learn_once_per_run = learn_once_per_run;
     Closeness c;
     const language::LanguageModel fresh;
-    for (const fs::path& dir : session_dirs()) {
+    for (const fs::path& dir : clicker::testing::lambdas_session_dirs()) {
         const std::vector<replay::LoggedEpisode> episodes = replay::read_session(dir);
         const std::vector<replay::EpisodeReplay> replays = replay::replay_session(episodes, options);
         for (std::size_t e = 0; e < replays.size(); ++e) {

@@ -32,12 +32,12 @@ const std::vector<std::string> blue_room_distances{
     "#########", //
 };
 
-struct Fixture {
+struct ExactPlannerFixture {
     std::shared_ptr<const cleanup::StateSpace> space;
     std::shared_ptr<const ExactPlanner> planner;
 };
 
-Fixture plan(const std::vector<std::string>& map, std::string_view rooms, std::string_view task)
+ExactPlannerFixture plan(const std::vector<std::string>& map, std::string_view rooms, std::string_view task)
 {
     const cleanup::Layout layout = cleanup::layout_from_ascii(map, rooms);
     auto space = std::make_shared<const cleanup::StateSpace>(cleanup::CleanupWorld(layout));

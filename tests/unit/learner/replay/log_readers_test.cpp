@@ -1,4 +1,6 @@
 #include "learner/replay/belief_log.hpp"
+#include "support/fixture_sessions.hpp"
+#include "support/read_text.hpp"
 #include "learner/replay/episode_log.hpp"
 
 #include <gtest/gtest.h>
@@ -13,16 +15,6 @@ using namespace clicker::learner;
 using namespace clicker::learner::replay;
 
 namespace {
-
-std::string slurp(const std::filesystem::path& p)
-{
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
-
-const std::filesystem::path sessions = std::filesystem::path(CLICKER_FIXTURES_DIR) / "lambdas-2015" / "sessions";
 
 } // namespace
 
@@ -71,12 +63,12 @@ TEST(ReplayBeliefLog, MaxAbsDifference)
 TEST(ReplayBeliefLog, EveryFixtureFileRoundTripsByteForByte)
 {
     std::size_t files = 0;
-    for (const auto& entry : std::filesystem::recursive_directory_iterator(sessions)) {
+    for (const auto& entry : std::filesystem::recursive_directory_iterator(clicker::testing::lambdas_sessions_dir())) {
         const std::string ext = entry.path().extension().string();
         if (ext != ".tbeliefs" && ext != ".sbeliefs") {
             continue;
         }
-        const std::string text = slurp(entry.path());
+        const std::string text = clicker::testing::read_text(entry.path());
         EXPECT_EQ(format_belief_log(parse_belief_log(text)), text) << entry.path();
         ++files;
     }
@@ -147,7 +139,7 @@ TEST(ReplayEpisodeLog, FixtureEpisodesAgreeWithTheirFeedbackFiles)
 {
     std::size_t episodes = 0;
     std::size_t steps = 0;
-    for (const auto& entry : std::filesystem::recursive_directory_iterator(sessions)) {
+    for (const auto& entry : std::filesystem::recursive_directory_iterator(clicker::testing::lambdas_sessions_dir())) {
         if (entry.path().extension() != ".episode") {
             continue;
         }

@@ -1,4 +1,6 @@
 #include "learner/replay/session_replay.hpp"
+#include "support/fixture_sessions.hpp"
+#include "support/read_text.hpp"
 
 #include <gtest/gtest.h>
 
@@ -14,25 +16,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const fs::path sessions = fs::path(CLICKER_FIXTURES_DIR) / "lambdas-2015" / "sessions";
-
-std::vector<fs::path> session_dirs()
-{
-    std::vector<fs::path> dirs;
-    for (const auto& entry : fs::directory_iterator(sessions)) {
-        if (entry.is_directory()) {
-            dirs.push_back(entry.path());
-        }
-    }
-    std::sort(dirs.begin(), dirs.end());
-    return dirs;
-}
-
 // "session/episode" of every episode that does not reproduce.
 std::vector<std::string> failures(const ReplayOptions& options)
 {
     std::vector<std::string> failed;
-    for (const fs::path& dir : session_dirs()) {
+    for (const fs::path& dir : clicker::testing::lambdas_session_dirs()) {
         const std::vector<EpisodeReplay> replays = replay_session(read_session(dir), options);
         for (std::size_t e = 0; e < replays.size(); ++e) {
             if (!replays[e].reproduced) {
@@ -43,21 +31,13 @@ std::vector<std::string> failures(const ReplayOptions& options)
     return failed;
 }
 
-std::string slurp(const fs::path& p)
-{
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
-
 } // namespace
 
 // The claim of the whole emulation: every task and strategy belief of the 22
 // fixture episodes, prior and every step, within 1e-9 of the log.
 TEST(ReplaySession, ReproducesEveryLoggedBeliefOfTheFixtureSessions)
 {
-    const std::vector<fs::path> dirs = session_dirs();
+    const std::vector<fs::path> dirs = clicker::testing::lambdas_session_dirs();
     ASSERT_EQ(dirs.size(), 5U);
     std::size_t episodes = 0;
     std::size_t reproduced = 0;
@@ -116,7 +96,7 @@ TEST(ReplaySession, MisreadingsOfTheCarryOverRuleFail)
 
 TEST(ReplaySession, WritesTheLoggedLayout)
 {
-    const fs::path dir = sessions / "15549904ce1da6_1";
+    const fs::path dir = clicker::testing::lambdas_sessions_dir() / "15549904ce1da6_1";
     const std::vector<EpisodeReplay> replays = replay_session(read_session(dir));
     const fs::path out = fs::temp_directory_path() / "clicker_replay_session_test";
     fs::remove_all(out);
@@ -124,8 +104,8 @@ TEST(ReplaySession, WritesTheLoggedLayout)
     for (std::size_t e = 0; e < replays.size(); ++e) {
         for (const char* ext : {".tbeliefs", ".sbeliefs"}) {
             const std::string name = belief_file_stem(e) + ext;
-            const BeliefLog written = parse_belief_log(slurp(out / name));
-            const BeliefLog logged = parse_belief_log(slurp(dir / name));
+            const BeliefLog written = parse_belief_log(clicker::testing::read_text(out / name));
+            const BeliefLog logged = parse_belief_log(clicker::testing::read_text(dir / name));
             EXPECT_LE(max_abs_difference(written, logged), 1e-9) << name;
         }
     }
@@ -134,5 +114,5 @@ TEST(ReplaySession, WritesTheLoggedLayout)
 
 TEST(ReplaySession, RejectsAFolderWithoutEpisodes)
 {
-    EXPECT_THROW((void)read_session(sessions / "no-such-session"), std::invalid_argument);
+    EXPECT_THROW((void)read_session(clicker::testing::lambdas_sessions_dir() / "no-such-session"), std::invalid_argument);
 }

@@ -7,6 +7,7 @@
 // against the Java, independently of any planner.
 
 #include "learner/sabl/goal_sabl.hpp"
+#include "support/read_text.hpp"
 #include "learner/sabl/strategy_set.hpp"
 
 #include <gtest/gtest.h>
@@ -41,18 +42,10 @@ struct Block {
     std::vector<std::string> names;
 };
 
-std::string slurp(const fs::path& p)
-{
-    std::ifstream in(p);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
-
 std::vector<Block> read_blocks(const fs::path& p)
 {
     std::vector<Block> blocks(1);
-    std::istringstream in(slurp(p));
+    std::istringstream in(clicker::testing::read_text(p));
     std::string line;
     while (std::getline(in, line)) {
         if (line == "##") {
@@ -74,7 +67,7 @@ std::vector<Block> read_blocks(const fs::path& p)
 std::vector<Feedback> read_rewards(const fs::path& p)
 {
     std::vector<Feedback> rewards;
-    std::istringstream in(slurp(p));
+    std::istringstream in(clicker::testing::read_text(p));
     std::string line;
     while (std::getline(in, line)) {
         if (line != "#ES#") {
@@ -174,7 +167,7 @@ TEST(LoggedBeliefs, EveryLoggedStepIsReachable)
             const std::vector<Block> tb = read_blocks(tpath);
             const std::vector<Block> sb = read_blocks(dir / (std::string("beliefs") + num + ".sbeliefs"));
             const std::vector<Feedback> rewards = read_rewards(dir / (std::string("episode") + num + ".episode"));
-            const std::string command = slurp(dir / (std::string("commands") + num + ".commands"));
+            const std::string command = clicker::testing::read_text(dir / (std::string("commands") + num + ".commands"));
             ASSERT_EQ(tb.size(), rewards.size() + 1) << dir << " episode " << ep;
             ASSERT_EQ(sb.size(), tb.size());
 

@@ -1,5 +1,7 @@
 #include "learner/sokoban/scoring.hpp"
 
+#include "unit/learner/sokoban/rooms.hpp"
+
 #include <gtest/gtest.h>
 
 #include <stdexcept>
@@ -7,17 +9,10 @@
 using namespace clicker::learner;
 using namespace clicker::learner::sokoban;
 
-namespace {
-const char* const room = "#####\n"
-                         "#...#\n"
-                         "#.B.#\n"
-                         "#..G#\n"
-                         "#####\n";
-} // namespace
 
 TEST(SokobanScoring, RewardAssignmentOracle)
 {
-    const World w(parse_layout(room));
+    const World w(parse_layout(sokoban_rooms::small_room));
     const StateId s = w.state(Cell{1, 1}, Cell{2, 2}); // optimal: south, east
     EXPECT_TRUE(feedback_correct(w, s, action::east, Feedback::reward));
     EXPECT_FALSE(feedback_correct(w, s, action::east, Feedback::punish));
@@ -28,7 +23,7 @@ TEST(SokobanScoring, RewardAssignmentOracle)
 
 TEST(SokobanScoring, ActionAssignmentOracle)
 {
-    const World w(parse_layout(room));
+    const World w(parse_layout(sokoban_rooms::small_room));
     const StateId s = w.state(Cell{1, 1}, Cell{2, 2});
     EXPECT_TRUE(suggestion_correct(w, s, action::south));
     EXPECT_TRUE(suggestion_correct(w, s, action::east));

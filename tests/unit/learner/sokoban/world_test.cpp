@@ -1,5 +1,7 @@
 #include "learner/sokoban/world.hpp"
 
+#include "unit/learner/sokoban/rooms.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,13 +12,6 @@ using namespace clicker::learner;
 using namespace clicker::learner::sokoban;
 
 namespace {
-
-// A 3x3 room, goal in its bottom-right corner.
-const char* const room = "#####\n"
-                         "#...#\n"
-                         "#.B.#\n"
-                         "#..G#\n"
-                         "#####\n";
 
 // A corridor: the box can only travel east, and only if the agent is west of it.
 const char* const corridor = "#######\n"
@@ -33,7 +28,7 @@ std::vector<ActionId> sorted(std::vector<ActionId> v)
 
 TEST(SokobanWorld, EnumeratesAgentBoxPairs)
 {
-    const World w(parse_layout(room));
+    const World w(parse_layout(sokoban_rooms::small_room));
     EXPECT_EQ(w.num_cells(), 9u);
     EXPECT_EQ(w.num_states(), 72u);
     EXPECT_EQ(World::num_actions(), 5u);
@@ -53,7 +48,7 @@ TEST(SokobanWorld, EnumeratesAgentBoxPairs)
 
 TEST(SokobanWorld, MovesPushesAndBumps)
 {
-    const World w(parse_layout(room));
+    const World w(parse_layout(sokoban_rooms::small_room));
     const StateId s = w.state(Cell{1, 2}, Cell{2, 2});
     // Push east: the box moves one cell, the agent takes its place.
     EXPECT_EQ(w.move(s, action::east), w.state(Cell{2, 2}, Cell{3, 2}));
@@ -70,7 +65,7 @@ TEST(SokobanWorld, MovesPushesAndBumps)
 
 TEST(SokobanWorld, DeadlocksAreExactInTheRoom)
 {
-    const World w(parse_layout(room));
+    const World w(parse_layout(sokoban_rooms::small_room));
     // Only (2,2), (3,2) and (2,3) let the box reach (3,3); every agent cell works there.
     int live = 0;
     int win = 0;
@@ -121,7 +116,7 @@ TEST(SokobanWorld, DeadlockDependsOnTheAgentToo)
 
 TEST(SokobanWorld, OptimalActionsIncludeEveryTie)
 {
-    const World w(parse_layout(room));
+    const World w(parse_layout(sokoban_rooms::small_room));
     // From (1,1), box (2,2): east-then-south and south-then-east both take
     // 5 moves (worked by hand: step, push, two steps around, push).
     const StateId s = w.state(Cell{1, 1}, Cell{2, 2});
@@ -137,7 +132,7 @@ TEST(SokobanWorld, OptimalActionsIncludeEveryTie)
 
 TEST(SokobanWorld, TerminalStatesHaveOnlyExit)
 {
-    const World w(parse_layout(room));
+    const World w(parse_layout(sokoban_rooms::small_room));
     const StateId live = w.state(Cell{3, 1}, Cell{3, 2});
     EXPECT_EQ(w.applicable_actions(live).size(), 4u);
     // The winning push pays 0 and does not end the episode ...
@@ -167,7 +162,7 @@ TEST(SokobanWorld, TerminalStatesHaveOnlyExit)
 
 TEST(SokobanWorld, CustomRewards)
 {
-    const World w(parse_layout(room), Rewards{10.0, -5.0, -0.5});
+    const World w(parse_layout(sokoban_rooms::small_room), Rewards{10.0, -5.0, -0.5});
     const StateId live = w.state(Cell{3, 1}, Cell{3, 2});
     EXPECT_EQ(w.step(live, action::west).reward, -0.5);
     EXPECT_EQ(w.step(w.state(Cell{3, 2}, Cell{3, 3}), action::exit).reward, 10.0);
@@ -176,7 +171,7 @@ TEST(SokobanWorld, CustomRewards)
 
 TEST(SokobanWorld, RendersTheState)
 {
-    const World w(parse_layout(room));
+    const World w(parse_layout(sokoban_rooms::small_room));
     EXPECT_EQ(w.render(w.state(Cell{1, 1}, Cell{2, 2})), "#####\n"
                                                          "#A..#\n"
                                                          "#.B.#\n"
@@ -191,7 +186,7 @@ TEST(SokobanWorld, RendersTheState)
 
 TEST(SokobanWorld, ApplicableTableMatchesStates)
 {
-    const World w(parse_layout(room));
+    const World w(parse_layout(sokoban_rooms::small_room));
     const auto table = applicable_table(w);
     ASSERT_EQ(table.size(), w.num_states());
     for (StateId s = 0; s < w.num_states(); ++s)

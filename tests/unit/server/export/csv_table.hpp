@@ -1,6 +1,8 @@
 #pragma once
 // An exported CSV file read back with parse_csv_fields, cells by column name.
 
+#include "support/read_text.hpp"
+
 #include "server/export/csv.hpp"
 
 #include <gtest/gtest.h>
@@ -12,14 +14,6 @@
 #include <vector>
 
 namespace clicker::testing {
-
-inline std::string read_text(const std::filesystem::path& p)
-{
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
 
 struct CsvTable {
     std::vector<std::string> header;

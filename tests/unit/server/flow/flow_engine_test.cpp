@@ -2,6 +2,7 @@
 // resumes, submissions acknowledged after commit, idempotency, the training
 // gateway, completion, and a restart that loses nothing.
 #include "server/flow/flow_engine.hpp"
+#include "support/query_int.hpp"
 #include "server/phases/kinds.hpp"
 #include "server/storage/database.hpp"
 #include "server/storage/writer.hpp"
@@ -19,6 +20,8 @@ using namespace clicker;
 using nlohmann::json;
 
 namespace {
+
+using clicker::testing::query_int;
 
 flow::Reply wait_for(const std::function<void(flow::ReplyFn)>& call)
 {
@@ -38,12 +41,6 @@ json survey_answers()
     return {{"answers",
              {{"age", 30}, {"gender", "man"}, {"dog_ownership", "past"}, {"training_experience", "some"},
               {"techniques", json::array({"treats"})}, {"attention_1", "1"}, {"games", "2"}}}};
-}
-
-int count(const std::filesystem::path& db, const std::string& sql)
-{
-    SQLite::Database d(db.string(), SQLite::OPEN_READONLY);
-    return d.execAndGet(sql).getInt();
 }
 
 struct Engine {
@@ -79,8 +76,8 @@ TEST(FlowEngine, ConcurrentStartsWithOnePidGiveOneParticipant)
     }
     EXPECT_EQ(tokens.size(), 1u);
     writer.stop();
-    EXPECT_EQ(count(e.db, "SELECT COUNT(*) FROM participants"), 1);
-    EXPECT_EQ(count(e.db, "SELECT starts FROM external_ids"), 50);
+    EXPECT_EQ(query_int(e.db, "SELECT COUNT(*) FROM participants"), 1);
+    EXPECT_EQ(query_int(e.db, "SELECT starts FROM external_ids"), 50);
 }
 
 TEST(FlowEngine, AParticipantWalksTheFlowAndARestartLosesNothing)
@@ -113,10 +110,10 @@ TEST(FlowEngine, AParticipantWalksTheFlowAndARestartLosesNothing)
         EXPECT_FALSE(engine.current_training("nope"));
         writer.stop();
     }
-    EXPECT_EQ(count(e.db, "SELECT COUNT(*) FROM phase_results"), 2);
-    EXPECT_EQ(count(e.db, "SELECT COUNT(*) FROM consents WHERE agreed = 1"), 1);
-    EXPECT_EQ(count(e.db, "SELECT COUNT(*) FROM survey_responses"), 7);
-    EXPECT_EQ(count(e.db, "SELECT COUNT(*) FROM participants WHERE cell IS NOT NULL AND status = 'active'"), 1);
+    EXPECT_EQ(query_int(e.db, "SELECT COUNT(*) FROM phase_results"), 2);
+    EXPECT_EQ(query_int(e.db, "SELECT COUNT(*) FROM consents WHERE agreed = 1"), 1);
+    EXPECT_EQ(query_int(e.db, "SELECT COUNT(*) FROM survey_responses"), 7);
+    EXPECT_EQ(query_int(e.db, "SELECT COUNT(*) FROM participants WHERE cell IS NOT NULL AND status = 'active'"), 1);
 
     // Restart: the registry comes back from SQLite.
     storage::Writer writer(e.db, 1000);
@@ -154,9 +151,9 @@ TEST(FlowEngine, AParticipantWalksTheFlowAndARestartLosesNothing)
     const auto again = wait_for([&](flow::ReplyFn r) { engine.start(prolific("PID-B"), "", "10.0.0.1", r); });
     EXPECT_EQ(again.body["view"]["phase"]["outcome"]["kind"], "already_done");
     writer.stop();
-    EXPECT_EQ(count(e.db, "SELECT COUNT(*) FROM participants WHERE status = 'completed' AND finished_us IS NOT NULL"), 1);
+    EXPECT_EQ(query_int(e.db, "SELECT COUNT(*) FROM participants WHERE status = 'completed' AND finished_us IS NOT NULL"), 1);
     // The database holds digests of the cookies, never a cookie.
-    EXPECT_EQ(count(e.db, "SELECT COUNT(*) FROM participants WHERE length(token) = 64 AND token <> '" + token + "'"), 1);
+    EXPECT_EQ(query_int(e.db, "SELECT COUNT(*) FROM participants WHERE length(token) = 64 AND token <> '" + token + "'"), 1);
 }
 
 TEST(FlowEngine, DecliningEndsWithoutACode)
@@ -186,7 +183,7 @@ TEST(FlowEngine, TimedOutParticipantsReleaseTheirCell)
     now += std::int64_t{91} * 60 * 1000000;
     EXPECT_EQ(engine.cell_fill(), (std::vector<int>{0, 0}));
     writer.stop();
-    EXPECT_EQ(count(e.db, "SELECT COUNT(*) FROM participants WHERE status = 'abandoned'"), 2);
+    EXPECT_EQ(query_int(e.db, "SELECT COUNT(*) FROM participants WHERE status = 'abandoned'"), 2);
 }
 
 TEST(FlowEngine, APanelIdWithAnotherSubmissionIsRefusedAndMovesNoData)
@@ -213,10 +210,10 @@ TEST(FlowEngine, APanelIdWithAnotherSubmissionIsRefusedAndMovesNoData)
     const auto same = wait_for([&](flow::ReplyFn r) { engine.start(prolific("PID-V"), "", "10.0.0.9", r); });
     EXPECT_EQ(same.body["resumed"], true);
     writer.stop();
-    EXPECT_EQ(count(e.db, "SELECT COUNT(*) FROM flow_events WHERE event = 'start_refused' AND "
+    EXPECT_EQ(query_int(e.db, "SELECT COUNT(*) FROM flow_events WHERE event = 'start_refused' AND "
                           "json_extract(detail, '$.session_ref') = 'someone-else'"),
               1);
-    EXPECT_EQ(count(e.db, "SELECT COUNT(*) FROM participants"), 1);
+    EXPECT_EQ(query_int(e.db, "SELECT COUNT(*) FROM participants"), 1);
 }
 
 TEST(FlowEngine, OneAddressIsRefusedAfterItsBurstWhileAnotherStarts)
@@ -241,7 +238,7 @@ TEST(FlowEngine, OneAddressIsRefusedAfterItsBurstWhileAnotherStarts)
     now += 60'000'000;
     EXPECT_EQ(wait_for([&](flow::ReplyFn cb) { engine.start({}, "", "10.0.0.66", cb); }).status, 200);
     writer.stop();
-    EXPECT_EQ(count(e.db, "SELECT COUNT(*) FROM participants"), 7);
+    EXPECT_EQ(query_int(e.db, "SELECT COUNT(*) FROM participants"), 7);
 }
 
 TEST(FlowEngine, ParticipantsWhoNeverConsentedAreCappedEvictedAndReadBackOnReturn)
@@ -269,7 +266,7 @@ TEST(FlowEngine, ParticipantsWhoNeverConsentedAreCappedEvictedAndReadBackOnRetur
     EXPECT_EQ(back.body["view"]["phase"]["type"], "consent");
     EXPECT_EQ(wait_for([&](flow::ReplyFn cb) { engine.submit(tokens[1], 0, {{"agree", true}}, cb); }).status, 200);
     writer.stop();
-    EXPECT_EQ(count(e.db, "SELECT COUNT(*) FROM participants"), 4);
+    EXPECT_EQ(query_int(e.db, "SELECT COUNT(*) FROM participants"), 4);
 }
 
 TEST(FlowEngine, ARestartReadsOnlyTheParticipantsInProgress)

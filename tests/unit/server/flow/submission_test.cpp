@@ -17,10 +17,10 @@ using nlohmann::json;
 
 namespace {
 
-struct Fixture {
+struct SubmissionFixture {
     study::Study s;
     std::vector<study::ResolvedPhase> phases;
-    Fixture()
+    SubmissionFixture()
     {
         auto load = study::load_study(clicker::testing::shipped_study(), clicker::phases::standard_catalog());
         s = *load.study;
@@ -43,7 +43,7 @@ json good_survey()
 
 TEST(Submission, ConsentAgreeAndDecline)
 {
-    Fixture f;
+    SubmissionFixture f;
     EXPECT_EQ(flow::check_submission(f.phases[0], f.s, {{"agree", true}}).outcome, study::PhaseOutcome::next);
     EXPECT_EQ(flow::check_submission(f.phases[0], f.s, {{"agree", false}}).outcome, study::PhaseOutcome::declined);
     EXPECT_FALSE(flow::check_submission(f.phases[0], f.s, {{"agree", "yes"}}).ok);
@@ -51,7 +51,7 @@ TEST(Submission, ConsentAgreeAndDecline)
 
 TEST(Submission, AValidSurveyIsStoredWithWordingAttentionAndPastes)
 {
-    Fixture f;
+    SubmissionFixture f;
     const auto c = flow::check_submission(f.phases[1], f.s, good_survey());
     ASSERT_TRUE(c.ok) << c.errors.dump();
     EXPECT_EQ(c.result["items"].size(), 7u);
@@ -64,7 +64,7 @@ TEST(Submission, AValidSurveyIsStoredWithWordingAttentionAndPastes)
 
 TEST(Submission, EachBadAnswerGetsTheStudysMessage)
 {
-    Fixture f;
+    SubmissionFixture f;
     json body = good_survey();
     body["answers"]["age"] = 12;
     body["answers"]["gender"] = "robot";
@@ -87,7 +87,7 @@ TEST(Submission, EachBadAnswerGetsTheStudysMessage)
 
 TEST(Submission, AFailedAttentionCheckIsRecordedNotRejected)
 {
-    Fixture f;
+    SubmissionFixture f;
     json body = good_survey();
     body["answers"]["attention_1"] = "4";
     const auto c = flow::check_submission(f.phases[1], f.s, body);

@@ -78,10 +78,10 @@ json control_block()
             {"passed_text", "text/passed.md"}};
 }
 
-struct Fixture {
+struct PracticeFixture {
     std::filesystem::path db = clicker::testing::fresh_temp_dir("practice") / "db.sqlite";
     study::Study study;
-    Fixture()
+    PracticeFixture()
     {
         study.texts["text/passed.md"] = "# Practice complete\n\nWell done.";
         // The participants row the practice rows refer to.
@@ -121,7 +121,7 @@ json move_body(std::int64_t seq, const std::string& action)
 
 TEST(PracticeService, ControlMovesAreStoredAndThePhaseEndsOnce)
 {
-    Fixture f;
+    PracticeFixture f;
     FakeGateway gateway(assignment("practice_control", control_block()));
     storage::Writer writer(f.db, 100);
     PracticeService service(gateway, writer, f.study);
@@ -191,7 +191,7 @@ TEST(PracticeService, ControlMovesAreStoredAndThePhaseEndsOnce)
 
 TEST(PracticeService, BadInputIsRefusedWithAReasonAndStoresNothing)
 {
-    Fixture f;
+    PracticeFixture f;
     FakeGateway gateway(assignment("practice_control", control_block()));
     storage::Writer writer(f.db, 100);
     PracticeService service(gateway, writer, f.study);
@@ -212,7 +212,7 @@ TEST(PracticeService, BadInputIsRefusedWithAReasonAndStoresNothing)
 
 TEST(PracticeService, ARestartRebuildsTheGameFromTheStoredMoves)
 {
-    Fixture f;
+    PracticeFixture f;
     json before;
     {
         FakeGateway gateway(assignment("practice_control", control_block()));
@@ -242,7 +242,7 @@ TEST(PracticeService, ARestartRebuildsTheGameFromTheStoredMoves)
 
 TEST(PracticeService, FeedbackAnswersAreScoredStoredAndPass)
 {
-    Fixture f;
+    PracticeFixture f;
     f.study.texts["text/retry.md"] = "That was not the correct move.";
     const json block{{"domain", "sokoban"}, {"method", "sfaa"}, {"required_streak", 3}, {"sequence_length", 10},
                      {"map", clicker::testing::tiny_map_rows()}, {"retry_text", "text/retry.md"}};
@@ -291,7 +291,7 @@ TEST(PracticeService, FeedbackAnswersAreScoredStoredAndPass)
 
 TEST(PracticeService, AFloodIsRefusedWithTooManyRequests)
 {
-    Fixture f;
+    PracticeFixture f;
     FakeGateway gateway(assignment("practice_control", control_block()));
     storage::Writer writer(f.db, 100);
     // A clock that never moves: the bucket never refills after its burst (40).

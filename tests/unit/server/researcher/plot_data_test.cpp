@@ -18,7 +18,7 @@ namespace {
 
 void run(SQLite::Database& db, const std::string& sql) { db.exec(sql); }
 
-std::unique_ptr<SQLite::Database> fixture()
+std::unique_ptr<SQLite::Database> plot_fixture_db()
 {
     auto db = storage::open_database(clicker::testing::fresh_temp_dir("plots") / "db.sqlite", storage::Access::read_write);
     run(*db, "INSERT INTO participants (participant_id, token, study, source, seed, status, cell, cell_label, "
@@ -79,14 +79,14 @@ std::unique_ptr<SQLite::Database> fixture()
 
 TEST(PlotData, StrategySwitchesCountFirstAndSecondHalfClassesPerCondition)
 {
-    auto db = fixture();
+    auto db = plot_fixture_db();
     EXPECT_EQ(researcher::strategy_switches(*db, "s"),
               json::parse(R"([{"condition": "c1", "begin": "R+/P+", "end": "R-/P-", "blocks": 1}])"));
 }
 
 TEST(PlotData, AssignmentCountsSumTrainingBlocksPerConditionAndMethod)
 {
-    auto db = fixture();
+    auto db = plot_fixture_db();
     EXPECT_EQ(researcher::assignment_counts(*db, "s"), json::parse(R"([
         {"condition": "c1", "method": "q_sfra", "steps": 8, "feedback": 5, "correct": 3, "wrong": 1},
         {"condition": "c2", "method": "q_sfaa", "steps": 2, "feedback": 3, "correct": 1, "wrong": 2}])"));
@@ -94,7 +94,7 @@ TEST(PlotData, AssignmentCountsSumTrainingBlocksPerConditionAndMethod)
 
 TEST(PlotData, LikertCountsPerPointAndConditionWithoutAttentionChecks)
 {
-    auto db = fixture();
+    auto db = plot_fixture_db();
     study::Study served;
     served.name = "s";
     served.scales = json::parse(R"({"agree5": ["SD", "D", "N", "A", "SA"]})");

@@ -16,6 +16,8 @@
 #include <SQLiteCpp/Statement.h>
 #include <gtest/gtest.h>
 
+#include <optional>
+
 namespace clicker::testing {
 
 using nlohmann::json;
@@ -150,5 +152,20 @@ public: // the shared helpers of the test files use these too
     std::unique_ptr<storage::Writer> writer_;
     training::PlanCache plans_{1};
 };
+
+// A scripted learner (east, west, east, ...) in the tutorial house at a fixed
+// speed, with "Finish training" offered; finish_after_steps adds a minimum.
+inline json scripted_block(int interval_ms, int max_steps, std::optional<int> finish_after_steps = std::nullopt)
+{
+    json stop = {{"max_steps", max_steps}, {"finish_button", true}};
+    if (finish_after_steps) {
+        stop["finish_after"] = {{"steps", *finish_after_steps}};
+    }
+    return {{"domain", "cleanup"},
+            {"environment", "Move to the blue room"},
+            {"learner", {{"type", "scripted"}, {"script", {"east", "west"}}}},
+            {"speed", {{"model", "fixed"}, {"interval_ms", interval_ms}}},
+            {"stop", stop}};
+}
 
 } // namespace clicker::testing

@@ -10,18 +10,10 @@ namespace {
 using namespace clicker;
 using nlohmann::json;
 using clicker::testing::ScriptedPage;
+using clicker::testing::scripted_block;
 using clicker::testing::resources;
 using SessionHostTest = clicker::testing::SessionTest;
 using State = session::TrainingSession::State;
-
-json scripted_block()
-{
-    return {{"domain", "cleanup"},
-            {"environment", "Move to the blue room"},
-            {"learner", {{"type", "scripted"}, {"script", {"east", "west"}}}},
-            {"speed", {{"model", "fixed"}, {"interval_ms", 500}}},
-            {"stop", {{"max_steps", 4}}}};
-}
 
 } // namespace
 
@@ -31,8 +23,8 @@ TEST_F(SessionHostTest, AReconnectFindsTheBlocksSessionAndAnotherBlockGetsItsOwn
     session::route_to_virtual_time(*writer_, s);
     auto shared = std::shared_ptr<session::VirtualScheduler>(&s, [](auto*) {});
     session::SessionHost host({writer_.get(), nullptr, &resources(), nullptr}, [shared] { return shared; });
-    const flow::TrainingAssignment first{"participant-1", 3, "training", scripted_block(), 42, 0};
-    const flow::TrainingAssignment second{"participant-1", 4, "training", scripted_block(), 43, 0};
+    const flow::TrainingAssignment first{"participant-1", 3, "training", scripted_block(500, 4), 42, 0};
+    const flow::TrainingAssignment second{"participant-1", 4, "training", scripted_block(500, 4), 43, 0};
 
     auto page = std::make_shared<ScriptedPage>(s);
     const auto a = host.open(first, page);

@@ -13,17 +13,9 @@ using namespace clicker;
 using nlohmann::json;
 using std::chrono::milliseconds;
 using clicker::testing::ScriptedPage;
+using clicker::testing::scripted_block;
 using clicker::testing::resources;
 using TrainingSessionTest = clicker::testing::SessionTest;
-
-json scripted_block(int interval_ms, int max_steps)
-{
-    return {{"domain", "cleanup"},
-            {"environment", "Move to the blue room"},
-            {"learner", {{"type", "scripted"}, {"script", {"east", "west"}}}},
-            {"speed", {{"model", "fixed"}, {"interval_ms", interval_ms}}},
-            {"stop", {{"max_steps", max_steps}, {"finish_button", true}}}};
-}
 
 json sabl_block(const std::string& environment)
 {

@@ -15,16 +15,8 @@ using namespace clicker;
 using nlohmann::json;
 using std::chrono::milliseconds;
 using clicker::testing::ScriptedPage;
+using clicker::testing::scripted_block;
 using TutorialAndFinishTest = clicker::testing::SessionTest;
-
-json scripted_block(int interval_ms, int max_steps)
-{
-    return {{"domain", "cleanup"},
-            {"environment", "Move to the blue room"},
-            {"learner", {{"type", "scripted"}, {"script", {"east", "west"}}}},
-            {"speed", {{"model", "fixed"}, {"interval_ms", interval_ms}}},
-            {"stop", {{"max_steps", max_steps}, {"finish_button", true}, {"finish_after", {{"steps", 3}}}}}};
-}
 
 // A phase's block of the shipped need-for-speed study, by phase id.
 json shipped_block(const std::string& id)
@@ -99,7 +91,7 @@ TEST_F(TutorialAndFinishTest, FinishBeforeTheMinimumIsStoredAndRefused)
 {
     session::VirtualScheduler s;
     auto page = std::make_shared<ScriptedPage>(s);
-    auto session = make_session(scripted_block(1000, 20), s);
+    auto session = make_session(scripted_block(1000, 20, 3), s);
     page->session = session;
     page->on_step = [&](const json& m) {
         const auto k = m["index"].get<std::int64_t>();

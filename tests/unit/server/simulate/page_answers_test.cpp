@@ -16,10 +16,10 @@ using nlohmann::json;
 
 namespace {
 
-struct Fixture {
+struct PageAnswersFixture {
     study::Study s;
     std::vector<study::ResolvedPhase> phases;
-    Fixture()
+    PageAnswersFixture()
     {
         auto load = study::load_study(std::filesystem::path(CLICKER_SOURCE_DIR) / "studies" / "need-for-speed", clicker::phases::standard_catalog());
         EXPECT_TRUE(load.study) << study::format_errors(load.errors);
@@ -54,7 +54,7 @@ struct Fixture {
 
 TEST(PageAnswers, EverySubmittedPageOfNeedForSpeedPassesTheServersCheck)
 {
-    Fixture f;
+    PageAnswersFixture f;
     learner::Rng rng(3);
     int surveys = 0;
     for (int round = 0; round < 20; ++round) { // random answers: try many
@@ -83,7 +83,7 @@ TEST(PageAnswers, EverySubmittedPageOfNeedForSpeedPassesTheServersCheck)
 
 TEST(PageAnswers, ConsentDeclineAndColourBlindnessGiveTheirOutcomes)
 {
-    Fixture f;
+    PageAnswersFixture f;
     learner::Rng rng(5);
     const auto& consent = f.phases.at(0);
     EXPECT_EQ(flow::check_submission(consent, f.s, simulate::answer_phase(clicker::phases::standard_catalog(), f.view_of(consent, {}), {false, true, 0}, rng))

@@ -28,7 +28,7 @@ WriteJob insert_session(int i)
                     false};
 }
 
-int count(const std::filesystem::path& file, const std::string& table)
+int rows_in(const std::filesystem::path& file, const std::string& table)
 {
     SQLite::Database db(file.string(), SQLite::OPEN_READONLY);
     return db.execAndGet("SELECT COUNT(*) FROM " + table).getInt();
@@ -63,9 +63,9 @@ TEST(Backup, CopiesOneCommittedStateWhileTheWriterKeepsCommitting)
     EXPECT_GT(result.bytes, 0U);
     EXPECT_EQ(result.schema_version, static_cast<int>(embedded_migrations().size()));
     // At least what was committed before it began, at most what was after.
-    const int copied = count(dir / "copy.sqlite", "sessions");
+    const int copied = rows_in(dir / "copy.sqlite", "sessions");
     EXPECT_GE(copied, 200);
-    EXPECT_LE(copied, count(live, "sessions"));
+    EXPECT_LE(copied, rows_in(live, "sessions"));
     EXPECT_EQ(integrity_check(dir / "copy.sqlite"), "ok");
     // One self-contained file: a rollback journal, nothing left beside it.
     SQLite::Database copy((dir / "copy.sqlite").string(), SQLite::OPEN_READONLY);

@@ -2,6 +2,7 @@
 // ready (issue 14: `clicker check` passed it with its "[RESEARCHER: ...]"
 // placeholders and sample completion codes); filled in, it is.
 #include "server/study/launch_check.hpp"
+#include "support/read_text.hpp"
 #include "server/phases/kinds.hpp"
 #include "server/study/study.hpp"
 #include "server/study/study_summary.hpp"
@@ -21,12 +22,6 @@ namespace {
 
 const std::filesystem::path studies = std::filesystem::path(CLICKER_SOURCE_DIR) / "studies";
 
-std::string read(const std::filesystem::path& p)
-{
-    std::ifstream in(p);
-    return {std::istreambuf_iterator<char>(in), {}};
-}
-
 // A copy of the shipped need-for-speed, as a researcher would start from it.
 std::filesystem::path copy_of_default()
 {
@@ -38,7 +33,7 @@ std::filesystem::path copy_of_default()
 // Fills in what the template leaves to the researcher.
 void fill_in(const std::filesystem::path& dir)
 {
-    std::string consent = read(dir / "text" / "consent.md");
+    std::string consent = clicker::testing::read_text(dir / "text" / "consent.md");
     consent = std::regex_replace(consent,
                                  std::regex(R"(\*\*\[RESEARCHER: replace this line with the expected duration[^\n]*)"),
                                  "The study takes about 25 minutes.");
@@ -48,7 +43,7 @@ void fill_in(const std::filesystem::path& dir)
         std::regex_replace(consent, std::regex(R"(\*\*\[RESEARCHER: replace this line with your name[^\n]*)"),
                            "Questions: Dr A. Researcher, a.researcher@example.ac.uk; ethics approval EX-2026-17.");
     std::ofstream(dir / "text" / "consent.md") << consent;
-    json doc = json::parse(read(dir / "study.json"));
+    json doc = json::parse(clicker::testing::read_text(dir / "study.json"));
     doc["outcomes"]["completed"]["code"] = "C7Q2K9ZP";
     doc["outcomes"]["screened_out"]["code"] = "C3M8W1RT";
     std::ofstream(dir / "study.json") << doc.dump(2);
@@ -102,10 +97,10 @@ TEST(LaunchCheck, AConsentWithoutDurationAndNoEstimateAreProblems)
 {
     const auto dir = copy_of_default();
     fill_in(dir);
-    std::string consent = read(dir / "text" / "consent.md");
+    std::string consent = clicker::testing::read_text(dir / "text" / "consent.md");
     consent = std::regex_replace(consent, std::regex("The study takes about 25 minutes."), "The study is short.");
     std::ofstream(dir / "text" / "consent.md") << consent;
-    json doc = json::parse(read(dir / "study.json"));
+    json doc = json::parse(clicker::testing::read_text(dir / "study.json"));
     doc.erase("estimated_minutes");
     std::ofstream(dir / "study.json") << doc.dump(2);
     const auto load = load_study(dir, clicker::phases::standard_catalog());
@@ -120,7 +115,7 @@ TEST(LaunchCheck, PlaceholdersInStudyJsonAreFoundToo)
 {
     const auto dir = copy_of_default();
     fill_in(dir);
-    json doc = json::parse(read(dir / "study.json"));
+    json doc = json::parse(clicker::testing::read_text(dir / "study.json"));
     doc["title"] = "[TODO: a title participants understand]";
     std::ofstream(dir / "study.json") << doc.dump(2);
     const auto load = load_study(dir, clicker::phases::standard_catalog());

@@ -5,6 +5,7 @@
 // pages start to use must reach the checker's lists, or a typo in a study
 // would pass `clicker check` and fall back in silence again.
 #include "server/practice/practice_block.hpp"
+#include "support/read_text.hpp"
 #include "server/study/study.hpp"
 #include "server/training/block_spec.hpp"
 
@@ -17,14 +18,6 @@
 #include <sstream>
 
 namespace {
-
-std::string read(const std::filesystem::path& p)
-{
-    std::ifstream in(p);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
 
 std::set<std::string> to_set(const std::vector<std::string>& v) { return {v.begin(), v.end()}; }
 
@@ -46,14 +39,14 @@ std::set<std::string> object_keys(const std::string& js, const std::string& name
     return keys;
 }
 
-const std::filesystem::path web = std::filesystem::path(CLICKER_SOURCE_DIR) / "web" / "js";
+const std::filesystem::path web_js = std::filesystem::path(CLICKER_SOURCE_DIR) / "web" / "js";
 
 } // namespace
 
 TEST(PageWords, TheStringsAreTheShellsWords)
 {
-    const std::filesystem::path flow = web / "flow";
-    const std::set<std::string> fallbacks = object_keys(read(flow / "strings.js"), "fallbacks");
+    const std::filesystem::path flow = web_js / "flow";
+    const std::set<std::string> fallbacks = object_keys(clicker::testing::read_text(flow / "strings.js"), "fallbacks");
     const auto required = to_set(clicker::study::required_string_keys());
     const auto optional = to_set(clicker::study::optional_string_keys());
     std::set<std::string> optional_in_js;
@@ -68,7 +61,7 @@ TEST(PageWords, TheStringsAreTheShellsWords)
     const std::regex use(R"(\bt\('([a-z_]+)'\))");
     std::size_t uses = 0;
     for (const auto& entry : std::filesystem::directory_iterator(flow)) {
-        const std::string js = read(entry.path());
+        const std::string js = clicker::testing::read_text(entry.path());
         for (std::sregex_iterator it(js.begin(), js.end(), use), stop; it != stop; ++it) {
             const std::string k = (*it)[1].str();
             EXPECT_TRUE(required.count(k) || optional.count(k)) << k << " in " << entry.path().filename();
@@ -81,11 +74,11 @@ TEST(PageWords, TheStringsAreTheShellsWords)
 TEST(PageWords, ABlocksLabelsAreTheTrainingPagesWords)
 {
     EXPECT_EQ(clicker::training::block_label_keys(),
-              object_keys(read(web / "training" / "training_phase.js"), "DEFAULT_LABELS"));
+              object_keys(clicker::testing::read_text(web_js / "training" / "training_phase.js"), "DEFAULT_LABELS"));
 }
 
 TEST(PageWords, APracticeBlocksLabelsAreThePracticePagesWords)
 {
     EXPECT_EQ(clicker::practice::practice_label_keys(),
-              object_keys(read(web / "practice" / "practice_phase.js"), "DEFAULT_LABELS"));
+              object_keys(clicker::testing::read_text(web_js / "practice" / "practice_phase.js"), "DEFAULT_LABELS"));
 }
