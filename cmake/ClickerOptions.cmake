@@ -7,7 +7,10 @@ target_compile_options(clicker_warnings INTERFACE
   -Wcast-align -Woverloaded-virtual -Wformat=2
   -Wimplicit-fallthrough
   # GCC 12 reports false -Wrestrict hits inside std::string (GCC bug 105329).
-  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>
+  # In a unity build a test file's fixture in an anonymous namespace is no
+  # longer in the main file, which GCC reports for every TEST_F.
+  $<$<AND:$<CXX_COMPILER_ID:GNU>,$<BOOL:${CMAKE_UNITY_BUILD}>>:-Wno-subobject-linkage>)
 
 # Sanitizers are global for a sanitizer build: mixing instrumented and plain
 # objects in one binary gives false reports.

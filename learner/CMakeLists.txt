@@ -18,6 +18,13 @@ target_link_libraries(clicker_learner
 target_precompile_headers(clicker_learner PRIVATE
   <Eigen/Dense> <algorithm> <cmath> <map> <memory> <optional> <string> <vector>)
 
+# The sanitizer build compiles everything else at -O0 to build fast; the
+# learner's Eigen loops at -O0 were a fifth of its test time (the 2015 replays,
+# the simulations), and -O1 is what AddressSanitizer recommends anyway.
+if(CLICKER_SANITIZE)
+  target_compile_options(clicker_learner PRIVATE -O1)
+endif()
+
 # Each area adds its own sources; one folder, one concept.
 foreach(area cleanup planning sabl speed burlap2015 replay language
              chase sokoban bandit shaping baselines trainers)
