@@ -81,6 +81,8 @@ std::string server_metrics(const net::ServerContext& ctx)
         const auto s = ctx.writer->stats();
         out.gauge("clicker_writer_queue_jobs", "Writes waiting for the database writer.",
                   static_cast<double>(s.queued));
+        out.gauge("clicker_writer_queue_jobs_max", "The most writes that have waited for the writer at once since start.",
+                  static_cast<double>(s.queued_max));
         out.counter("clicker_writer_committed_jobs_total", "Writes committed to the database.",
                     static_cast<double>(s.committed_jobs));
         out.counter("clicker_writer_failed_jobs_total", "Writes that failed in the database (rolled back).",

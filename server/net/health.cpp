@@ -32,6 +32,7 @@ nlohmann::json health_report(const ServerContext& ctx)
           {"failed_jobs", stats.failed_jobs},
           {"transactions", stats.transactions},
           {"queued", stats.queued},
+          {"queued_max", stats.queued_max},
           // Rows sessions hold back because the database refused them.
           {"rows_waiting", ctx.sessions->rows_waiting()}}},
         {"training",

@@ -84,6 +84,7 @@ bool Writer::submit(WriteJob job)
         }
         queue_.push_back(std::move(job));
         queued_.store(queue_.size(), std::memory_order_release);
+        stats_.queued_max = std::max(stats_.queued_max, queue_.size());
     }
     wake_.notify_one();
     return true;

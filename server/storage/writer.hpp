@@ -62,6 +62,7 @@ struct WriterStats {
     std::size_t rejected_jobs = 0; // submit() refused: the queue was full or the writer stopped
     std::size_t transactions = 0;
     std::size_t queued = 0;
+    std::size_t queued_max = 0; // the longest the queue has been since the writer started
     CommitLatency commit_latency; // per batch transaction (Commit::per_batch only)
 };
 

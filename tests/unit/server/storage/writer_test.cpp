@@ -82,9 +82,12 @@ TEST(Writer, AFullQueueRefusesInsteadOfGrowing)
     EXPECT_TRUE(writer.submit(insert_session("a")));
     EXPECT_TRUE(writer.submit(insert_session("b")));
     EXPECT_FALSE(writer.submit(insert_session("c")));
+    EXPECT_EQ(writer.stats().queued_max, 2u); // the peak a load test reads: never above the capacity
     release.set_value();
     writer.stop();
     EXPECT_EQ(writer.stats().committed_jobs, 3u);
+    EXPECT_EQ(writer.stats().queued, 0u);
+    EXPECT_EQ(writer.stats().queued_max, 2u);
     EXPECT_FALSE(writer.submit(insert_session("late"))); // stopped
 }
 
