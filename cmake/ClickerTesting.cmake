@@ -1,4 +1,4 @@
-# clicker_test_executable(NAME name [SERVER] LIBS lib ... LABELS label ...)
+# clicker_test_executable(NAME name [SERVER] [COST seconds] LIBS lib ... LABELS label ...)
 # One GoogleTest executable per part of the tree: learner_tests (learner
 # units), server_tests (server units), integration_tests (real processes),
 # fault_tests (the fault-and-abuse suite).
@@ -8,7 +8,10 @@
 # build short (docs/ARCHITECTURE.md, "Build and test time").
 include(GoogleTest)
 function(clicker_test_executable)
-  cmake_parse_arguments(T "SERVER" "NAME" "LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "SERVER" "NAME;COST" "LIBS;LABELS" ${ARGN})
+  if(NOT T_COST)
+    set(T_COST 0)
+  endif()
   add_executable(${T_NAME})
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest_main clicker::warnings)
   target_include_directories(${T_NAME} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
@@ -27,7 +30,10 @@ function(clicker_test_executable)
       <boost/asio.hpp> <boost/beast/core.hpp> <boost/beast/http.hpp> <boost/beast/websocket.hpp>
       <spdlog/spdlog.h> <SQLiteCpp/Database.h> <SQLiteCpp/Statement.h> <chrono> <mutex> <string_view>)
   endif()
-  gtest_discover_tests(${T_NAME} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 120)
+  # COST: a clean clone has no CTest timings yet, and CTest then starts tests
+  # in the order they were added; the slow suites (real processes, real
+  # time) go first so that the quick units fill the cores at the end.
+  gtest_discover_tests(${T_NAME} PROPERTIES LABELS "${T_LABELS}" COST ${T_COST} DISCOVERY_TIMEOUT 120)
 endfunction()
 
 # clicker_add_benchmark(NAME name SOURCES a.cpp ... LIBS lib ...)

@@ -12,7 +12,7 @@ add_library(clicker_fault_support STATIC fault_support.cpp)
 target_link_libraries(clicker_fault_support PUBLIC clicker_test_support PRIVATE clicker::warnings)
 target_include_directories(clicker_fault_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
-clicker_test_executable(NAME fault_tests SERVER LIBS clicker_fault_support SQLiteCpp LABELS fault)
+clicker_test_executable(NAME fault_tests SERVER COST 8 LIBS clicker_fault_support SQLiteCpp LABELS fault)
 add_dependencies(fault_tests clicker)
 target_sources(fault_tests PRIVATE
   fd_exhaustion_test.cpp

@@ -9,7 +9,7 @@ target_compile_definitions(clicker_test_support PRIVATE CLICKER_BINARY="$<TARGET
                                                    CLICKER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(clicker_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
-clicker_test_executable(NAME integration_tests SERVER LIBS clicker_test_support SQLiteCpp LABELS integration)
+clicker_test_executable(NAME integration_tests SERVER COST 4 LIBS clicker_test_support SQLiteCpp LABELS integration)
 add_dependencies(integration_tests clicker)
 target_sources(integration_tests PRIVATE
   fit_trainers_test.cpp
