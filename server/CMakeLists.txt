@@ -13,7 +13,8 @@ set(CLICKER_MIGRATIONS
   0007_language_models.sql
   0008_inputs_after_end.sql
   0009_sign_in_refusals.sql
-  0010_tutorial_and_finish.sql)
+  0010_tutorial_and_finish.sql
+  0011_participant_devices.sql)
 list(TRANSFORM CLICKER_MIGRATIONS PREPEND ${PROJECT_SOURCE_DIR}/migrations/ OUTPUT_VARIABLE migration_files)
 set(embedded_migrations ${CMAKE_CURRENT_BINARY_DIR}/embedded_migrations.cpp)
 add_custom_command(

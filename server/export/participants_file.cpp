@@ -48,6 +48,24 @@ std::vector<ColumnSpec> fixed_columns()
         {"duration_us", T::integer, "us", ">= 0 or empty", "finished_us - created_us."},
         {"time_on_pages_ms", T::integer, "ms", ">= 0 or empty", "The sum of the pages' reported time on page."},
         {"training_blocks", T::integer, "", ">= 0", "Training sessions the participant started (attempts included)."},
+        // What the consent page measured (participant_devices); empty for a
+        // participant who never answered it.
+        {"user_agent", T::text, "", "a browser's User-Agent text or empty", "The browser, as it names itself."},
+        {"viewport_width", T::integer, "CSS pixels", ">= 0 or empty", "The browser window's inner width."},
+        {"viewport_height", T::integer, "CSS pixels", ">= 0 or empty", "The browser window's inner height."},
+        {"device_pixel_ratio", T::real, "device pixels per CSS pixel", "> 0 or empty", "The display's pixel ratio."},
+        {"frame_interval_ms", T::real, "ms", "> 0 or empty",
+         "The median interval between animation frames over about 1 s on the consent page (1000 / the refresh rate); "
+         "empty when no frames were drawn."},
+        {"frames_measured", T::integer, "", ">= 0 or empty", "Animation frames the interval was measured over."},
+        {"primary_pointer", T::text, "", "fine, coarse, none, empty",
+         "The primary pointer (CSS pointer media query): fine is a mouse or trackpad, coarse a finger."},
+        {"any_fine_pointer", T::boolean, "", "0, 1, empty", "Whether any mouse or trackpad is present."},
+        {"max_touch_points", T::integer, "", ">= 0 or empty", "Touch points the device supports (0: no touch screen)."},
+        {"visibility_api", T::boolean, "", "0, 1, empty", "Whether the browser has the Page Visibility API."},
+        {"requirements_unmet", T::text, "", "compact JSON list or empty",
+         "The study's requirements the device fell short of ([] when all were met; empty when the study states none): "
+         "a participant with any ended before consent, screened out, with the requirements_not_met page."},
         {"bonus_cents", T::integer, "cents (1/100 of bonus_currency)", ">= 0 or empty",
          "The bonus earned (sum of the eligible bonus rules); empty when no rule was evaluated."},
         {"bonus_currency", T::text, "", "a currency code or empty", "The bonus rules' currency."},
@@ -88,12 +106,25 @@ std::size_t write_participants(SQLite::Database& db, const ExportOptions& option
     SQLite::Statement total(db, "SELECT COUNT(*) FROM participants WHERE ?1 IS NULL OR study = ?1");
     bind_study(total, options);
     ProgressCounter counter(progress, "participants.csv", count_of(total));
+    // A database from before migration 0011 (read-only here, so not
+    // migrated) has no device facts: their cells stay empty.
+    const std::string devices = has_tables(db, {"participant_devices"})
+                                    ? "participant_devices"
+                                    : "(SELECT NULL AS participant_id, NULL AS user_agent, NULL AS viewport_width, "
+                                      "NULL AS viewport_height, NULL AS device_pixel_ratio, NULL AS frame_interval_ms, "
+                                      "NULL AS frames_measured, NULL AS primary_pointer, NULL AS any_fine_pointer, "
+                                      "NULL AS max_touch_points, NULL AS visibility_api, NULL AS requirements_checked, "
+                                      "NULL AS unmet WHERE 0)";
     SQLite::Statement rows(db, "SELECT p.participant_id, p.study, p.source, p.status, p.cell, p.cell_label, "
                                "json_extract(p.flow, '$.orders'), p.current_phase, c.version, c.agreed, p.created_us, "
                                "p.assigned_us, p.finished_us, p.last_active_us, p.finished_us - p.created_us, "
                                "(SELECT SUM(time_on_page_ms) FROM phase_results r WHERE r.participant_id = p.participant_id), "
-                               "(SELECT COUNT(*) FROM training_sessions t WHERE t.participant_id = p.participant_id) "
+                               "(SELECT COUNT(*) FROM training_sessions t WHERE t.participant_id = p.participant_id), "
+                               "d.user_agent, d.viewport_width, d.viewport_height, d.device_pixel_ratio, "
+                               "d.frame_interval_ms, d.frames_measured, d.primary_pointer, d.any_fine_pointer, "
+                               "d.max_touch_points, d.visibility_api, CASE WHEN d.requirements_checked = 1 THEN d.unmet END "
                                "FROM participants p LEFT JOIN consents c ON c.participant_id = p.participant_id "
+                               "LEFT JOIN " + devices + " d ON d.participant_id = p.participant_id "
                                "WHERE ?1 IS NULL OR p.study = ?1 ORDER BY p.participant_id");
     bind_study(rows, options);
     SQLite::Statement bonuses(db, "SELECT amount, currency, eligible FROM bonuses WHERE participant_id = ? "

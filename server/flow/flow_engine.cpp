@@ -58,6 +58,9 @@ std::optional<Status> final_status(study::PhaseOutcome outcome)
     switch (outcome) {
     case study::PhaseOutcome::declined: return Status::declined;
     case study::PhaseOutcome::screened_out: return Status::screened_out;
+    // A status of its own would need the participants table rebuilt (its
+    // CHECK constraint); the outcome page is told apart by outcome_name.
+    case study::PhaseOutcome::requirements_not_met: return Status::screened_out;
     case study::PhaseOutcome::excluded: return Status::excluded;
     default: return std::nullopt;
     }
@@ -128,6 +131,16 @@ json FlowEngine::outcome_view(const Participant& p, const std::string& kind) con
     return out;
 }
 
+std::string FlowEngine::outcome_name(const Participant& p) const
+{
+    const auto ended = p.accepted.find({p.current, p.attempt});
+    if (p.status == Status::screened_out && ended != p.accepted.end() &&
+        ended->second == study::PhaseOutcome::requirements_not_met) {
+        return "requirements_not_met";
+    }
+    return std::string(to_string(p.status));
+}
+
 json FlowEngine::refusal_view(const Participant& p, const std::string& outcome) const
 {
     return {{"study", {{"title", study_.title}}},
@@ -156,7 +169,7 @@ json FlowEngine::view_of(const Participant& p) const
            {"status", to_string(p.status)},
            {"phase_count", p.cell >= 0 ? static_cast<int>(p.phases().size()) : 0}};
     if (p.finished() && p.status != Status::completed) {
-        v["phase"] = {{"index", p.current}, {"type", "outcome"}, {"outcome", outcome_view(p, std::string(to_string(p.status)))}};
+        v["phase"] = {{"index", p.current}, {"type", "outcome"}, {"outcome", outcome_view(p, outcome_name(p))}};
         return v;
     }
     if (const auto* phase = current_phase(p)) {

@@ -94,6 +94,9 @@ private:
     nlohmann::json view_of(const Participant& p) const;
     nlohmann::json phase_view(const Participant& p, const study::ResolvedPhase& phase) const;
     nlohmann::json outcome_view(const Participant& p, const std::string& outcome) const;
+    // The outcome page a finished participant sees: their status, except
+    // "requirements_not_met" for those screened out by the device check.
+    std::string outcome_name(const Participant& p) const;
     nlohmann::json refusal_view(const Participant& p, const std::string& outcome) const;
     const study::PhaseKind& kind_of(const study::ResolvedPhase& phase) const;
     const study::ResolvedPhase* current_phase(const Participant& p) const;

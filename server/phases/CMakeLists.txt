@@ -6,6 +6,7 @@ target_sources(clicker_server_core PRIVATE
   colour_vision.cpp
   completion.cpp
   consent.cpp
+  device_facts.cpp
   instructions.cpp
   plate_digits.cpp
   plate_reader.cpp

@@ -5,6 +5,7 @@ target_sources(clicker_server_core PRIVATE
   flow_resolver.cpp
   launch_check.cpp
   phase_kind.cpp
+  requirements.cpp
   rich_text.cpp
   study.cpp
   study_summary.cpp

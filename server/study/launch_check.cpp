@@ -52,6 +52,9 @@ const char* prolific_action(const std::string& outcome)
     if (outcome == "screened_out") {
         return "screened out: the fixed screen-out payment (screening comes first)";
     }
+    if (outcome == "requirements_not_met") {
+        return "device check before consent: ask to return (or a small fixed payment), never reject";
+    }
     if (outcome == "excluded") {
         return "failed the comprehension check: review, never reject on it alone";
     }

@@ -10,6 +10,7 @@ std::string_view to_string(PhaseOutcome outcome)
     case PhaseOutcome::declined: return "declined";
     case PhaseOutcome::screened_out: return "screened_out";
     case PhaseOutcome::excluded: return "excluded";
+    case PhaseOutcome::requirements_not_met: return "requirements_not_met";
     }
     return "next";
 }
@@ -17,7 +18,7 @@ std::string_view to_string(PhaseOutcome outcome)
 std::optional<PhaseOutcome> parse_phase_outcome(std::string_view text)
 {
     for (const auto o : {PhaseOutcome::next, PhaseOutcome::retry, PhaseOutcome::declined, PhaseOutcome::screened_out,
-                         PhaseOutcome::excluded}) {
+                         PhaseOutcome::excluded, PhaseOutcome::requirements_not_met}) {
         if (text == to_string(o)) {
             return o;
         }

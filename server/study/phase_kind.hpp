@@ -42,7 +42,9 @@ enum class PhaseEnd {
 
 // How a phase ended for the participant: on to the next phase, the same
 // phase again, or the end of the study with that outcome page.
-enum class PhaseOutcome { next, retry, declined, screened_out, excluded };
+// requirements_not_met (the consent page's device check) ends with the status
+// screened_out and the study's "requirements_not_met" page and code.
+enum class PhaseOutcome { next, retry, declined, screened_out, excluded, requirements_not_met };
 [[nodiscard]] std::string_view to_string(PhaseOutcome outcome);
 [[nodiscard]] std::optional<PhaseOutcome> parse_phase_outcome(std::string_view text);
 

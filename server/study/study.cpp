@@ -186,11 +186,11 @@ void load_outcomes(Checker& c, const json& doc, Study& study, std::set<std::stri
     }
     for (const auto& [name, value] : o->items()) {
         const std::string here = "/outcomes/" + name;
-        static const std::set<std::string> known{"completed",    "screened_out",      "excluded", "declined",
-                                                 "already_done", "started_elsewhere", "abandoned"};
+        static const std::set<std::string> known{"completed",    "screened_out",      "excluded",  "declined",
+                                                 "already_done", "started_elsewhere", "abandoned", "requirements_not_met"};
         if (!known.count(name)) {
             c.fail(here, "unknown outcome; expected completed, screened_out, excluded, declined, already_done, "
-                         "started_elsewhere, abandoned");
+                         "started_elsewhere, abandoned, requirements_not_met");
             continue;
         }
         if (!value.is_object()) {
@@ -494,6 +494,11 @@ StudyLoad load_study(const std::filesystem::path& folder, const PhaseCatalog& ph
     std::set<std::string> files;
     load_recruitment(c, doc, study);
     load_outcomes(c, doc, study, files);
+    study.requirements = load_requirements(c, doc);
+    if (study.requirements && !study.outcomes.count("requirements_not_met")) {
+        c.fail("/outcomes/requirements_not_met",
+               "missing; a study with requirements needs its page and code ({\"page\", \"code\"})");
+    }
     load_design(c, doc, study);
     load_bonuses(c, doc, study);
     if (const json* phases = c.field(doc, "", "phases", Kind::array, "a non-empty list of phases")) {

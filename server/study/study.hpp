@@ -4,6 +4,7 @@
 // load_study finds wrong.
 
 #include "server/study/design.hpp"
+#include "server/study/requirements.hpp"
 #include "server/study/study_error.hpp"
 #include "server/study/study_resources.hpp"
 
@@ -20,7 +21,8 @@ namespace clicker::study {
 class PhaseCatalog;
 
 // How the study ends for a participant: "completed", "screened_out",
-// "excluded", "declined", plus the "already_done" and "abandoned" pages.
+// "excluded", "declined", "requirements_not_met", plus the "already_done"
+// and "abandoned" pages.
 struct Outcome {
     std::string code;  // the panel's completion code; empty: none (ask to return the submission)
     std::string page;  // rich-text file in the study folder shown on the completion page
@@ -69,6 +71,7 @@ struct Study {
     std::vector<Cell> cells;              // enumerate_cells(design)
     nlohmann::json phases = nlohmann::json::array(); // validated phase definitions (unresolved)
     std::vector<BonusRule> bonuses;
+    std::optional<Requirements> requirements; // checked on the consent page, before consent
     nlohmann::json strings = nlohmann::json::object(); // the shell's wording ("strings" in study.json)
     nlohmann::json scales = nlohmann::json::object();  // named Likert scales: name -> [point labels]
     std::map<std::string, std::string> texts;          // every text file the study names, read at load

@@ -45,7 +45,7 @@ printf '{"patience_steps": %d, "finish_after_goal_steps": %d, "page_seconds": [0
 
 load_before=$(cut -d' ' -f1-3 /proc/loadavg)
 "$bin" serve --study studies/need-for-speed --db "$work/load.sqlite" --listen "127.0.0.1:$port" \
-  --metrics-listen "127.0.0.1:$metrics_port" --starts-per-address 100000000 >"$work/serve.log" 2>&1 &
+  --metrics-listen "127.0.0.1:$metrics_port" --starts-per-address 1000000 >"$work/serve.log" 2>&1 &
 server_pid=$!
 for _ in $(seq 100); do
   curl -sf "http://127.0.0.1:$port/healthz" >/dev/null && break
@@ -83,7 +83,7 @@ echo
 echo "| participants | peak live sessions | server cores (≥ 90% of peak) | send lateness p50 / p99 / p99.9 / max | RSS per live session | writer queue max |"
 echo "|---|---|---|---|---|---|"
 lateness=$(grep -m1 '^server send lateness' "$work/simulate.txt" |
-  sed -E 's/.*p50 <= ([0-9.]+ ms), p99 <= ([0-9.]+ ms), p99.9 <= ([0-9.]+ ms).*max ([0-9.]+ ms).*/≤ \1 \/ ≤ \2 \/ ≤ \3 \/ \4/')
+  sed -E 's/.*p50 ([0-9.]+ ms), p99 ([0-9.]+ ms), p99\.9 ([0-9.]+ ms).*max since start ([0-9.]+ ms).*/\1 \/ \2 \/ \3 \/ \4/')
 awk -v n="$n" -v ticks="$ticks" -v lateness="$lateness" '
   NF >= 6 && $4 != "" { t[NR] = $1; cpu[NR] = $2; rss[NR] = $3; live[NR] = $4; qmax = ($6 > qmax ? $6 : qmax)
                         if ($4 > peak) { peak = $4 } if (first == 0) { first = NR; rss0 = $3 } last = NR }

@@ -24,11 +24,20 @@ foreach(name
     shipped_studies
     tutorial
     path_prefix
+    device_requirements
     )
   add_test(NAME browser_${name}
     COMMAND ${NODE_EXECUTABLE} --test ${CMAKE_CURRENT_SOURCE_DIR}/${name}.test.js)
+  # Started before the quicker C++ tests (COST; shipped_studies alone takes
+  # about two minutes).
+  if(name STREQUAL "shipped_studies")
+    set(cost 120)
+  else()
+    set(cost 20)
+  endif()
   set_tests_properties(browser_${name} PROPERTIES
     LABELS browser
+    COST ${cost}
     TIMEOUT 300
     ENVIRONMENT "CLICKER_BINARY=$<TARGET_FILE:clicker>;CLICKER_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endforeach()

@@ -50,6 +50,7 @@ add_library(fuzz_study_sources STATIC
   ${CLICKER_ROOT}/server/phases/colour_vision.cpp
   ${CLICKER_ROOT}/server/phases/completion.cpp
   ${CLICKER_ROOT}/server/phases/consent.cpp
+  ${CLICKER_ROOT}/server/phases/device_facts.cpp
   ${CLICKER_ROOT}/server/phases/instructions.cpp
   ${CLICKER_ROOT}/server/phases/plate_digits.cpp
   ${CLICKER_ROOT}/server/phases/plate_reader.cpp
@@ -66,6 +67,7 @@ add_library(fuzz_study_sources STATIC
   ${CLICKER_ROOT}/server/study/design.cpp
   ${CLICKER_ROOT}/server/study/flow_resolver.cpp
   ${CLICKER_ROOT}/server/study/phase_kind.cpp
+  ${CLICKER_ROOT}/server/study/requirements.cpp
   ${CLICKER_ROOT}/server/study/rich_text.cpp
   ${CLICKER_ROOT}/server/study/study.cpp
   ${CLICKER_ROOT}/server/study/substitution.cpp
