@@ -73,6 +73,7 @@ std::string server_metrics(const net::ServerContext& ctx)
                     {"quantile=\"0.9\"", seconds("p90_us")},
                     {"quantile=\"0.99\"", seconds("p99_us")},
                     {"quantile=\"0.999\"", seconds("p999_us")}});
+        out.gauge("clicker_step_lateness_max_seconds", "The latest any step was sent since start.", seconds("max_us"));
     }
     out.counter("clicker_websocket_messages_rejected_total",
                 "WebSocket messages refused (malformed, too large, over the rate limit).",

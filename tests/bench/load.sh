@@ -7,7 +7,9 @@
 # (figures while at least 90% of the peak of live sessions ran), the pages'
 # own lateness and HTTP latency, and the machine's load before and after.
 # Environment: LOAD_STEPS (steps a trainer gives a training block before it
-# presses Finish, default 200), LOAD_SEED (default 1), KEEP=1 keeps the work
+# presses Finish, default 200), LOAD_SECONDS (stop the load generator after
+# this long, once the plateau was seen; default: let every participant
+# finish), LOAD_SEED (default 1), KEEP=1 keeps the work
 # folder (database, samples, logs). Needs build/bin/clicker (cmake --preset
 # release && cmake --build build --target clicker) and curl.
 set -euo pipefail
@@ -72,26 +74,39 @@ sample >"$work/samples.txt" &
 sampler_pid=$!
 
 "$bin" simulate --study studies/need-for-speed --participants "$n" --rate "$rate" --seed "$seed" \
-  --trainers "$work/trainers.json" --connect "ws://127.0.0.1:$port" --researcher load --quiet >"$work/simulate.txt" 2>&1 ||
-  { cat "$work/simulate.txt" >&2; echo "load.sh: the load generator failed" >&2; exit 1; }
+  --trainers "$work/trainers.json" --connect "ws://127.0.0.1:$port" --researcher load --quiet >"$work/simulate.txt" 2>&1 &
+simulate_pid=$!
+if [ -n "${LOAD_SECONDS:-}" ]; then
+  ( sleep "$LOAD_SECONDS"; touch "$work/stopped"; kill "$simulate_pid" 2>/dev/null ) &
+fi
+status=0
+wait "$simulate_pid" || status=$?
+# The server's own figures since it started (a fresh server: this run's).
+metrics=$(curl -sf "http://127.0.0.1:$metrics_port/metrics")
 kill "$sampler_pid" 2>/dev/null || true
 sampler_pid=""
 load_after=$(cut -d' ' -f1-3 /proc/loadavg)
 
-cat "$work/simulate.txt"
+if [ -e "$work/stopped" ]; then
+  echo "load generator stopped after $LOAD_SECONDS s (LOAD_SECONDS); the figures below are the server's until then"
+else
+  cat "$work/simulate.txt"
+  [ "$status" = 0 ] || echo "load.sh: the load generator exited with $status (failures above)"
+fi
 echo
-echo "| participants | peak live sessions | server cores (≥ 90% of peak) | send lateness p50 / p99 / p99.9 / max | RSS per live session | writer queue max |"
-echo "|---|---|---|---|---|---|"
-lateness=$(grep -m1 '^server send lateness' "$work/simulate.txt" |
-  sed -E 's/.*p50 ([0-9.]+ ms), p99 ([0-9.]+ ms), p99\.9 ([0-9.]+ ms).*max since start ([0-9.]+ ms).*/\1 \/ \2 \/ \3 \/ \4/')
-awk -v n="$n" -v ticks="$ticks" -v lateness="$lateness" '
+echo "| participants | peak live sessions | server cores (≥ 90% of peak) | steps sent | send lateness p50 / p99 / p99.9 / max | RSS per live session | writer queue max |"
+echo "|---|---|---|---|---|---|---|"
+ms() { awk -v m="$1" '$1 == m {printf "%.3f ms", $2 * 1000}' <<<"$metrics"; }
+lateness="$(ms 'clicker_step_lateness_quantile_seconds{quantile="0.5"}') / $(ms 'clicker_step_lateness_quantile_seconds{quantile="0.99"}') / $(ms 'clicker_step_lateness_quantile_seconds{quantile="0.999"}') / $(ms clicker_step_lateness_max_seconds)"
+steps=$(awk '$1 == "clicker_step_lateness_seconds_count" {print $2}' <<<"$metrics")
+awk -v n="$n" -v ticks="$ticks" -v lateness="$lateness" -v steps="$steps" '
   NF >= 6 && $4 != "" { t[NR] = $1; cpu[NR] = $2; rss[NR] = $3; live[NR] = $4; qmax = ($6 > qmax ? $6 : qmax)
                         if ($4 > peak) { peak = $4 } if (first == 0) { first = NR; rss0 = $3 } last = NR }
   END {
     for (i = first; i <= last; i++) if (live[i] >= 0.9 * peak) { if (!a) a = i; b = i; if (rss[i] > rssmax) { rssmax = rss[i]; at = live[i] } }
     cores = (b > a) ? (cpu[b] - cpu[a]) / ticks / (t[b] - t[a]) : 0
     per = (at > 0) ? (rssmax - rss0) / at : 0
-    printf "| %d | %d | %.2f | %s | %.0f KiB | %d |\n", n, peak, cores, lateness, per, qmax
+    printf "| %d | %d | %.2f | %d | %s | %.0f KiB | %d |\n", n, peak, cores, steps, lateness, per, qmax
   }' "$work/samples.txt"
 echo
 echo "machine load (1, 5, 15 min) before: $load_before; after: $load_after; $(nproc) cores"

@@ -6,9 +6,10 @@
 // samples, each its own write job, as the session submits them; only the
 // presses are awaited (the page's ack waits for their commit).
 //   build/bin/bench_writer
-// Burst: every job of 20,000 steps queued at once, then drained (rows/s the
-// writer sustains). Paced/R: R rows/s offered for 4 s, spread over 2,000
-// sessions (ack latency p50/p99/max of the presses, and the queue's peak).
+// Burst/N/S: every job of N steps over S sessions queued at once, then
+// drained (rows/s the writer sustains). Paced/R: R rows/s offered for 4 s,
+// spread over 2,000 sessions (ack latency p50/p99/max of the presses, the
+// queue's peak, and how long the writer took to catch up). docs/PERFORMANCE.md.
 #include "server/session/session_rows.hpp"
 #include "server/storage/database.hpp"
 #include "server/storage/writer.hpp"
@@ -83,11 +84,12 @@ std::filesystem::path fresh_database()
 // their submit-to-commit time in `acks`.
 class StepSource {
 public:
-    explicit StepSource(Writer& writer) : writer_(writer), next_index_(sessions, 0) {}
+    // Steps go round `spread` sessions (of the 2,000 the database holds).
+    StepSource(Writer& writer, int spread = sessions) : writer_(writer), spread_(spread), next_index_(sessions, 0) {}
 
     void submit_step(std::int64_t k)
     {
-        const int s = static_cast<int>(k % sessions);
+        const int s = static_cast<int>(k % spread_);
         const std::int64_t index = next_index_[static_cast<std::size_t>(s)]++;
         const std::int64_t now =
             std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch())
@@ -162,6 +164,7 @@ private:
     }
 
     Writer& writer_;
+    int spread_;
     std::vector<std::int64_t> next_index_;
     std::int64_t jobs_ = 0;
     std::int64_t refused_ = 0;
@@ -171,12 +174,12 @@ private:
 
 void Burst(benchmark::State& state)
 {
-    constexpr std::int64_t steps = 20'000;
+    const std::int64_t steps = state.range(0);
     for (auto _ : state) {
         state.PauseTiming();
         const auto file = fresh_database();
         Writer writer(file, 1'000'000);
-        StepSource source(writer);
+        StepSource source(writer, static_cast<int>(state.range(1)));
         state.ResumeTiming();
         const auto start = Clock::now();
         for (std::int64_t k = 0; k < steps; ++k) {
@@ -232,7 +235,15 @@ void Paced(benchmark::State& state)
 
 } // namespace
 
-BENCHMARK(Burst)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+// Burst/steps/sessions: 20,000 and 80,000 steps over 2,000 sessions (how the
+// rate holds as the tables grow), and 80,000 in one session (keys in order).
+BENCHMARK(Burst)
+    ->Args({20'000, sessions})
+    ->Args({80'000, sessions})
+    ->Args({80'000, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
 // 2,000 and 10,000 sessions at one step a second, the 50,000 rows/s, and beyond.
 BENCHMARK(Paced)
     ->Arg(5'500)

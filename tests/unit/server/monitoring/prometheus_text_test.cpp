@@ -68,7 +68,7 @@ TEST(ServerMetrics, ReportsTheCountersTheSessionsAndTheWriter)
           "clicker_training_sessions_started_total 0\n", "clicker_rows_waiting 0\n",
           "clicker_step_lateness_seconds_bucket{le=\"+Inf\"} 0\n", "clicker_step_lateness_seconds_count 0\n",
           "clicker_step_lateness_quantile_seconds{quantile=\"0.99\"} 0\n",
-          "clicker_step_lateness_quantile_seconds{quantile=\"0.999\"} 0\n",
+          "clicker_step_lateness_quantile_seconds{quantile=\"0.999\"} 0\n", "clicker_step_lateness_max_seconds 0\n",
           "clicker_writer_committed_jobs_total 1\n", "clicker_writer_failed_jobs_total 0\n",
           "clicker_writer_queue_jobs 0\n", "clicker_writer_commit_seconds_count 1\n", "clicker_writer_healthy 1\n"}) {
         EXPECT_NE(text.find(line), std::string::npos) << line << "in:\n" << text;
