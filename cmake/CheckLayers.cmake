@@ -8,7 +8,7 @@
 set(layers
   "clock logging protocol storage metrics cli auth http" # foundations: no other server/ folder
   "study"                                    # the study format; phase kinds as an interface
-  "participants training export"             # recruitment links; agents and blocks; CSV files
+  "participants training export withdrawal"  # recruitment links; agents and blocks; CSV files; erasure
   "flow"                                     # the participant flow at run time
   "session language practice"                # live sessions; the dogs' language; Raza's practice games
   "phases"                                   # one file per phase kind, and their catalog

@@ -14,7 +14,8 @@ set(CLICKER_MIGRATIONS
   0008_inputs_after_end.sql
   0009_sign_in_refusals.sql
   0010_tutorial_and_finish.sql
-  0011_participant_devices.sql)
+  0011_participant_devices.sql
+  0012_withdrawals.sql)
 list(TRANSFORM CLICKER_MIGRATIONS PREPEND ${PROJECT_SOURCE_DIR}/migrations/ OUTPUT_VARIABLE migration_files)
 set(embedded_migrations ${CMAKE_CURRENT_BINARY_DIR}/embedded_migrations.cpp)
 add_custom_command(
@@ -31,7 +32,7 @@ add_library(clicker::server_core ALIAS clicker_server_core)
 target_sources(clicker_server_core PRIVATE ${embedded_migrations})
 
 # Each folder adds its own sources; one folder, one concept.
-foreach(part cli api app auth clock logging export flow http language metrics monitoring net participants phases practice protocol researcher session simulate storage study training)
+foreach(part cli api app auth clock logging export flow http language metrics monitoring net participants phases practice protocol researcher session simulate storage study training withdrawal)
   add_subdirectory(${part})
 endforeach()
 

@@ -1,6 +1,7 @@
 # server/app: the clicker subcommands.
 target_sources(clicker_server_core PRIVATE
   admin_command.cpp
+  admin_rights.cpp
   backup_command.cpp
   check_command.cpp
   commands.cpp
@@ -8,6 +9,8 @@ target_sources(clicker_server_core PRIVATE
   serve_command.cpp
   export_command.cpp
   folder_name.cpp
+  password_prompt.cpp
+  researcher_call.cpp
   health_command.cpp
   replay_burlap_command.cpp
   simulate_command.cpp

@@ -317,9 +317,24 @@ int serve(const cli::ParsedArgs& args)
     practice::add_practice_routes(context.routes, *flow_engine, *writer, context.study);
     net::add_health_route(context.routes, context);
     web::add_study_file_routes(context.routes, context.study.folder);
+    // Withdrawal ends the participant's live sessions (on the host, made
+    // below, before any request) and then deletes their rows.
+    researcher::ParticipantRights rights;
+    rights.withdraw = [engine = flow_engine.get(), &context](withdrawal::WithdrawalRequest request, std::string by,
+                                                             researcher::ParticipantRights::Answer answer) {
+        engine->withdraw(
+            std::move(request), std::move(by),
+            [&context](const std::string& id, std::function<void()> then) { context.sessions->withdraw(id, std::move(then)); },
+            [answer = std::move(answer)](flow::Reply reply) { answer(reply.status, std::move(reply.body)); });
+    };
+    rights.unlink_ids = [engine = flow_engine.get()](withdrawal::UnlinkRequest request,
+                                                     researcher::ParticipantRights::Answer answer) {
+        engine->unlink_ids(std::move(request),
+                           [answer = std::move(answer)](flow::Reply reply) { answer(reply.status, std::move(reply.body)); });
+    };
     const auto researcher_area = researcher::add_researcher_routes(
         context.routes, {context.db_file, context.web_root, &context.study, context.writer,
-                         [&context] { return net::health_report(context); }, context.path_prefix});
+                         [&context] { return net::health_report(context); }, context.path_prefix, std::move(rights)});
     context.routes.set_fallback(web::static_site(context.web_root, context.study.recruitment.mturk));
 
     // Each training session runs on its own strand of the io_context.
@@ -351,6 +366,10 @@ int serve(const cli::ParsedArgs& args)
     listener->run();
 
     const std::string base = url_of(listener->local_endpoint());
+    // The address bound (with --listen ...:0 the port is only known now):
+    // clicker admin finds the server here to withdraw through it.
+    (void)lock->rewrite_holder("pid " + std::to_string(::getpid()) + ", clicker serve --listen " +
+                               base.substr(std::string("http://").size()));
     std::cout << "clicker " << CLICKER_VERSION << " serving study '" << context.study.name << "'\n"
               << "  participant URL: " << base << "/\n"
               << "  researcher URL:  " << base << "/researcher/\n"

@@ -10,6 +10,7 @@
 #include <SQLiteCpp/Database.h>
 #include <SQLiteCpp/Statement.h>
 
+#include <cstdint>
 #include <map>
 #include <stdexcept>
 
@@ -72,9 +73,26 @@ std::vector<ColumnSpec> fixed_columns()
     };
 }
 
+// Withdrawn participants are in no file (withdrawal/participant_erasure.hpp);
+// only their number is told, in the codebook.
+std::int64_t withdrawn_count(SQLite::Database& db, const ExportOptions& options)
+{
+    if (!has_tables(db, {"withdrawals"})) {
+        return 0;
+    }
+    SQLite::Statement q(db, "SELECT COUNT(*) FROM withdrawals WHERE ?1 IS NULL OR study = ?1");
+    bind_study(q, options);
+    q.executeStep();
+    return q.getColumn(0).getInt64();
+}
+
 std::vector<ColumnSpec> participant_columns(SQLite::Database& db, const ExportOptions& options)
 {
     std::vector<ColumnSpec> c = fixed_columns();
+    if (const std::int64_t n = withdrawn_count(db, options); n > 0) {
+        c.front().meaning += " " + std::to_string(n) + (n == 1 ? " participant" : " participants") +
+                             " withdrew; their data are deleted from every file and every count.";
+    }
     for (auto& item : survey_item_columns(db, options)) {
         c.push_back(std::move(item.spec));
     }

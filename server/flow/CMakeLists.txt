@@ -3,6 +3,7 @@ target_sources(clicker_server_core PRIVATE
   assignment.cpp
   bonuses.cpp
   flow_engine.cpp
+  flow_withdrawal.cpp
   participant.cpp
   participant_registry.cpp
   participant_rows.cpp

@@ -188,6 +188,9 @@ void FlowEngine::count_in_fill(const Participant& p, int delta)
 
 void FlowEngine::replace(Participant& p, Participant next)
 {
+    if (p.withdrawn) {
+        return; // its rows are deleted, or about to be: nothing to count or index
+    }
     count_in_fill(p, -1);
     p = std::move(next);
     count_in_fill(p, +1);
@@ -289,6 +292,9 @@ void FlowEngine::load(rows::Lookup lookup, std::function<void()> then)
         {
             std::lock_guard lock(mutex_);
             for (auto& p : *found) {
+                if (withdrawn_.count(p->id) > 0) {
+                    continue; // read before its delete ran
+                }
                 resolve(*p);
                 registry_.add(std::move(p)); // one loaded meanwhile by another request stays
             }

@@ -16,6 +16,7 @@
 #include "server/study/flow_resolver.hpp"
 #include "server/study/phase_kind.hpp"
 #include "server/study/study.hpp"
+#include "server/withdrawal/withdrawal_request.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -25,6 +26,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -84,6 +86,21 @@ public:
     void training_finished(const TrainingAssignment& assignment, const TrainingOutcome& outcome,
                            std::function<void(bool ok)> done) override;
 
+    // Withdrawal (flow_withdrawal.cpp): finds the participant, forgets them
+    // here (so no request reaches them again), has `end_live` stop their
+    // live training session, and then deletes every row of theirs
+    // (withdrawal/participant_erasure.hpp). `end_live` calls its `then` once
+    // the session writes nothing more. Replies 200 {"withdrawn", "study",
+    // "rows_deleted"}, 404 for nobody, 503 when the delete failed (nothing
+    // was deleted then; try again).
+    using EndLiveTraining = std::function<void(const std::string& participant_id, std::function<void()> then)>;
+    void withdraw(withdrawal::WithdrawalRequest request, std::string withdrawn_by, EndLiveTraining end_live,
+                  ReplyFn reply);
+    // Deletes the panel ids of `request` (withdrawal/panel_id_unlinking.hpp),
+    // and from the participants in memory. 200 {"removed", "unfinished"}, or
+    // 409 when it refused (unfinished participations and no force).
+    void unlink_ids(withdrawal::UnlinkRequest request, ReplyFn reply);
+
     // Participants counted per cell (completed + active, after releasing timed-out ones).
     [[nodiscard]] std::vector<int> cell_fill();
     // Participants held in memory now (the rest are only in the database).
@@ -129,6 +146,7 @@ private:
     ParticipantRegistry registry_;
     StartLimiter starts_;
     std::vector<int> fill_; // per cell: completed + active participants, in memory or not
+    std::set<std::string> withdrawn_; // ids being or having been withdrawn: never loaded again
 };
 
 } // namespace clicker::flow

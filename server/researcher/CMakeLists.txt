@@ -13,4 +13,5 @@ target_sources(clicker_server_core PRIVATE
   researcher_routes.cpp
   route_helpers.cpp
   study_overview.cpp
+  withdrawal_routes.cpp
 )

@@ -27,6 +27,7 @@ inline constexpr int ended = 1000;           // the block ended; the page moves 
 inline constexpr int no_training = 4001;     // no training-type phase is open for this participant
 inline constexpr int cannot_run = 4002;      // the block cannot run (a server-side problem, logged)
 inline constexpr int replaced = 4003;        // the same session was opened in another tab
+inline constexpr int withdrawn = 4004;       // the participant withdrew; their data are deleted
 } // namespace close_code
 
 } // namespace clicker::session

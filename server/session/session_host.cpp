@@ -31,4 +31,22 @@ std::shared_ptr<TrainingSession> SessionHost::open(const flow::TrainingAssignmen
     return session;
 }
 
+void SessionHost::withdraw(const std::string& participant_id, std::function<void()> then)
+{
+    const auto sessions = registry_.of_participant(participant_id);
+    if (sessions.empty()) {
+        then();
+        return;
+    }
+    auto left = std::make_shared<std::atomic<std::size_t>>(sessions.size());
+    auto shared_then = std::make_shared<std::function<void()>>(std::move(then));
+    for (const auto& s : sessions) {
+        s->withdraw([left, shared_then] {
+            if (left->fetch_sub(1) == 1) {
+                (*shared_then)();
+            }
+        });
+    }
+}
+
 } // namespace clicker::session

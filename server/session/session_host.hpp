@@ -54,6 +54,11 @@ public:
     // `peer` is attached to it either way. Thread-safe.
     std::shared_ptr<TrainingSession> open(const flow::TrainingAssignment& assignment, std::shared_ptr<Peer> peer);
 
+    // The participant withdrew: each of their live sessions stops and drops
+    // what it has not stored (TrainingSession::withdraw); `then` runs once all
+    // have (at once when there is none), on a session's thread.
+    void withdraw(const std::string& participant_id, std::function<void()> then);
+
     [[nodiscard]] std::size_t live_sessions() const { return registry_.size(); }
     [[nodiscard]] std::int64_t sessions_started() const { return started_.load(); }
     [[nodiscard]] training::PlanCache& plans() { return plans_; }

@@ -22,6 +22,17 @@ void SessionRegistry::remove(const std::string& key, const TrainingSession* sess
     }
 }
 
+std::vector<std::shared_ptr<TrainingSession>> SessionRegistry::of_participant(const std::string& participant_id) const
+{
+    const std::lock_guard lock(mutex_);
+    std::vector<std::shared_ptr<TrainingSession>> out;
+    const std::string prefix = participant_id + "/";
+    for (auto it = sessions_.lower_bound(prefix); it != sessions_.end() && it->first.rfind(prefix, 0) == 0; ++it) {
+        out.push_back(it->second);
+    }
+    return out;
+}
+
 std::size_t SessionRegistry::size() const
 {
     const std::lock_guard lock(mutex_);

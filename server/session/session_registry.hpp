@@ -8,6 +8,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <vector>
 
 namespace clicker::session {
 
@@ -20,6 +21,8 @@ public:
     find_or_create(const std::string& key, const std::function<std::shared_ptr<TrainingSession>()>& make);
     // Forgets `key` if it still names `session` (an ended or abandoned block).
     void remove(const std::string& key, const TrainingSession* session);
+    // The live sessions of one participant (keys "<participant id>/...").
+    [[nodiscard]] std::vector<std::shared_ptr<TrainingSession>> of_participant(const std::string& participant_id) const;
     [[nodiscard]] std::size_t size() const;
 
 private:

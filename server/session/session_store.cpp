@@ -30,6 +30,9 @@ SessionStore::~SessionStore()
 
 void SessionStore::add(Apply apply, Stored stored)
 {
+    if (abandoned_) {
+        return;
+    }
     Row row{std::make_shared<const Apply>(std::move(apply)), std::move(stored)};
     if (mode_ == Mode::direct) {
         return send_direct(std::move(row));
@@ -105,8 +108,27 @@ void SessionStore::flush()
     }
 }
 
+void SessionStore::abandon(std::function<void()> then)
+{
+    abandoned_ = true;
+    retry_timer_->cancel();
+    queued_.clear();
+    if (waiting_) {
+        *waiting_ -= held_back_;
+    }
+    held_back_ = 0;
+    failing_ = false;
+    // A job the writer holds already runs before anything queued after
+    // `then` (the writer keeps submission order); its outcome is ignored.
+    scheduler_->post(std::move(then));
+}
+
 void SessionStore::on_done(bool ok, const std::string& error)
 {
+    if (abandoned_) {
+        in_flight_.clear();
+        return;
+    }
     if (!ok) {
         // The rows go back in front of those queued since, in their order.
         for (auto it = in_flight_.rbegin(); it != in_flight_.rend(); ++it) {

@@ -56,6 +56,12 @@ public:
     // Only on the scheduler's thread.
     void add(Apply apply, Stored stored = {});
     [[nodiscard]] bool failing() const { return failing_; }
+    // The participant withdrew: rows not handed to the writer are dropped,
+    // later ones are refused, no retry follows, and `then` runs on the
+    // scheduler. A job the writer already holds runs before any job queued
+    // from `then` (the writer keeps submission order), so a delete queued
+    // there removes everything this session stored.
+    void abandon(std::function<void()> then);
     [[nodiscard]] Mode mode() const { return mode_; }
 
     // The first retry waits this long; each next one twice as long, up to max_retry_delay.
@@ -84,6 +90,7 @@ private:
     std::int64_t held_back_ = 0; // rows counted in *waiting_
     int failures_ = 0;           // in a row
     std::unique_ptr<Timer> retry_timer_;
+    bool abandoned_ = false;
 };
 
 } // namespace clicker::session

@@ -54,16 +54,19 @@ json top_probabilities(const Eigen::VectorXd& p, const training::Agent& agent)
     return out;
 }
 
+constexpr const char* withdrawn_message = "You have withdrawn from this study, and your data have been deleted.";
+
 // Which moves of the step loop are allowed (rows: from, columns: to; the
 // order of TrainingSession::State).
-constexpr std::array<std::array<bool, 6>, 6> allowed{{
-    //            loading idle   stepping ending ended  failed
-    /* loading  */ {false, true,  false,   true,  false, true},
-    /* idle     */ {false, false, true,    true,  false, true},
-    /* stepping */ {false, true,  false,   true,  false, true},
-    /* ending   */ {false, false, false,   false, true,  true},
-    /* ended    */ {false, false, false,   false, false, false},
-    /* failed   */ {false, false, false,   false, false, false},
+constexpr std::array<std::array<bool, 7>, 7> allowed{{
+    //              loading idle   stepping ending ended  failed withdrawn
+    /* loading   */ {false, true,  false,   true,  false, true,  true},
+    /* idle      */ {false, false, true,    true,  false, true,  true},
+    /* stepping  */ {false, true,  false,   true,  false, true,  true},
+    /* ending    */ {false, false, false,   false, true,  true,  true},
+    /* ended     */ {false, false, false,   false, false, false, true},
+    /* failed    */ {false, false, false,   false, false, false, true},
+    /* withdrawn */ {false, false, false,   false, false, false, false},
 }};
 
 } // namespace
@@ -77,6 +80,7 @@ std::string_view TrainingSession::state_name(State state)
     case State::ending: return "ending";
     case State::ended: return "ended";
     case State::failed: return "failed";
+    case State::withdrawn: return "withdrawn";
     }
     return "?";
 }
@@ -149,6 +153,9 @@ void TrainingSession::start()
 
 void TrainingSession::on_loaded(std::shared_ptr<rows::StoredSession> stored)
 {
+    if (state_ == State::withdrawn) {
+        return;
+    }
     if (stored->found) {
         id_ = stored->session_id;
         seed_ = stored->seed;
@@ -209,6 +216,9 @@ void TrainingSession::on_loaded(std::shared_ptr<rows::StoredSession> stored)
     auto suggestions = std::make_shared<decltype(stored->suggestions)>(std::move(stored->suggestions));
     auto replay = [self = shared_from_this(), steps, suggestions](
                       std::shared_ptr<const learner::planning::EnvironmentPlans> plans, const std::string& error) {
+        if (self->state_ == State::withdrawn) {
+            return; // withdrawn while planning
+        }
         self->on_plans(std::move(plans), error);
         if (!self->agent_) {
             return;
@@ -297,8 +307,30 @@ void TrainingSession::on_plans(std::shared_ptr<const learner::planning::Environm
     }
 }
 
+void TrainingSession::withdraw(std::function<void()> then)
+{
+    scheduler_->post([self = shared_from_this(), then = std::move(then)]() mutable {
+        self->enter(State::withdrawn);
+        self->step_timer_->cancel();
+        self->grace_timer_->cancel();
+        self->ping_timer_->cancel();
+        if (self->peer_) {
+            self->peer_->close(close_code::withdrawn, withdrawn_message);
+            self->peer_.reset();
+        }
+        if (self->services_.registry) {
+            self->services_.registry->remove(self->key_, self.get());
+        }
+        // Rows not stored yet are the withdrawn participant's: dropped, not retried.
+        self->store_->abandon(std::move(then));
+    });
+}
+
 void TrainingSession::fail(const std::string& why)
 {
+    if (state_ == State::withdrawn) {
+        return;
+    }
     spdlog::error("training session {} ({}): {}", id_, key_, why);
     enter(State::failed);
     step_timer_->cancel();
@@ -325,6 +357,11 @@ void TrainingSession::attach(std::shared_ptr<Peer> peer)
         self->page_paused_ = false; // a new page starts unpaused; it reports hidden/blur itself
         if (self->state_ == State::failed) {
             self->peer_->close(close_code::cannot_run, "This training block cannot run; please contact the researchers.");
+            self->peer_.reset();
+            return;
+        }
+        if (self->state_ == State::withdrawn) {
+            self->peer_->close(close_code::withdrawn, withdrawn_message);
             self->peer_.reset();
             return;
         }

@@ -110,6 +110,11 @@ public:
     void detach(const Peer* peer);
     // One protocol message from the attached peer.
     void receive(const Peer* peer, std::string text);
+    // The participant withdrew (FlowEngine::withdraw): the block stops where
+    // it is, the page is closed with close_code::withdrawn, rows not yet
+    // stored are dropped, and `then` runs (on the scheduler) once no write of
+    // this session is left in the writer's queue.
+    void withdraw(std::function<void()> then);
 
     [[nodiscard]] Scheduler& scheduler() { return *scheduler_; }
     // Only on the scheduler's thread.
@@ -124,6 +129,7 @@ public:
         ending,   // the outcome is being stored; input is kept but not credited
         ended,    // the outcome is stored (or was, before a rebuild)
         failed,   // the block cannot run; connections are closed with cannot_run
+        withdrawn, // the participant withdrew: nothing more is stored; connections are closed with withdrawn
     };
     [[nodiscard]] static std::string_view state_name(State state);
     // The table of allowed moves (training_session.cpp).
@@ -153,10 +159,14 @@ private:
     };
 
     void enter(State next);
-    [[nodiscard]] bool over() const { return state_ == State::ended || state_ == State::failed; }
+    [[nodiscard]] bool over() const
+    {
+        return state_ == State::ended || state_ == State::failed || state_ == State::withdrawn;
+    }
     [[nodiscard]] bool taking_input() const
     {
-        return state_ != State::ending && state_ != State::ended && state_ != State::failed;
+        return state_ != State::ending && state_ != State::ended && state_ != State::failed &&
+               state_ != State::withdrawn;
     }
     void on_loaded(std::shared_ptr<rows::StoredSession> stored);
     void on_plans(std::shared_ptr<const learner::planning::EnvironmentPlans> plans, const std::string& error);

@@ -79,13 +79,18 @@ std::optional<DatabaseLock> DatabaseLock::acquire(const std::filesystem::path& d
         ::close(fd);
         return std::nullopt;
     }
-    const std::string text = holder + "\n";
-    if (::ftruncate(fd, 0) != 0 || ::pwrite(fd, text.data(), text.size(), 0) != static_cast<ssize_t>(text.size())) {
+    DatabaseLock lock(fd);
+    if (!lock.rewrite_holder(holder)) {
         problem = "cannot write the lock file " + file.string() + ": " + std::strerror(errno);
-        ::close(fd);
-        return std::nullopt;
+        return std::nullopt; // closing the descriptor releases the lock
     }
-    return DatabaseLock(fd);
+    return lock;
+}
+
+bool DatabaseLock::rewrite_holder(const std::string& holder)
+{
+    const std::string text = holder + "\n";
+    return ::ftruncate(fd_, 0) == 0 && ::pwrite(fd_, text.data(), text.size(), 0) == static_cast<ssize_t>(text.size());
 }
 
 bool DatabaseLock::held_by_another(const std::filesystem::path& db_file, std::string& holder)

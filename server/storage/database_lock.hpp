@@ -26,6 +26,11 @@ public:
     [[nodiscard]] static std::optional<DatabaseLock> acquire(const std::filesystem::path& db_file,
                                                              const std::string& holder, std::string& problem);
 
+    // Replaces the holder line (e.g. with the address actually bound, once
+    // the server listens: clicker admin finds the server there). False when
+    // the file cannot be written; the lock holds either way.
+    bool rewrite_holder(const std::string& holder);
+
     // Whether a process holds the lock of `db_file` now (and who, in `holder`).
     [[nodiscard]] static bool held_by_another(const std::filesystem::path& db_file, std::string& holder);
 

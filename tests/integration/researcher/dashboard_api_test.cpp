@@ -224,12 +224,12 @@ TEST(DashboardApi, ExportJobReportsProgressThenServesTheFileOnceAndOnlyToItsOwne
     ServerProcess server(study_db(dir));
     std::string csrf;
     const std::string cookie = sign_in(server.port(), "alice", "a long enough password", csrf);
-    const Headers json{{"Cookie", cookie}, {"Content-Type", "application/json"}};
+    const Headers signed_in{{"Cookie", cookie}, {"Content-Type", "application/json"}};
     // No CSRF token: refused.
-    EXPECT_EQ(http_request(server.port(), http::verb::post, "/api/researcher/export-jobs", json, R"({"file":"blocks.csv"})")
+    EXPECT_EQ(http_request(server.port(), http::verb::post, "/api/researcher/export-jobs", signed_in, R"({"file":"blocks.csv"})")
                   .result(),
               http::status::forbidden);
-    Headers with_csrf = json;
+    Headers with_csrf = signed_in;
     with_csrf.emplace_back("X-CSRF-Token", csrf);
     EXPECT_EQ(http_request(server.port(), http::verb::post, "/api/researcher/export-jobs", with_csrf, R"({"file":"nope.csv"})")
                   .result(),

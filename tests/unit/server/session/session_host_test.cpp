@@ -54,12 +54,19 @@ TEST_F(SessionHostTest, AReconnectFindsTheBlocksSessionAndAnotherBlockGetsItsOwn
 TEST(TrainingSessionStates, OnlyTheLoopsOwnMovesAreAllowed)
 {
     using session::TrainingSession;
-    const std::vector<std::pair<State, State>> moves{
+    std::vector<std::pair<State, State>> moves{
         {State::loading, State::idle},     {State::loading, State::ending}, {State::loading, State::failed},
         {State::idle, State::stepping},    {State::idle, State::ending},    {State::idle, State::failed},
         {State::stepping, State::idle},    {State::stepping, State::ending}, {State::stepping, State::failed},
         {State::ending, State::ended},     {State::ending, State::failed}};
-    const std::vector<State> all{State::loading, State::idle, State::stepping, State::ending, State::ended, State::failed};
+    // A withdrawal stops a session from wherever it is.
+    const std::vector<State> all{State::loading, State::idle,  State::stepping, State::ending,
+                                 State::ended,   State::failed, State::withdrawn};
+    for (const State from : all) {
+        if (from != State::withdrawn) {
+            moves.emplace_back(from, State::withdrawn);
+        }
+    }
     int allowed = 0;
     for (const State from : all) {
         for (const State to : all) {
@@ -70,9 +77,10 @@ TEST(TrainingSessionStates, OnlyTheLoopsOwnMovesAreAllowed)
         }
     }
     EXPECT_EQ(allowed, static_cast<int>(moves.size()));
-    // Ended and failed are final.
+    // Ended and failed are final but for a withdrawal; withdrawn is final.
     for (const State to : all) {
-        EXPECT_FALSE(TrainingSession::can_move(State::ended, to));
-        EXPECT_FALSE(TrainingSession::can_move(State::failed, to));
+        EXPECT_EQ(TrainingSession::can_move(State::ended, to), to == State::withdrawn);
+        EXPECT_EQ(TrainingSession::can_move(State::failed, to), to == State::withdrawn);
+        EXPECT_FALSE(TrainingSession::can_move(State::withdrawn, to));
     }
 }
