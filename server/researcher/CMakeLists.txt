@@ -6,6 +6,7 @@ target_sources(clicker_server_core PRIVATE
   export_download.cpp
   export_jobs.cpp
   live_participants.cpp
+  participant_list.cpp
   plot_data.cpp
   private_temp_dir.cpp
   protected_files.cpp

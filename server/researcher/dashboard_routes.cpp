@@ -5,6 +5,7 @@
 #include "server/http/responses.hpp"
 #include "server/researcher/dashboard_query.hpp"
 #include "server/researcher/export_download.hpp"
+#include "server/researcher/participant_list.hpp"
 #include "server/researcher/plot_data.hpp"
 #include "server/researcher/request_auth.hpp"
 #include "server/storage/database.hpp"
@@ -100,6 +101,21 @@ void plots(const Area& area, RequestPtr req, const auth::SignInSession&, web::Re
     });
 }
 
+void participants(const Area& area, RequestPtr req, const auth::SignInSession&, web::Respond respond)
+{
+    bool malformed = false;
+    const auto study = query_param(req->target(), "study", malformed);
+    const auto status = query_param(req->target(), "status", malformed);
+    if (malformed || (status && status->size() > 32)) {
+        respond(error_answer(*req, http::status::bad_request, "malformed study or status"));
+        return;
+    }
+    on_pool(area, req, respond, [area, req, respond, study = study.value_or(area->study->name), status = status.value_or("")] {
+        auto db = storage::open_database(area->db_file, storage::Access::read_only);
+        respond(json_answer(*req, http::status::ok, participant_list(*db, study, status, now_us())));
+    });
+}
+
 void list_exports(const Area&, RequestPtr req, const auth::SignInSession&, web::Respond respond)
 {
     nlohmann::json files = nlohmann::json::array();
@@ -183,6 +199,7 @@ void add_dashboard_routes(web::RouteTable& routes, const Area& area)
 {
     routes.add(web::Route{http::verb::get, "/api/researcher/dashboard", false, guarded(area, dashboard)});
     routes.add(web::Route{http::verb::get, "/api/researcher/plots", false, guarded(area, plots)});
+    routes.add(web::Route{http::verb::get, "/api/researcher/participants", false, guarded(area, participants)});
     routes.add(web::Route{http::verb::get, "/api/researcher/exports", false, guarded(area, list_exports)});
     routes.add(web::Route{http::verb::post, "/api/researcher/export-jobs", false, guarded(area, start_job)});
     routes.add(web::Route{http::verb::get, std::string(jobs_prefix), true, guarded(area, job)});

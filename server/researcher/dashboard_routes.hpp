@@ -3,6 +3,8 @@
 //   GET  /api/researcher/dashboard            -> dashboard_snapshot (dashboard_query.hpp)
 //   GET  /api/researcher/plots[?study=NAME]   -> {"study","kinds","blocks": export_table of blocks.csv,
 //                                                 "likert", "switches", "assignment"} (plot_data.hpp)
+//   GET  /api/researcher/participants[?study=NAME&status=S] -> the participant list with panel ids and
+//                                                 Prolific's bulk lists (participant_list.hpp)
 //   GET  /api/researcher/exports              -> {"files": [{"name","description"}]} every export file
 //   POST /api/researcher/export-jobs          {"file", "study"?} (CSRF) -> 202 {"id", ...status}
 //   GET  /api/researcher/export-jobs/<id>     -> the job's status (export_jobs.hpp)

@@ -5,7 +5,8 @@
 // training block is a short Cleanup block at a fixed fast speed): the live
 // row appears and its steps grow, blocks.csv downloads through an export
 // job, and Figure 4 draws its points (pixels of the first series' colour on
-// the canvas; an empty plot has none).
+// the canvas; an empty plot has none); then the participant list withdraws
+// the participant, whose page stops with the withdrawal's message.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
@@ -160,6 +161,26 @@ test('a signed-in researcher sees a participant train live, downloads blocks.csv
       ['correct feedbacks', '3 (60.0%)'],
       ['wrong feedbacks', '1 (20.0%)'],
     ]);
+
+    // The participant list: the one participant, active, without a panel ID
+    // (a direct link); withdrawing them (a reason, then the confirmation)
+    // stops their page with the withdrawal's message and empties the list.
+    await researcher.waitForFunction(() => document.querySelectorAll('#participants tbody tr').length === 1, null,
+                                     { timeout: 15000 });
+    const listed = await researcher.locator('#participants tbody tr').first().innerText();
+    assert.match(listed, /active/);
+    assert.match(listed, /speed=(fast|slow)/);
+    await researcher.getByRole('button', { name: /^Withdraw participant / }).click();
+    assert.ok(await researcher.locator('#withdraw-dialog').evaluate((d) => d.open));
+    await researcher.getByLabel('Reason (kept, without any ID)').fill('asked by email');
+    await researcher.getByRole('button', { name: 'Withdraw and delete their data' }).click();
+    await researcher.waitForFunction(() => /withdrawn: \d+ rows deleted/.test(document.getElementById('withdraw-status').textContent),
+                                     null, { timeout: 15000 });
+    await participant.waitForFunction(() => /You have withdrawn from this study/.test(document.body.innerText), null,
+                                      { timeout: 15000 });
+    await researcher.waitForFunction(() => /^0 participant/.test(document.getElementById('participants-status').textContent),
+                                     null, { timeout: 15000 });
+    assert.equal(await researcher.locator('#participants tbody tr').count(), 0);
     assert.deepEqual(errors, []);
   } finally {
     await browser.close();

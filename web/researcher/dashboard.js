@@ -4,6 +4,7 @@
 import { fillTable } from './dom.js';
 import { fillDownloads } from './downloads.js';
 import { paperSections } from './paper_plots.js';
+import { refreshParticipants, startParticipants } from './participants.js';
 
 const statusLine = document.getElementById('dashboard-status');
 const select = document.getElementById('study-select');
@@ -102,7 +103,7 @@ document.getElementById('sign-out').addEventListener('click', async () => {
   window.location.assign('sign-in.html');
 });
 
-select.addEventListener('change', () => { lastPlotData = ''; refresh(); refreshPlots(); });
+select.addEventListener('change', () => { lastPlotData = ''; refresh(); refreshPlots(); refreshParticipants(); });
 
 getJson('../api/researcher/exports')
   .then((data) => fillDownloads(document.getElementById('downloads'), data.files, currentStudy))
@@ -110,5 +111,6 @@ getJson('../api/researcher/exports')
 
 await refresh();
 refreshPlots();
+startParticipants(currentStudy);
 setInterval(refresh, 2000);
 setInterval(refreshPlots, 5000);

@@ -1,14 +1,9 @@
 // Downloads through export jobs: start a job (POST, with the CSRF token),
 // poll its progress, then fetch the finished file and hand it to the browser.
 import { el } from './dom.js';
+import { csrfToken } from './session.js';
 
 const status = () => document.getElementById('download-status');
-
-async function csrfToken() {
-  const session = await fetch('../api/researcher/session', { credentials: 'same-origin' });
-  if (!session.ok) throw new Error('signed out');
-  return (await session.json()).csrf_token;
-}
 
 function saveBlob(blob, name) {
   const url = URL.createObjectURL(blob);

@@ -16,6 +16,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <map>
 #include <thread>
 
 namespace http = boost::beast::http;
@@ -151,6 +152,9 @@ TEST(DashboardApi, EveryDashboardRouteRefusesWithoutASession)
         {http::verb::get, "/api/researcher/plots"},
         {http::verb::get, "/api/researcher/plots?study=need-for-speed"},
         {http::verb::get, "/api/researcher/exports"},
+        {http::verb::get, "/api/researcher/participants"},
+        {http::verb::post, "/api/researcher/withdraw"},
+        {http::verb::post, "/api/researcher/unlink-ids"},
         {http::verb::post, "/api/researcher/export-jobs"},
         {http::verb::get, "/api/researcher/export-jobs/0123"},
         {http::verb::get, "/api/researcher/export-jobs/0123/file"},
@@ -312,4 +316,76 @@ TEST(DashboardApi, PlotDataAreTheRowsOfBlocksCsv)
     EXPECT_EQ(plots["likert"], nlohmann::json::array());
     EXPECT_EQ(http_request(server.port(), http::verb::get, "/api/researcher/plots?study=%zz", {{"Cookie", cookie}}).result(),
               http::status::bad_request);
+}
+
+TEST(DashboardApi, TheParticipantListShowsPanelIdsAndProlificsBulkLists)
+{
+    const auto dir = clicker::testing::temp_dir("dashboard");
+    const auto file = study_db(dir);
+    {
+        SQLite::Database db(file.string(), SQLite::OPEN_READWRITE);
+        db.exec("INSERT INTO external_ids (study, source, external_id, participant_id) VALUES "
+                "('need-for-speed', 'prolific', 'PID-DONE', 'p4-completed-00'), "
+                "('need-for-speed', 'prolific', 'PID-SCREENED', 'p5-screened-000'), "
+                "('need-for-speed', 'prolific', 'PID-GONE', 'p6-abandoned-00')");
+    }
+    ServerProcess server(file);
+    std::string csrf;
+    const Headers signed_in{{"Cookie", sign_in(server.port(), "alice", "a long enough password", csrf)}};
+    const auto res = http_request(server.port(), http::verb::get, "/api/researcher/participants", signed_in);
+    ASSERT_EQ(res.result(), http::status::ok) << res.body();
+    const auto list = nlohmann::json::parse(res.body());
+    EXPECT_EQ(list["total"], 6);
+    ASSERT_EQ(list["participants"].size(), 6U);
+    std::map<std::string, nlohmann::json> by_id;
+    for (const auto& p : list["participants"]) {
+        by_id[p["participant_id"]] = p;
+    }
+    EXPECT_EQ(by_id["p3-training-000"]["external_id"], "PROLIFICSECRET123");
+    EXPECT_EQ(by_id["p3-training-000"]["status"], "active");
+    EXPECT_TRUE(by_id["p1-started-0000"]["external_id"].is_null());
+    EXPECT_EQ(list["lists"]["approve"], nlohmann::json::array({"PID-DONE"}));
+    EXPECT_EQ(list["lists"]["screened_out"], nlohmann::json::array({"PID-SCREENED"}));
+    EXPECT_EQ(list["lists"]["return"], nlohmann::json::array({"PID-GONE"}));
+
+    const auto completed =
+        http_request(server.port(), http::verb::get, "/api/researcher/participants?status=completed", signed_in);
+    const auto only = nlohmann::json::parse(completed.body());
+    EXPECT_EQ(only["total"], 1);
+    EXPECT_EQ(only["participants"][0]["participant_id"], "p4-completed-00");
+    EXPECT_GT(only["participants"][0]["duration_s"].get<double>(), 0.0);
+
+    // Withdrawal needs the CSRF token, and says what is wrong with a request.
+    EXPECT_EQ(http_request(server.port(), http::verb::post, "/api/researcher/withdraw", signed_in,
+                           R"({"participant_id": "p4-completed-00"})")
+                  .result(),
+              http::status::forbidden);
+    Headers with_csrf = signed_in;
+    with_csrf.emplace_back("X-CSRF-Token", csrf);
+    const auto bad = http_request(server.port(), http::verb::post, "/api/researcher/withdraw", with_csrf, R"({"x": 1})");
+    EXPECT_EQ(bad.result(), http::status::bad_request);
+    EXPECT_NE(bad.body().find("exactly one"), std::string::npos) << bad.body();
+    const auto nobody = http_request(server.port(), http::verb::post, "/api/researcher/withdraw", with_csrf,
+                                     R"({"external_id": "PID-NOBODY"})");
+    EXPECT_EQ(nobody.result(), http::status::not_found) << nobody.body();
+    const auto done = http_request(server.port(), http::verb::post, "/api/researcher/withdraw", with_csrf,
+                                   R"({"external_id": "PID-DONE", "reason": "asked by email"})");
+    ASSERT_EQ(done.result(), http::status::ok) << done.body();
+    EXPECT_EQ(nlohmann::json::parse(done.body())["withdrawn"], "p4-completed-00");
+    const auto after = nlohmann::json::parse(
+        http_request(server.port(), http::verb::get, "/api/researcher/participants", signed_in).body());
+    EXPECT_EQ(after["total"], 5);
+    EXPECT_EQ(after["lists"]["approve"], nlohmann::json::array());
+    // Unlinking refuses while p1, p2 and p3 have not finished; forced, it removes every panel id.
+    const auto refused = http_request(server.port(), http::verb::post, "/api/researcher/unlink-ids", with_csrf,
+                                      R"({"study": "need-for-speed"})");
+    EXPECT_EQ(refused.result(), http::status::conflict) << refused.body();
+    const auto forced = http_request(server.port(), http::verb::post, "/api/researcher/unlink-ids", with_csrf,
+                                     R"({"study": "need-for-speed", "force": true})");
+    ASSERT_EQ(forced.result(), http::status::ok) << forced.body();
+    EXPECT_EQ(nlohmann::json::parse(forced.body())["removed"], 3);
+    const auto unlinked = nlohmann::json::parse(
+        http_request(server.port(), http::verb::get, "/api/researcher/participants", signed_in).body());
+    EXPECT_TRUE(unlinked["participants"][0]["external_id"].is_null());
+    EXPECT_EQ(unlinked["lists"]["return"], nlohmann::json::array());
 }
