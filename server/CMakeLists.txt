@@ -15,7 +15,8 @@ set(CLICKER_MIGRATIONS
   0009_sign_in_refusals.sql
   0010_tutorial_and_finish.sql
   0011_participant_devices.sql
-  0012_withdrawals.sql)
+  0012_withdrawals.sql
+  0013_preview.sql)
 list(TRANSFORM CLICKER_MIGRATIONS PREPEND ${PROJECT_SOURCE_DIR}/migrations/ OUTPUT_VARIABLE migration_files)
 set(embedded_migrations ${CMAKE_CURRENT_BINARY_DIR}/embedded_migrations.cpp)
 add_custom_command(

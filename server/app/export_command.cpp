@@ -50,6 +50,7 @@ int run_export(const cli::ParsedArgs& args)
     }
     exporting::ExportOptions options;
     options.study = args.get("study");
+    options.include_preview = args.has("include-preview");
     if (const auto studies = args.get("studies")) {
         add_study_targets(*studies, options);
     } else if (const auto root = find_resource_root(); root && std::filesystem::is_directory(*root / "studies")) {
@@ -73,7 +74,8 @@ int run_export(const cli::ParsedArgs& args)
             }
             std::cout << file.path.string() << ": " << file.rows << " rows\n";
         }
-        for (const auto& table : exporting::export_tables(*db, std::filesystem::path(*out) / "tables")) {
+        for (const auto& table :
+             exporting::export_tables(*db, std::filesystem::path(*out) / "tables", options.include_preview)) {
             std::cout << table.file.string() << ": " << table.rows << " rows\n";
         }
     } catch (const std::exception& e) {
@@ -98,6 +100,7 @@ Command export_command()
                              {"db", "FILE", "the SQLite file to read (opened read-only)"},
                              {"out", "DIR", "the folder to write the CSV files into (created)"},
                              {"study", "NAME", "only this study's rows in the analysis files (default: all)"},
+                             {"include-preview", "", "also the rows of researchers' preview participants (left out by default)"},
                              {"studies", "DIR",
                               "the folder of study folders, for the environments' true tasks (default: the "
                               "shipped studies/)"},

@@ -334,7 +334,10 @@ int serve(const cli::ParsedArgs& args)
     };
     const auto researcher_area = researcher::add_researcher_routes(
         context.routes, {context.db_file, context.web_root, &context.study, context.writer,
-                         [&context] { return net::health_report(context); }, context.path_prefix, std::move(rights)});
+                         [&context] { return net::health_report(context); }, context.path_prefix, std::move(rights),
+                         [engine = flow_engine.get()](int cell, flow::ReplyFn reply) {
+                             engine->start_preview(cell, std::move(reply));
+                         }});
     context.routes.set_fallback(web::static_site(context.web_root, context.study.recruitment.mturk));
 
     // Each training session runs on its own strand of the io_context.

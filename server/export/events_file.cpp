@@ -35,18 +35,18 @@ std::vector<ColumnSpec> event_columns()
     };
 }
 
-const char* events_sql()
+std::string events_sql(const std::string& match)
 {
     return "SELECT * FROM ("
            " SELECT e.participant_id, p.study, e.at_us, 'flow', e.event, e.phase_index, NULL, NULL, NULL, e.detail "
            " FROM flow_events e JOIN participants p ON p.participant_id = e.participant_id "
-           " WHERE ?1 IS NULL OR p.study = ?1 "
+           " WHERE " + match + " "
            " UNION ALL "
            " SELECT t.participant_id, p.study, x.started_us, 'training', 'pause_' || x.reason, t.phase_index, "
            "        x.session_id, x.step_index, x.duration_us, NULL "
            " FROM training_pauses x JOIN training_sessions t ON t.session_id = x.session_id "
            " JOIN participants p ON p.participant_id = t.participant_id "
-           " WHERE ?1 IS NULL OR p.study = ?1) "
+           " WHERE " + match + ") "
            "ORDER BY 1, 3, 4";
 }
 
@@ -56,10 +56,11 @@ std::size_t write_events(SQLite::Database& db, const ExportOptions& options, con
     if (!has_tables(db, {"participants", "flow_events", "training_sessions", "training_pauses"})) {
         return 0;
     }
-    SQLite::Statement total(db, std::string("SELECT COUNT(*) FROM (") + events_sql() + ")");
+    const std::string sql = events_sql(participant_match(db, options, "p"));
+    SQLite::Statement total(db, "SELECT COUNT(*) FROM (" + sql + ")");
     bind_study(total, options);
     ProgressCounter counter(progress, "events.csv", count_of(total));
-    SQLite::Statement rows(db, events_sql());
+    SQLite::Statement rows(db, sql);
     bind_study(rows, options);
     write_query_rows(rows, columns, "events.csv", csv, counter);
     return counter.finish();

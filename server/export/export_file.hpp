@@ -44,6 +44,8 @@ struct ExportOptions {
     std::map<std::pair<std::string, std::string>, std::string> target_tasks;
     // Need-for-speed Figure 6: a step is "fast" when its interval is below this.
     double fast_below_ms = 1250.0;
+    // Researchers' preview participants (migration 0013) are left out unless asked for.
+    bool include_preview = false;
 };
 
 // Progress of one file: rows written so far and the rows it will have.

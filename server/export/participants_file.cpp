@@ -121,7 +121,7 @@ std::size_t write_participants(SQLite::Database& db, const ExportOptions& option
     if (!has_tables(db, tables())) {
         return 0;
     }
-    SQLite::Statement total(db, "SELECT COUNT(*) FROM participants WHERE ?1 IS NULL OR study = ?1");
+    SQLite::Statement total(db, "SELECT COUNT(*) FROM participants p WHERE " + participant_match(db, options, "p"));
     bind_study(total, options);
     ProgressCounter counter(progress, "participants.csv", count_of(total));
     // A database from before migration 0011 (read-only here, so not
@@ -143,7 +143,7 @@ std::size_t write_participants(SQLite::Database& db, const ExportOptions& option
                                "d.max_touch_points, d.visibility_api, CASE WHEN d.requirements_checked = 1 THEN d.unmet END "
                                "FROM participants p LEFT JOIN consents c ON c.participant_id = p.participant_id "
                                "LEFT JOIN " + devices + " d ON d.participant_id = p.participant_id "
-                               "WHERE ?1 IS NULL OR p.study = ?1 ORDER BY p.participant_id");
+                               "WHERE " + participant_match(db, options, "p") + " ORDER BY p.participant_id");
     bind_study(rows, options);
     SQLite::Statement bonuses(db, "SELECT amount, currency, eligible FROM bonuses WHERE participant_id = ? "
                                   "ORDER BY rule_id");

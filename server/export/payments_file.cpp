@@ -47,7 +47,7 @@ std::size_t write_payments(SQLite::Database& db, const ExportOptions& options, c
         return 0;
     }
     const std::string from = " FROM external_ids x JOIN participants p ON p.participant_id = x.participant_id "
-                             " WHERE ?1 IS NULL OR x.study = ?1 ";
+                             " WHERE " + participant_match(db, options, "p") + " ";
     SQLite::Statement total(db, "SELECT COUNT(*)" + from);
     bind_study(total, options);
     ProgressCounter counter(progress, "payments.csv", count_of(total));

@@ -84,6 +84,18 @@ void bind_study(SQLite::Statement& query, const ExportOptions& options)
     }
 }
 
+std::string participant_match(SQLite::Database& db, const ExportOptions& options, const std::string& alias)
+{
+    std::string match = "(?1 IS NULL OR " + alias + ".study = ?1)";
+    if (!options.include_preview) {
+        SQLite::Statement column(db, "SELECT 1 FROM pragma_table_info('participants') WHERE name = 'preview_cell'");
+        if (column.executeStep()) {
+            match += " AND " + alias + ".preview_cell IS NULL";
+        }
+    }
+    return match;
+}
+
 std::size_t count_of(SQLite::Statement& query)
 {
     return query.executeStep() ? static_cast<std::size_t>(query.getColumn(0).getInt64()) : 0;

@@ -32,6 +32,11 @@ std::size_t write_query_rows(SQLite::Statement& rows, const std::vector<ColumnSp
 // ?1 of the file queries: the study name, or NULL for every study.
 void bind_study(SQLite::Statement& query, const ExportOptions& options);
 
+// The participants a file keeps, as SQL over the participants row `alias`:
+// ?1's study (bind_study), and no preview participant unless
+// options.include_preview (a database from before migration 0013 has none).
+[[nodiscard]] std::string participant_match(SQLite::Database& db, const ExportOptions& options, const std::string& alias);
+
 // The single integer a COUNT query returns (0 when none).
 [[nodiscard]] std::size_t count_of(SQLite::Statement& query);
 

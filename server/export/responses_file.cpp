@@ -41,7 +41,7 @@ std::size_t write_responses(SQLite::Database& db, const ExportOptions& options, 
     if (!has_tables(db, {"participants", "phase_results", "survey_responses"})) {
         return 0;
     }
-    const std::string where = "WHERE ?1 IS NULL OR p.study = ?1 ";
+    const std::string where = "WHERE " + participant_match(db, options, "p") + " ";
     SQLite::Statement total(db, std::string("SELECT COUNT(*)") + responses_from_sql() + where);
     bind_study(total, options);
     ProgressCounter counter(progress, "responses.csv", count_of(total));

@@ -82,12 +82,8 @@ void set_text(Cell& cell, const SQLite::Column& column)
 
 std::size_t total_steps(SQLite::Database& db, const ExportOptions& options)
 {
-    if (!options.study) {
-        SQLite::Statement q(db, "SELECT COUNT(*) FROM training_steps");
-        return count_of(q);
-    }
     SQLite::Statement q(db, "SELECT COUNT(*) FROM training_steps s JOIN training_sessions t USING (session_id) "
-                            "JOIN participants p USING (participant_id) WHERE p.study = ?1");
+                            "JOIN participants p USING (participant_id) WHERE " + participant_match(db, options, "p"));
     bind_study(q, options);
     return count_of(q);
 }

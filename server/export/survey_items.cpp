@@ -29,7 +29,7 @@ std::vector<SurveyItemColumn> survey_item_columns(SQLite::Database& db, const Ex
                                         "MIN(s.phase_index), GROUP_CONCAT(DISTINCT json_type(s.value)), "
                                         "GROUP_CONCAT(DISTINCT s.item_type), MIN(s.wording)") +
                                 responses_from_sql() +
-                                "WHERE ?1 IS NULL OR p.study = ?1 GROUP BY 1, 2 ORDER BY 3, 2");
+                                "WHERE " + participant_match(db, options, "p") + " GROUP BY 1, 2 ORDER BY 3, 2");
     bind_study(q, options);
     static const std::set<std::string> numbers{"integer", "real"};
     while (q.executeStep()) {

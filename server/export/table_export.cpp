@@ -31,6 +31,37 @@ bool withheld_table(const std::string& name)
     return name == "external_ids" || name.rfind("researcher", 0) == 0;
 }
 
+// The rows of a table that are not a preview participant's: by their
+// participant_id or the session_id of their training sessions. Empty: every
+// row (include_preview, a table of neither, or a database without previews).
+std::string without_preview(SQLite::Database& db, const std::string& table, bool include_preview)
+{
+    if (include_preview) {
+        return "";
+    }
+    SQLite::Statement has_preview(db, "SELECT 1 FROM pragma_table_info('participants') WHERE name = 'preview_cell'");
+    if (!has_preview.executeStep()) {
+        return "";
+    }
+    bool by_participant = false;
+    bool by_session = false;
+    SQLite::Statement info(db, "SELECT name FROM pragma_table_info(?)");
+    info.bind(1, table);
+    while (info.executeStep()) {
+        by_participant = by_participant || info.getColumn(0).getString() == "participant_id";
+        by_session = by_session || info.getColumn(0).getString() == "session_id";
+    }
+    const std::string previews = "SELECT participant_id FROM participants WHERE preview_cell IS NOT NULL";
+    if (by_participant) {
+        return " WHERE participant_id NOT IN (" + previews + ")";
+    }
+    if (by_session && db.tableExists("training_sessions")) {
+        return " WHERE session_id NOT IN (SELECT session_id FROM training_sessions WHERE participant_id IN (" +
+               previews + "))";
+    }
+    return "";
+}
+
 // Columns never exported raw: a participant's token is their cookie (a
 // credential), not data.
 bool withheld_column(const std::string& table, const std::string& column)
@@ -94,7 +125,8 @@ Cell cell_of(const SQLite::Column& column)
 
 } // namespace
 
-std::vector<ExportedTable> export_tables(const std::filesystem::path& db_file, const std::filesystem::path& out_dir)
+std::vector<ExportedTable> export_tables(const std::filesystem::path& db_file, const std::filesystem::path& out_dir,
+                                         bool include_preview)
 {
     auto db = storage::open_database(db_file, storage::Access::read_only);
     std::filesystem::create_directories(out_dir);
@@ -111,7 +143,8 @@ std::vector<ExportedTable> export_tables(const std::filesystem::path& db_file, c
         if (!out) {
             throw std::runtime_error("cannot write " + result.file.string());
         }
-        SQLite::Statement rows(*db, "SELECT " + select_list(*db, table) + " FROM " + quote_identifier(table) + order_clause(*db, table));
+        SQLite::Statement rows(*db, "SELECT " + select_list(*db, table) + " FROM " + quote_identifier(table) +
+                                        without_preview(*db, table, include_preview) + order_clause(*db, table));
         CsvWriter csv(out);
         std::vector<std::string> header;
         for (int i = 0; i < rows.getColumnCount(); ++i) {

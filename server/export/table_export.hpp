@@ -18,7 +18,9 @@ struct ExportedTable {
 // Writes <out_dir>/<table>.csv for every table, rows in primary-key order,
 // except external_ids (panel IDs: payments.csv only), the researcher tables
 // (password hashes, session tokens) and participants.token (a credential).
-// Throws std::runtime_error naming the file that failed.
-std::vector<ExportedTable> export_tables(const std::filesystem::path& db_file, const std::filesystem::path& out_dir);
+// Rows of preview participants (migration 0013) are left out unless
+// `include_preview`. Throws std::runtime_error naming the file that failed.
+std::vector<ExportedTable> export_tables(const std::filesystem::path& db_file, const std::filesystem::path& out_dir,
+                                         bool include_preview = false);
 
 } // namespace clicker::exporting

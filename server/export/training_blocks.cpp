@@ -85,7 +85,7 @@ std::vector<TrainingBlock> load_training_blocks(SQLite::Database& db, const Expo
                             "  AND r.phase_index = t.phase_index AND r.attempt = t.attempt "
                             "LEFT JOIN (SELECT session_id, offset_ms, MIN(rtt_us) FROM training_clock_samples "
                             "           GROUP BY session_id) c ON c.session_id = t.session_id "
-                            "WHERE ?1 IS NULL OR p.study = ?1 "
+                            "WHERE " + participant_match(db, options, "p") + " "
                             "ORDER BY t.participant_id, t.phase_index, t.attempt");
     bind_study(q, options);
     std::vector<TrainingBlock> blocks;

@@ -168,6 +168,9 @@ json FlowEngine::view_of(const Participant& p) const
            {"strings", study_.strings},
            {"status", to_string(p.status)},
            {"phase_count", p.cell >= 0 ? static_cast<int>(p.phases().size()) : 0}};
+    if (p.preview()) {
+        v["researcher_preview"] = true; // the page says so; nothing of it counts
+    }
     if (p.finished() && p.status != Status::completed) {
         v["phase"] = {{"index", p.current}, {"type", "outcome"}, {"outcome", outcome_view(p, outcome_name(p))}};
         return v;
@@ -180,7 +183,7 @@ json FlowEngine::view_of(const Participant& p) const
 
 void FlowEngine::count_in_fill(const Participant& p, int delta)
 {
-    const bool counted = p.status == Status::completed || p.status == Status::active;
+    const bool counted = (p.status == Status::completed || p.status == Status::active) && !p.preview();
     if (counted && p.cell >= 0 && p.cell < static_cast<int>(fill_.size())) {
         fill_[static_cast<std::size_t>(p.cell)] += delta;
     }
@@ -426,8 +429,19 @@ void FlowEngine::resume(const std::shared_ptr<Participant>& p, bool new_browser,
     });
 }
 
+void FlowEngine::start_preview(int cell, ReplyFn reply)
+{
+    if (cell < 0 || cell >= static_cast<int>(study_.cells.size())) {
+        reply({400, {{"error", "this study's cells are 0 to " + std::to_string(study_.cells.size() - 1)}}, ""});
+        return;
+    }
+    participants::Identity direct;
+    direct.source = "direct";
+    create(direct, "", std::move(reply), Lock(mutex_), true, cell);
+}
+
 void FlowEngine::create(const participants::Identity& id, const std::string& client, ReplyFn reply, Lock lock,
-                        bool start_paid)
+                        bool start_paid, int preview_cell)
 {
     if (registry_.unconsented() >= limits_.max_unconsented) {
         lock.unlock();
@@ -449,13 +463,15 @@ void FlowEngine::create(const participants::Identity& id, const std::string& cli
     p->session_ref = id.session_ref;
     p->return_to = id.return_to;
     p->seed = ids_->seed(); // below 2^63: a non-negative SQLite INTEGER
+    p->preview_cell = preview_cell;
     resolve(*p);
     p->last_active_us = clock_();
     registry_.add(p);
     Writes writes;
     rows::add(writes, rows::NewParticipant{p->id, p->token_digest, study_.name, p->source, p->seed, p->last_active_us,
-                                           p->external_id, p->study_ref, p->session_ref, p->return_to});
-    event(writes, p->id, p->last_active_us, "started", 0, {{"source", p->source}});
+                                           p->external_id, p->study_ref, p->session_ref, p->return_to, preview_cell});
+    event(writes, p->id, p->last_active_us, "started", 0,
+          p->preview() ? json{{"source", p->source}, {"preview_cell", preview_cell}} : json{{"source", p->source}});
     lock.unlock();
     commit(std::move(writes), [this, p, reply](bool ok) {
         Lock after_commit(mutex_);
@@ -592,7 +608,8 @@ void FlowEngine::submit_loaded(const std::shared_ptr<Participant>& p, int index,
     if (phase->type == "consent" && check.outcome == study::PhaseOutcome::next) {
         // Assignment happens once, here; resumes never change it.
         release_timed_out(writes);
-        next.cell = choose_cell(fill_, study_.design.balanced, p->seed);
+        // A preview runs the cell the researcher chose; balancing never sees it.
+        next.cell = p->preview() ? p->preview_cell : choose_cell(fill_, study_.design.balanced, p->seed);
         std::vector<study::StudyError> errors;
         const study::ResolvedFlow flow = study::resolve_flow(study_, study_.cells[static_cast<std::size_t>(next.cell)], p->seed, errors);
         next.flow = std::make_shared<const Participant::Phases>(flow.phases);

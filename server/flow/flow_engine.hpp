@@ -101,6 +101,12 @@ public:
     // 409 when it refused (unfinished participations and no force).
     void unlink_ids(withdrawal::UnlinkRequest request, ReplyFn reply);
 
+    // A signed-in researcher's preview of `cell` (0-based): a new participant
+    // on the real pages from consent on, always in that cell, flagged
+    // preview, never counted in the fill. The reply carries the cookie token
+    // like a start's; 400 for a cell the study does not have.
+    void start_preview(int cell, ReplyFn reply);
+
     // Participants counted per cell (completed + active, after releasing timed-out ones).
     [[nodiscard]] std::vector<int> cell_fill();
     // Participants held in memory now (the rest are only in the database).
@@ -133,7 +139,7 @@ private:
     void resume(const std::shared_ptr<Participant>& p, bool new_browser, ReplyFn reply);
     // `start_paid`: the address's start was taken already (to read the id from the database).
     void create(const participants::Identity& id, const std::string& client, ReplyFn reply, Lock lock,
-                bool start_paid);
+                bool start_paid, int preview_cell = -1);
     void submit_loaded(const std::shared_ptr<Participant>& p, int index, const nlohmann::json& body, ReplyFn reply,
                        Lock lock);
 

@@ -36,6 +36,7 @@ struct Participant {
     std::uint64_t seed = 0;
     Status status = Status::started;
     int cell = -1;
+    int preview_cell = -1; // >= 0: a researcher's preview of this cell (never counted, not exported)
     using Phases = std::vector<study::ResolvedPhase>;
     // The resolved flow (phase 0 only before assignment). Replaced whole,
     // never edited, and shared: every submit copies the participant, and the
@@ -51,6 +52,7 @@ struct Participant {
     std::map<std::pair<int, int>, study::PhaseOutcome> accepted; // (phase, attempt) -> outcome
     std::map<int, nlohmann::json> results;                        // phase -> stored result (last attempt)
     [[nodiscard]] const Phases& phases() const { return *flow; }
+    [[nodiscard]] bool preview() const { return preview_cell >= 0; }
     [[nodiscard]] bool finished() const { return status != Status::started && status != Status::active; }
 };
 

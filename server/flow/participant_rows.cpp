@@ -26,7 +26,7 @@ void bind_text(SQLite::Statement& st, int i, const std::string& v)
 void write(SQLite::Database& db, const NewParticipant& row)
 {
     SQLite::Statement st(db, "INSERT INTO participants (participant_id, token, study, source, seed, status, created_us, "
-                             "last_active_us) VALUES (?,?,?,?,?,'started',?,?)");
+                             "last_active_us, preview_cell) VALUES (?,?,?,?,?,'started',?,?,?)");
     st.bind(1, row.participant_id);
     st.bind(2, row.token_digest);
     st.bind(3, row.study);
@@ -34,6 +34,11 @@ void write(SQLite::Database& db, const NewParticipant& row)
     st.bind(5, static_cast<std::int64_t>(row.seed));
     st.bind(6, row.created_us);
     st.bind(7, row.created_us);
+    if (row.preview_cell >= 0) {
+        st.bind(8, row.preview_cell);
+    } else {
+        st.bind(8);
+    }
     st.exec();
     if (row.external_id.empty()) {
         return;
@@ -169,7 +174,7 @@ namespace {
 
 constexpr const char* participant_columns =
     "SELECT p.participant_id, p.token, p.source, p.seed, p.status, p.cell, p.current_phase, p.attempt, "
-    "p.last_active_us, e.external_id, e.study_ref, e.session_ref, e.return_to "
+    "p.last_active_us, e.external_id, e.study_ref, e.session_ref, e.return_to, p.preview_cell "
     "FROM participants p LEFT JOIN external_ids e ON e.participant_id = p.participant_id ";
 
 std::shared_ptr<Participant> participant_of(SQLite::Statement& q)
@@ -193,6 +198,7 @@ std::shared_ptr<Participant> participant_of(SQLite::Statement& q)
     p->study_ref = text(10);
     p->session_ref = text(11);
     p->return_to = text(12);
+    p->preview_cell = q.getColumn(13).isNull() ? -1 : q.getColumn(13).getInt();
     p->persisted = true;
     return p;
 }
@@ -256,7 +262,7 @@ std::vector<int> read_cell_fill(SQLite::Database& db, const std::string& study, 
 {
     std::vector<int> fill(cells, 0);
     SQLite::Statement q(db, "SELECT cell, COUNT(*) FROM participants WHERE study = ? AND cell IS NOT NULL AND "
-                            "status IN ('completed', 'active') GROUP BY cell");
+                            "status IN ('completed', 'active') AND preview_cell IS NULL GROUP BY cell");
     q.bind(1, study);
     while (q.executeStep()) {
         const int cell = q.getColumn(0).getInt();

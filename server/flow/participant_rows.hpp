@@ -37,6 +37,7 @@ struct NewParticipant {
     std::string study_ref;
     std::string session_ref;
     std::string return_to;
+    int preview_cell = -1; // >= 0: a researcher's preview of that cell
 };
 
 // participants: where the participant is now.

@@ -8,6 +8,7 @@ target_sources(clicker_server_core PRIVATE
   live_participants.cpp
   participant_list.cpp
   plot_data.cpp
+  preview_routes.cpp
   private_temp_dir.cpp
   protected_files.cpp
   request_auth.cpp

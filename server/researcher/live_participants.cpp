@@ -23,6 +23,7 @@ struct Candidate {
     std::string session_id; // the open block, if any
     std::string block_type;
     nlohmann::json block;
+    bool preview = false; // a researcher's preview (migration 0013)
 };
 
 nlohmann::json phase_of(const Candidate& c, const study::Study& served)
@@ -129,7 +130,7 @@ nlohmann::json live_participants(SQLite::Database& db, const study::Study& serve
                    "p.current_phase AND t.ended_us IS NULL "
                  : "";
     SQLite::Statement q(db, "SELECT p.participant_id, p.study, p.cell_label, p.cell, p.seed, p.current_phase, "
-                            "p.last_active_us, " +
+                            "p.last_active_us, p.preview_cell IS NOT NULL, " +
                                 std::string(training ? "t.session_id, t.phase_type, t.block " : "NULL, NULL, NULL ") +
                                 "FROM participants p " + open_block +
                                 "WHERE p.status IN ('started', 'active') ORDER BY p.created_us");
@@ -143,10 +144,11 @@ nlohmann::json live_participants(SQLite::Database& db, const study::Study& serve
         c.seed = static_cast<std::uint64_t>(q.getColumn(4).getInt64());
         c.phase_index = q.getColumn(5).getInt();
         c.last_active_us = q.getColumn(6).getInt64();
-        if (!q.getColumn(7).isNull()) {
-            c.session_id = q.getColumn(7).getString();
-            c.block_type = q.getColumn(8).getString();
-            c.block = nlohmann::json::parse(q.getColumn(9).getString(), nullptr, false);
+        c.preview = q.getColumn(7).getInt() != 0;
+        if (!q.getColumn(8).isNull()) {
+            c.session_id = q.getColumn(8).getString();
+            c.block_type = q.getColumn(9).getString();
+            c.block = nlohmann::json::parse(q.getColumn(10).getString(), nullptr, false);
             if (!c.block.is_object()) {
                 c.block = nlohmann::json::object();
             }
@@ -165,6 +167,7 @@ nlohmann::json live_participants(SQLite::Database& db, const study::Study& serve
         out.push_back({{"participant", c.participant_id.substr(0, 8)},
                        {"study", c.study},
                        {"condition", c.condition},
+                       {"preview", c.preview},
                        {"phase", phase_of(c, served)},
                        {"block", std::move(block)},
                        {"last_seen_us", last_seen}});

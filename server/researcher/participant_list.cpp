@@ -52,7 +52,7 @@ json participant_list(SQLite::Database& db, const std::string& study, const std:
     const bool devices = db.tableExists("participant_devices");
     SQLite::Statement rows(
         db, std::string("SELECT p.participant_id, x.source, x.external_id, p.status, p.cell_label, p.current_phase, "
-                        "p.created_us, p.finished_us, p.last_active_us, "
+                        "p.created_us, p.finished_us, p.last_active_us, p.preview_cell, "
                         "(SELECT COUNT(*) FROM survey_responses s WHERE s.participant_id = p.participant_id "
                         "  AND s.attention_check = 1), "
                         "(SELECT COUNT(*) FROM survey_responses s WHERE s.participant_id = p.participant_id "
@@ -77,17 +77,18 @@ json participant_list(SQLite::Database& db, const std::string& study, const std:
         while (screenings.executeStep()) {
             screened.push_back({{"kind", screenings.getColumn(0).getString()}, {"passed", screenings.getColumn(1).getInt() == 1}});
         }
-        json unmet = rows.getColumn(11).isNull() ? json::array() : json::parse(rows.getColumn(11).getString(), nullptr, false);
+        json unmet = rows.getColumn(12).isNull() ? json::array() : json::parse(rows.getColumn(12).getString(), nullptr, false);
         out["participants"].push_back({{"participant_id", id},
                                        {"source", text_or_null(rows.getColumn(1))},
                                        {"external_id", text_or_null(rows.getColumn(2))},
                                        {"status", rows.getColumn(3).getString()},
                                        {"condition", text_or_null(rows.getColumn(4))},
+                                       {"preview", !rows.getColumn(9).isNull()},
                                        {"phase", rows.getColumn(5).getInt()},
                                        {"created_us", created},
                                        {"finished_us", finished ? json(rows.getColumn(7).getInt64()) : json(nullptr)},
                                        {"duration_s", static_cast<double>(until - created) / 1e6},
-                                       {"attention", {{"asked", rows.getColumn(9).getInt()}, {"passed", rows.getColumn(10).getInt()}}},
+                                       {"attention", {{"asked", rows.getColumn(10).getInt()}, {"passed", rows.getColumn(11).getInt()}}},
                                        {"screenings", screened},
                                        {"requirements_unmet", unmet.is_array() ? unmet : json::array()}});
     }

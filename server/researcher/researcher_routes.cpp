@@ -330,6 +330,7 @@ std::shared_ptr<ResearcherArea> add_researcher_routes(web::RouteTable& routes, c
                           })});
     add_dashboard_routes(routes, area);
     add_withdrawal_routes(routes, area, setup.rights);
+    add_preview_route(routes, area, setup.start_preview);
     routes.add(web::Route{http::verb::get, "/api/researcher/export/", true, guarded(area, download)});
     // Any other /api/researcher/ path: 401 without a session, 404 with one.
     for (const auto verb : {http::verb::get, http::verb::post}) {

@@ -6,12 +6,14 @@
 //   the dashboard's API (dashboard_routes.hpp: snapshot, plots, export jobs)
 //   GET  /api/researcher/export/<file>.csv[?study=NAME] -> a CSV download
 //   POST /api/researcher/withdraw, /unlink-ids (withdrawal_routes.hpp)
+//   POST /api/researcher/preview    {"cell"} -> a preview participant's cookie (preview_routes.hpp)
 //   GET  /researcher/...            the area's pages (sign-in page public)
 //   GET  /vendor/...                the plotting library (public, no data)
 // Every route but sign-in, the sign-in page and /vendor/ answers 401 without
 // a valid session; state-changing routes answer 403 without the CSRF token.
 
 #include "server/http/route_table.hpp"
+#include "server/researcher/preview_routes.hpp"
 #include "server/researcher/withdrawal_routes.hpp"
 
 #include <nlohmann/json.hpp>
@@ -38,6 +40,7 @@ struct ResearcherSetup {
     std::function<nlohmann::json()> health_report; // GET /api/researcher/health (net/health.hpp)
     std::string cookie_path = "/";                 // the server's path prefix (serve --path-prefix)
     ParticipantRights rights;                      // withdrawal and unlinking (withdrawal_routes.hpp)
+    StartPreview start_preview;                    // POST /api/researcher/preview (preview_routes.hpp)
 };
 
 struct ResearcherArea;

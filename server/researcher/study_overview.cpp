@@ -82,7 +82,8 @@ nlohmann::json study_overviews(SQLite::Database& db, const study::Study& served)
                                               : "0";
     SQLite::Statement q(db, "SELECT p.study, p.status, "
                             "  EXISTS (SELECT 1 FROM consents c WHERE c.participant_id = p.participant_id AND c.agreed = 1), " +
-                                running + ", " + began + ", p.cell, p.cell_label FROM participants p");
+                                running + ", " + began + ", p.cell, p.cell_label FROM participants p "
+                                "WHERE p.preview_cell IS NULL"); // previews count nowhere
     while (q.executeStep()) {
         StudyCounts& s = by_study[q.getColumn(0).getString()];
         const std::string status = q.getColumn(1).getString();

@@ -6,7 +6,8 @@
 // row appears and its steps grow, blocks.csv downloads through an export
 // job, and Figure 4 draws its points (pixels of the first series' colour on
 // the canvas; an empty plot has none); then the participant list withdraws
-// the participant, whose page stops with the withdrawal's message.
+// the participant, whose page stops with the withdrawal's message, and a
+// preview of a cell opens the participant pages flagged as a preview.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
@@ -181,6 +182,18 @@ test('a signed-in researcher sees a participant train live, downloads blocks.csv
     await researcher.waitForFunction(() => /^0 participant/.test(document.getElementById('participants-status').textContent),
                                      null, { timeout: 15000 });
     assert.equal(await researcher.locator('#participants tbody tr').count(), 0);
+
+    // A preview of the second cell: the link opens the participant pages in a
+    // new tab, on the consent page, with the preview banner; the list marks it.
+    await researcher.getByLabel('Preview a cell of the served study').selectOption('1');
+    await researcher.getByRole('button', { name: 'Start a preview' }).click();
+    const link = researcher.getByRole('link', { name: 'open the participant pages' });
+    await link.waitFor({ timeout: 15000 });
+    const [tab] = await Promise.all([researcher.context().waitForEvent('page'), link.click()]);
+    await tab.waitForSelector('body[data-phase="consent"]', { timeout: 15000 });
+    assert.ok(await tab.locator('#preview-banner').isVisible());
+    await researcher.waitForFunction(() => /\(preview\)/.test(document.querySelector('#participants tbody')?.innerText ?? ''),
+                                     null, { timeout: 15000 });
     assert.deepEqual(errors, []);
   } finally {
     await browser.close();

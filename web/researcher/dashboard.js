@@ -5,6 +5,7 @@ import { fillTable } from './dom.js';
 import { fillDownloads } from './downloads.js';
 import { paperSections } from './paper_plots.js';
 import { refreshParticipants, startParticipants } from './participants.js';
+import { showPreviewCells } from './preview.js';
 
 const statusLine = document.getElementById('dashboard-status');
 const select = document.getElementById('study-select');
@@ -49,11 +50,12 @@ function showSnapshot(data) {
   fillTable(document.getElementById('states'), data.studies, (s) => [s.study, ...stateOrder.map((k) => s.states[k])]);
   const study = data.studies.find((s) => s.study === currentStudy()) ?? { cells: [], funnel: [] };
   fillTable(document.getElementById('cells'), study.cells, (c) => [c.cell, c.label, c.fill, c.assigned]);
+  showPreviewCells(data.studies.find((s) => s.study === served)?.cells ?? []);
   const started = study.funnel[0]?.count ?? 0;
   fillTable(document.getElementById('funnel'), study.funnel, (f) => [stageNames[f.stage] ?? f.stage, f.count,
     started ? `${Math.round((100 * f.count) / started)}%` : '–']);
   fillTable(document.getElementById('live'), data.live, (p) => [
-    p.participant, p.condition || '–',
+    p.preview ? `${p.participant} (preview)` : p.participant, p.condition || '–',
     p.phase.type ? `${p.phase.index}: ${p.phase.type} (${p.phase.id})` : `${p.phase.index}`,
     p.block ? `${p.block.type}: ${p.block.environment}` : '–',
     p.block ? p.block.steps : '–',

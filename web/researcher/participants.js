@@ -37,7 +37,8 @@ function row(p) {
     reasonInput.value = '';
     dialog.showModal();
   });
-  const cells = [el('code', {}, p.participant_id), p.external_id ?? '–', p.status, p.condition ?? '–',
+  const id = p.preview ? [el('code', {}, p.participant_id), ' (preview)'] : [el('code', {}, p.participant_id)];
+  const cells = [el('span', {}, ...id), p.external_id ?? '–', p.status, p.condition ?? '–',
     duration(p.duration_s), attention(p.attention), screening(p), button];
   return el('tr', {}, ...cells.map((c) => el('td', {}, c)));
 }

@@ -87,6 +87,8 @@ export class Shell {
 
   show(view) {
     this.useStudy(view);
+    // A researcher's preview (POST /api/researcher/preview) says so on every page.
+    document.getElementById('preview-banner').hidden = !view.researcher_preview;
     const phase = view.phase;
     if (!phase) return this.showMessage('no-phase', this.t('no_participant'));
     const key = `${phase.index}:${phase.type}:${phase.attempt ?? 0}`;
