@@ -185,7 +185,7 @@ nlohmann::json likert_distributions(SQLite::Database& db, const study::Study& se
     SQLite::Statement q(db, "SELECT r.item_id, COALESCE(p.cell_label, ''), r.value, MAX(r.wording), COUNT(*) "
                             "FROM survey_responses r JOIN participants p USING (participant_id) "
                             "WHERE r.item_type = 'likert' AND r.attention_check = 0 AND r.value IS NOT NULL "
-                            "AND p.study = ? GROUP BY r.item_id, p.cell_label, r.value");
+                            "AND p.study = ? AND p.preview_cell IS NULL GROUP BY r.item_id, p.cell_label, r.value");
     q.bind(1, study_name);
     while (q.executeStep()) {
         const std::string item = q.getColumn(0).getString();
@@ -264,7 +264,7 @@ nlohmann::json strategy_switches(SQLite::Database& db, const std::string& study_
     {
         SQLite::Statement q(db, "SELECT t.session_id, COALESCE(p.cell_label, '') FROM training_sessions t "
                                 "JOIN participants p USING (participant_id) "
-                                "WHERE p.study = ? AND t.phase_type = 'training' ORDER BY t.session_id");
+                                "WHERE p.study = ? AND p.preview_cell IS NULL AND t.phase_type = 'training' ORDER BY t.session_id");
         q.bind(1, study_name);
         while (q.executeStep()) {
             blocks.emplace_back(q.getColumn(0).getString(), q.getColumn(1).getString());
@@ -307,7 +307,7 @@ nlohmann::json assignment_counts(SQLite::Database& db, const std::string& study_
             "  (SELECT COUNT(*) FROM training_feedback f WHERE f.session_id = t.session_id AND f.correct = 0) + "
             "  (SELECT COUNT(*) FROM training_suggestions g WHERE g.session_id = t.session_id AND g.correct = 0) "
             "FROM training_sessions t JOIN participants p USING (participant_id) "
-            "WHERE p.study = ? AND t.phase_type = 'training'");
+            "WHERE p.study = ? AND p.preview_cell IS NULL AND t.phase_type = 'training'");
     q.bind(1, study_name);
     std::map<std::pair<std::string, std::string>, std::array<std::int64_t, 4>> sums;
     while (q.executeStep()) {
