@@ -20,15 +20,24 @@ function(clicker_test_executable)
     CLICKER_FIXTURES_DIR="${CLICKER_FIXTURES_DIR}"
     CLICKER_SHARED_FIXTURES_DIR="${CLICKER_SHARED_FIXTURES_DIR}"
     CLICKER_BINARY="$<TARGET_FILE:clicker>")
-  target_precompile_headers(${T_NAME} PRIVATE
-    <gtest/gtest.h> <nlohmann/json.hpp> <Eigen/Dense>
-    <algorithm> <filesystem> <functional> <map> <memory> <optional> <string> <vector>)
-  if(T_SERVER)
-    # Server tests include Beast/Asio, spdlog and SQLiteCpp in most files:
-    # parsed once here, not once per file (each parse took 10-20 s).
+  # The server test executables share one precompiled header (the first
+  # one's): the same headers, definitions and flags, built once per build
+  # tree instead of once per executable (about 20 s each).
+  get_property(server_pch GLOBAL PROPERTY CLICKER_SERVER_TEST_PCH)
+  if(T_SERVER AND server_pch)
+    target_precompile_headers(${T_NAME} REUSE_FROM ${server_pch})
+  else()
     target_precompile_headers(${T_NAME} PRIVATE
-      <boost/asio.hpp> <boost/beast/core.hpp> <boost/beast/http.hpp> <boost/beast/websocket.hpp>
-      <spdlog/spdlog.h> <SQLiteCpp/Database.h> <SQLiteCpp/Statement.h> <chrono> <mutex> <string_view>)
+      <gtest/gtest.h> <nlohmann/json.hpp> <Eigen/Dense>
+      <algorithm> <filesystem> <functional> <map> <memory> <optional> <string> <vector>)
+    if(T_SERVER)
+      # Server tests include Beast/Asio, spdlog and SQLiteCpp in most files:
+      # parsed once here, not once per file (each parse took 10-20 s).
+      target_precompile_headers(${T_NAME} PRIVATE
+        <boost/asio.hpp> <boost/beast/core.hpp> <boost/beast/http.hpp> <boost/beast/websocket.hpp>
+        <spdlog/spdlog.h> <SQLiteCpp/Database.h> <SQLiteCpp/Statement.h> <chrono> <mutex> <string_view>)
+      set_property(GLOBAL PROPERTY CLICKER_SERVER_TEST_PCH ${T_NAME})
+    endif()
   endif()
   # COST: a clean clone has no CTest timings yet, and CTest then starts tests
   # in the order they were added; the slow suites (real processes, real

@@ -6,10 +6,15 @@
 # runs); a crash, a sanitizer report or a failed property leaves its input in
 # build-fuzz/findings/<target>/ and makes the script exit 1. scripts/test.sh
 # runs it for a bounded time; docs/SECURITY.md records what it found.
-# Usage: scripts/fuzz.sh [SECONDS] [TARGET...]
+# Usage: scripts/fuzz.sh [SECONDS] [TARGET...]   or   scripts/fuzz.sh --build-only
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
+build_only=0
+if [ "${1:-}" = --build-only ]; then
+  build_only=1
+  shift
+fi
 seconds=${1:-300}
 shift || true
 all=(fuzz_client_message fuzz_query_string fuzz_cookie fuzz_static_path fuzz_rich_text fuzz_study)
@@ -19,6 +24,7 @@ targets=("$@")
 # A unity build, as the presets: the study loader library is ~40 server files.
 cmake -S tests/fuzz -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_UNITY_BUILD=ON >/dev/null
 cmake --build build-fuzz -j "$(nproc)" --target "${targets[@]}"
+[ "$build_only" = 0 ] || exit 0
 
 mkdir -p build-fuzz/logs
 status=0

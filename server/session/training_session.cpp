@@ -783,6 +783,9 @@ void TrainingSession::report_end(const flow::TrainingOutcome& outcome, int tries
     services_.gateway->training_finished(assignment_, outcome, [self = shared_from_this(), outcome, tries](bool ok) {
         auto scheduler = self->scheduler_;
         scheduler->post([self, outcome, tries, ok] {
+            if (self->state_ == State::withdrawn) {
+                return; // withdrawn while the outcome was being stored: nothing more to say
+            }
             if (ok || tries + 1 >= max_end_reports) {
                 return self->finish_end(ok);
             }
