@@ -191,8 +191,8 @@ void FlowEngine::count_in_fill(const Participant& p, int delta)
 
 void FlowEngine::replace(Participant& p, Participant next)
 {
-    if (p.withdrawn) {
-        return; // its rows are deleted, or about to be: nothing to count or index
+    if (withdrawn_.count(p.id) > 0) {
+        return; // being withdrawn: its rows are about to go, nothing to count or index
     }
     count_in_fill(p, -1);
     p = std::move(next);
@@ -437,6 +437,7 @@ void FlowEngine::start_preview(int cell, ReplyFn reply)
     }
     participants::Identity direct;
     direct.source = "direct";
+    // A signed-in researcher, not a stranger's start: no address budget to pay (start_paid).
     create(direct, "", std::move(reply), Lock(mutex_), true, cell);
 }
 

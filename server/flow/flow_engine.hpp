@@ -140,6 +140,11 @@ private:
     // `start_paid`: the address's start was taken already (to read the id from the database).
     void create(const participants::Identity& id, const std::string& client, ReplyFn reply, Lock lock,
                 bool start_paid, int preview_cell = -1);
+    // The steps of withdraw after the lookup (flow_withdrawal.cpp).
+    void forget_and_stop(withdrawal::Found who, std::string reason, std::string by, const EndLiveTraining& end_live,
+                         ReplyFn reply);
+    void erase_withdrawn(withdrawal::Found who, std::shared_ptr<Participant> held, std::string reason, std::string by,
+                         ReplyFn reply);
     void submit_loaded(const std::shared_ptr<Participant>& p, int index, const nlohmann::json& body, ReplyFn reply,
                        Lock lock);
 
@@ -152,7 +157,7 @@ private:
     ParticipantRegistry registry_;
     StartLimiter starts_;
     std::vector<int> fill_; // per cell: completed + active participants, in memory or not
-    std::set<std::string> withdrawn_; // ids being or having been withdrawn: never loaded again
+    std::set<std::string> withdrawn_; // ids being withdrawn (flow_withdrawal.cpp): not loaded, not counted
 };
 
 } // namespace clicker::flow

@@ -1,7 +1,9 @@
 // FlowEngine's withdrawal and unlinking (flow_engine.hpp). Both run their
 // SQL as writer jobs, so they are ordered with every other write: whatever
 // the participant's page had queued before the withdrawal is stored, and
-// then deleted with the rest.
+// then deleted with the rest. A withdrawal is three steps: find the
+// participant (a job), forget them here and stop their live training, then
+// delete (a job).
 #include "server/flow/flow_engine.hpp"
 
 #include "server/storage/writer.hpp"
@@ -24,7 +26,7 @@ void FlowEngine::withdraw(withdrawal::WithdrawalRequest request, std::string wit
     find.apply = [found, problem, target = request.target](SQLite::Database& db) {
         *found = withdrawal::find_participant(db, target, *problem);
     };
-    find.done = [this, found, problem, request = std::move(request), by = std::move(withdrawn_by),
+    find.done = [this, found, problem, reason = std::move(request.reason), by = std::move(withdrawn_by),
                  end_live = std::move(end_live), reply](bool ok, const std::string& error) mutable {
         if (!ok) {
             spdlog::warn("withdrawal: the participant could not be looked up: {}", error);
@@ -33,67 +35,80 @@ void FlowEngine::withdraw(withdrawal::WithdrawalRequest request, std::string wit
         if (!*found) {
             return reply({404, {{"error", *problem}}, ""});
         }
-        const std::string id = (*found)->participant_id;
-        std::shared_ptr<Participant> held;
-        {
-            std::lock_guard lock(mutex_);
-            withdrawn_.insert(id);
-            if (auto p = registry_.by_id(id)) {
-                count_in_fill(*p, -1);
-                p->withdrawn = true;
-                registry_.remove(*p);
-                held = std::move(p);
-            }
-        }
-        // The live session stops (and stops writing) before the delete is queued.
-        end_live(id, [this, found, held, request = std::move(request), by = std::move(by), reply] {
-            auto deleted = std::make_shared<std::size_t>(0);
-            auto erased = std::make_shared<std::optional<withdrawal::Found>>();
-            storage::WriteJob erase;
-            erase.apply = [deleted, erased, who = **found, reason = request.reason, by, now = clock_()](SQLite::Database& db) {
-                // Read again: the status may have changed since the lookup.
-                std::string missing;
-                withdrawal::Target again;
-                again.participant_id = who.participant_id;
-                *erased = withdrawal::find_participant(db, again, missing);
-                if (*erased) {
-                    *deleted = withdrawal::erase_participant(db, **erased, reason, by, now);
-                }
-            };
-            erase.done = [this, found, held, deleted, erased, reply](bool stored, const std::string& why) {
-                std::unique_lock lock(mutex_);
-                const withdrawal::Found& who = **found;
-                if (!stored) {
-                    // Nothing was deleted: the participant may come back as they were.
-                    withdrawn_.erase(who.participant_id);
-                    if (held) {
-                        held->withdrawn = false;
-                        count_in_fill(*held, +1);
-                        registry_.add(held);
-                    }
-                    lock.unlock();
-                    spdlog::error("withdrawal of participant {} failed: {}", who.participant_id, why);
-                    return reply({503, {{"error", "the delete failed (" + why + "); nothing was deleted; try again"}}, ""});
-                }
-                if (!held && *erased && (*erased)->study == study_.name) {
-                    const auto status = parse_status((*erased)->status);
-                    Participant gone;
-                    gone.cell = (*erased)->cell;
-                    gone.status = status.value_or(Status::started);
-                    count_in_fill(gone, -1);
-                }
-                lock.unlock();
-                spdlog::info("participant {} withdrawn from {}: {} rows deleted", who.participant_id, who.study, *deleted);
-                reply({200, {{"withdrawn", who.participant_id}, {"study", who.study}, {"rows_deleted", *deleted}}, ""});
-            };
-            const auto refused = erase.done;
-            if (!writer_.submit(std::move(erase))) {
-                refused(false, "the write queue is full");
-            }
-        });
+        forget_and_stop(**found, std::move(reason), std::move(by), end_live, std::move(reply));
     };
     if (!writer_.submit(std::move(find))) {
         reply({503, {{"error", "the server is too busy to look the participant up; try again"}}, ""});
+    }
+}
+
+void FlowEngine::forget_and_stop(withdrawal::Found who, std::string reason, std::string by,
+                                 const EndLiveTraining& end_live, ReplyFn reply)
+{
+    std::shared_ptr<Participant> held;
+    {
+        std::lock_guard lock(mutex_);
+        // From now on no load brings them back, and a completion still holding them changes nothing (replace).
+        withdrawn_.insert(who.participant_id);
+        if (auto p = registry_.by_id(who.participant_id)) {
+            count_in_fill(*p, -1);
+            registry_.remove(*p);
+            held = std::move(p);
+        }
+    }
+    // The live session stops (and stops writing) before the delete is queued.
+    const std::string id = who.participant_id;
+    end_live(id, [this, who = std::move(who), held, reason = std::move(reason), by = std::move(by),
+                  reply = std::move(reply)]() mutable {
+        erase_withdrawn(std::move(who), std::move(held), std::move(reason), std::move(by), std::move(reply));
+    });
+}
+
+void FlowEngine::erase_withdrawn(withdrawal::Found who, std::shared_ptr<Participant> held, std::string reason,
+                                 std::string by, ReplyFn reply)
+{
+    auto deleted = std::make_shared<std::size_t>(0);
+    auto erased = std::make_shared<std::optional<withdrawal::Found>>();
+    storage::WriteJob erase;
+    erase.apply = [deleted, erased, id = who.participant_id, reason = std::move(reason), by = std::move(by),
+                   now = clock_()](SQLite::Database& db) {
+        // Read again: the status may have changed since the lookup.
+        std::string missing;
+        withdrawal::Target again;
+        again.participant_id = id;
+        *erased = withdrawal::find_participant(db, again, missing);
+        if (*erased) {
+            *deleted = withdrawal::erase_participant(db, **erased, reason, by, now);
+        }
+    };
+    erase.done = [this, who, held, deleted, erased, reply](bool stored, const std::string& why) {
+        std::unique_lock lock(mutex_);
+        // Every job queued before the delete has completed by now (the writer
+        // keeps their order), so the id need not be held any longer: a later
+        // load finds nothing, or, if the delete failed, the participant as they were.
+        withdrawn_.erase(who.participant_id);
+        if (!stored) {
+            if (held) {
+                count_in_fill(*held, +1);
+                registry_.add(held);
+            }
+            lock.unlock();
+            spdlog::error("withdrawal of participant {} failed: {}", who.participant_id, why);
+            return reply({503, {{"error", "the delete failed (" + why + "); nothing was deleted; try again"}}, ""});
+        }
+        if (!held && *erased && (*erased)->study == study_.name) {
+            Participant gone;
+            gone.cell = (*erased)->cell;
+            gone.status = parse_status((*erased)->status).value_or(Status::started);
+            count_in_fill(gone, -1);
+        }
+        lock.unlock();
+        spdlog::info("participant {} withdrawn from {}: {} rows deleted", who.participant_id, who.study, *deleted);
+        reply({200, {{"withdrawn", who.participant_id}, {"study", who.study}, {"rows_deleted", *deleted}}, ""});
+    };
+    const auto refused = erase.done;
+    if (!writer_.submit(std::move(erase))) {
+        refused(false, "the write queue is full");
     }
 }
 
@@ -120,7 +135,7 @@ void FlowEngine::unlink_ids(withdrawal::UnlinkRequest request, ReplyFn reply)
             std::lock_guard lock(mutex_);
             for (const auto& id : report->participant_ids) {
                 if (auto p = registry_.by_id(id)) {
-                    registry_.remove(*p);
+                    registry_.remove(*p); // its panel-id index entry goes with it
                     p->external_id.clear();
                     p->study_ref.clear();
                     p->session_ref.clear();

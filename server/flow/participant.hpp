@@ -47,7 +47,6 @@ struct Participant {
     std::int64_t last_active_us = 0;
     bool persisted = false;   // its first row committed
     bool busy = false;        // a write for it is in flight
-    bool withdrawn = false;   // forgotten by the engine; a completion still holding it changes nothing
     std::vector<std::function<void()>> waiting; // starts that wait for the first commit
     std::map<std::pair<int, int>, study::PhaseOutcome> accepted; // (phase, attempt) -> outcome
     std::map<int, nlohmann::json> results;                        // phase -> stored result (last attempt)
