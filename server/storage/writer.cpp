@@ -5,6 +5,7 @@
 
 #include <SQLiteCpp/Database.h>
 #include <SQLiteCpp/Transaction.h>
+#include <spdlog/spdlog.h>
 #include <sqlite3.h>
 
 #include <algorithm>
@@ -121,13 +122,15 @@ void Writer::commit_open_transaction()
         db_->exec("COMMIT");
         std::lock_guard lock(mutex_);
         ++stats_.transactions;
-    } catch (const std::exception&) {
+    } catch (const std::exception& e) {
         try {
             db_->exec("ROLLBACK");
         } catch (const std::exception&) {
         }
-        // The completions have run already: the loss must show in the stats
-        // and in healthy(), for good.
+        // The completions have run already: the loss must show in the log,
+        // in the stats and in healthy(), for good. (A full disk shows here
+        // first; the rows written after it then fail their foreign keys.)
+        spdlog::error("the database refused to commit {} writes, which are lost: {}", jobs, e.what());
         std::lock_guard lock(mutex_);
         commit_failed_ = true;
         const std::size_t lost = std::min(jobs, stats_.committed_jobs);

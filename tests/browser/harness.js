@@ -1,15 +1,30 @@
 // Shared pieces of the browser tests: start `clicker serve` on an ephemeral
 // port with a fresh database, launch Debian's chromium, export CSV.
 import { spawn, execFileSync } from 'node:child_process';
-import { mkdtempSync, readFileSync } from 'node:fs';
+import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { chromium } from 'playwright-core';
 
 export const clickerBinary = process.env.CLICKER_BINARY;
 
+// Every folder made here is removed when the test file ends passed, and kept
+// (its path printed) when it failed, for inspection.
+const madeDirs = [];
+process.on('exit', (code) => {
+  for (const dir of madeDirs) {
+    if (code === 0) {
+      rmSync(dir, { recursive: true, force: true });
+    } else {
+      console.error(`kept for inspection: ${dir}`);
+    }
+  }
+});
+
 export function freshDir(tag) {
-  return mkdtempSync(join(tmpdir(), `clicker-browser-${tag}-`));
+  const dir = mkdtempSync(join(tmpdir(), `clicker-browser-${tag}-`));
+  madeDirs.push(dir);
+  return dir;
 }
 
 // Resolves to { url, db, stop } once the server prints its address.

@@ -7,7 +7,7 @@ target_link_libraries(clicker_test_support
   PRIVATE clicker::warnings)
 target_compile_definitions(clicker_test_support PRIVATE CLICKER_BINARY="$<TARGET_FILE:clicker>"
                                                    CLICKER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_include_directories(clicker_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(clicker_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 
 clicker_test_executable(NAME integration_tests SERVER COST 4 LIBS clicker_test_support SQLiteCpp LABELS integration)
 add_dependencies(integration_tests clicker)

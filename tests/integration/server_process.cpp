@@ -1,5 +1,7 @@
 #include "server_process.hpp"
 
+#include "support/temp_dir.hpp"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -67,11 +69,9 @@ std::filesystem::path temp_dir(const std::string& tag)
 {
     // Outside a test (SetUpTestSuite) there is no test name; the tag and pid suffice.
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    auto dir = std::filesystem::temp_directory_path() /
-               ("clicker-it-" + tag + "-" + std::to_string(::getpid()) + "-" + (info ? info->name() : "suite"));
-    std::filesystem::remove_all(dir);
-    std::filesystem::create_directories(dir);
-    return dir;
+    return make_test_folder(std::filesystem::temp_directory_path() /
+                            ("clicker-it-" + tag + "-" + std::to_string(::getpid()) + "-" +
+                             (info ? info->name() : "suite")));
 }
 
 std::string clicker_binary()

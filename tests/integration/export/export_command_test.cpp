@@ -3,6 +3,7 @@
 #include "csv_table.hpp"
 #include "export_fixture.hpp"
 #include "server_process.hpp"
+#include "support/temp_dir.hpp"
 
 #include <SQLiteCpp/Database.h>
 
@@ -14,10 +15,8 @@ namespace {
 
 std::filesystem::path fresh_dir(const std::string& name)
 {
-    auto dir = std::filesystem::temp_directory_path() / ("clicker-export-cmd-" + std::to_string(::getpid()) + "-" + name);
-    std::filesystem::remove_all(dir);
-    std::filesystem::create_directories(dir);
-    return dir;
+    return clicker::testing::make_test_folder(std::filesystem::temp_directory_path() /
+                                              ("clicker-export-cmd-" + std::to_string(::getpid()) + "-" + name));
 }
 
 // The fixture with its "nfs" study renamed to the shipped need-for-speed, so
