@@ -151,7 +151,7 @@ json FlowEngine::refusal_view(const Participant& p, const std::string& outcome) 
 
 json FlowEngine::phase_view(const Participant& p, const study::ResolvedPhase& phase) const
 {
-    json v{{"index", phase.index}, {"type", phase.type}, {"id", phase.id}, {"params", phase.params}, {"attempt", p.attempt}};
+    json v{{"index", phase.index}, {"type", phase.type}, {"id", phase.id}, {"params", phase.params()}, {"attempt", p.attempt}};
     // Any phase may open with a text ("intro"); its kind renders the rest.
     json& params = v["params"];
     if (params.contains("intro") && params["intro"].is_string()) {
@@ -267,18 +267,21 @@ void FlowEngine::advance(Participant& p, study::PhaseOutcome outcome, Writes& wr
           {{"outcome", to_string(outcome)}, {"status", to_string(p.status)}});
 }
 
-void FlowEngine::resolve(Participant& p) const
+void FlowEngine::resolve(Participant& p)
 {
     std::vector<study::StudyError> errors;
     if (p.cell >= 0 && p.cell < static_cast<int>(study_.cells.size())) {
-        p.flow = std::make_shared<const Participant::Phases>(
-            study::resolve_flow(study_, study_.cells[static_cast<std::size_t>(p.cell)], p.seed, errors).phases);
+        auto phases = study::resolve_flow(study_, study_.cells[static_cast<std::size_t>(p.cell)], p.seed, errors).phases;
+        params_pool_.share(phases);
+        p.flow = std::make_shared<const Participant::Phases>(std::move(phases));
         return;
     }
     if (p.cell >= 0) {
         spdlog::warn("participant {} names cell {}, which this study no longer has", p.id, p.cell);
     }
-    p.flow = std::make_shared<const Participant::Phases>(Participant::Phases{study::resolve_first_phase(study_, p.seed, errors)});
+    Participant::Phases first{study::resolve_first_phase(study_, p.seed, errors)};
+    params_pool_.share(first);
+    p.flow = std::make_shared<const Participant::Phases>(std::move(first));
 }
 
 void FlowEngine::load(rows::Lookup lookup, std::function<void()> then)
@@ -612,8 +615,9 @@ void FlowEngine::submit_loaded(const std::shared_ptr<Participant>& p, int index,
         // A preview runs the cell the researcher chose; balancing never sees it.
         next.cell = p->preview() ? p->preview_cell : choose_cell(fill_, study_.design.balanced, p->seed);
         std::vector<study::StudyError> errors;
-        const study::ResolvedFlow flow = study::resolve_flow(study_, study_.cells[static_cast<std::size_t>(next.cell)], p->seed, errors);
-        next.flow = std::make_shared<const Participant::Phases>(flow.phases);
+        study::ResolvedFlow flow = study::resolve_flow(study_, study_.cells[static_cast<std::size_t>(next.cell)], p->seed, errors);
+        params_pool_.share(flow.phases);
+        next.flow = std::make_shared<const Participant::Phases>(std::move(flow.phases));
         next.status = Status::active;
         const auto& cell = study_.cells[static_cast<std::size_t>(next.cell)];
         rows::add(writes, rows::Assignment{p->id, next.cell, study::cell_label(study_.design, cell),
@@ -659,7 +663,7 @@ std::optional<TrainingAssignment> FlowEngine::current_training(std::string_view 
     a.participant_id = p.id;
     a.phase_index = phase->index;
     a.phase_type = phase->type;
-    a.block = phase->params.value("block", json::object());
+    a.block = phase->params().value("block", json::object());
     a.seed = study::derive_seed(phase->seed, "attempt", static_cast<std::uint64_t>(p.attempt));
     a.attempt = p.attempt;
     return a;

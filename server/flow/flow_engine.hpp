@@ -14,6 +14,7 @@
 #include "server/flow/training_gateway.hpp"
 #include "server/participants/identity.hpp"
 #include "server/study/flow_resolver.hpp"
+#include "server/study/params_pool.hpp"
 #include "server/study/phase_kind.hpp"
 #include "server/study/study.hpp"
 #include "server/withdrawal/withdrawal_request.hpp"
@@ -130,7 +131,7 @@ private:
     void replace(Participant& p, Participant next);
     void count_in_fill(const Participant& p, int delta);
     void commit(rows::Writes writes, std::function<void(bool)> done);
-    void resolve(Participant& p) const;
+    void resolve(Participant& p);
     // Reads the participants `lookup` names into memory (on the writer
     // thread, in order with the writes), then calls `then` without the lock.
     void load(rows::Lookup lookup, std::function<void()> then);
@@ -158,6 +159,7 @@ private:
     StartLimiter starts_;
     std::vector<int> fill_; // per cell: completed + active participants, in memory or not
     std::set<std::string> withdrawn_; // ids being withdrawn (flow_withdrawal.cpp): not loaded, not counted
+    study::ParamsPool params_pool_;   // the flows' phase definitions, one copy each
 };
 
 } // namespace clicker::flow

@@ -28,7 +28,7 @@ bool is_colour(const std::string& s) { return std::regex_match(s, std::regex("#[
 
 json plates_for(const study::ResolvedPhase& phase)
 {
-    const json& p = phase.params;
+    const json& p = phase.params();
     return generate_plates(phase.seed, p.value("red_green_plates", 1), p.value("task_colours", json::array()));
 }
 
@@ -166,9 +166,9 @@ public:
     void check(const study::ResolvedPhase& phase, const study::Study&, Checker& c,
                std::set<std::string>& files) const override
     {
-        check_colour_vision(c, phase.params, phase.source_path);
-        c.field(phase.params, phase.source_path, "title", Kind::string, "the page title");
-        check_text_file(c, phase.params, phase.source_path, "intro", false, files);
+        check_colour_vision(c, phase.params(), phase.source_path);
+        c.field(phase.params(), phase.source_path, "title", Kind::string, "the page title");
+        check_text_file(c, phase.params(), phase.source_path, "intro", false, files);
     }
 
     void view(const study::ResolvedPhase& phase, const study::ViewContext&, json& v) const override
@@ -179,7 +179,7 @@ public:
     study::Submission validate(const study::ResolvedPhase& phase, const study::Study& s, const json& body) const override
     {
         study::Submission out;
-        validate_answers(phase.params, plates_for(phase), body, out, s);
+        validate_answers(phase.params(), plates_for(phase), body, out, s);
         out.ok = out.errors.empty();
         return out;
     }

@@ -15,7 +15,7 @@ public:
     void check(const study::ResolvedPhase& phase, const study::Study&, study::Checker& c,
                std::set<std::string>&) const override
     {
-        c.field(phase.params, phase.source_path, "title", study::Kind::string, "the page title");
+        c.field(phase.params(), phase.source_path, "title", study::Kind::string, "the page title");
     }
 
     void view(const study::ResolvedPhase&, const study::ViewContext& context, nlohmann::json& v) const override

@@ -26,7 +26,7 @@ public:
     void check(const study::ResolvedPhase& phase, const study::Study&, study::Checker& c,
                std::set<std::string>& files) const override
     {
-        const json& p = phase.params;
+        const json& p = phase.params();
         const std::string& path = phase.source_path;
         c.field(p, path, "version", Kind::string, "the consent text's version, stored with the answer");
         check_text_file(c, p, path, "text", true, files);
@@ -49,7 +49,7 @@ public:
     study::Submission validate(const study::ResolvedPhase& phase, const study::Study& s, const json& body) const override
     {
         study::Submission out;
-        out.result = {{"version", phase.params.value("version", "")}};
+        out.result = {{"version", phase.params().value("version", "")}};
         std::vector<std::string> unmet;
         if (body.contains("device")) {
             const DeviceFactsParse device = parse_device_facts(body["device"]);

@@ -17,7 +17,7 @@ public:
     void check(const study::ResolvedPhase& phase, const study::Study&, study::Checker& c,
                std::set<std::string>& files) const override
     {
-        const json& p = phase.params;
+        const json& p = phase.params();
         const std::string& path = phase.source_path;
         if (const json* pages = c.field(p, path, "pages", Kind::array, "a non-empty list of text files")) {
             if (pages->empty()) {

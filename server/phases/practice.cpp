@@ -20,7 +20,7 @@ public:
     void check(const study::ResolvedPhase& phase, const study::Study&, study::Checker& c,
                std::set<std::string>& text_files) const override
     {
-        const json& params = phase.params;
+        const json& params = phase.params();
         const std::string& path = phase.source_path;
         c.field(params, path, "title", study::Kind::string, "the page title");
         if (const json* intro = c.field(params, path, "intro", study::Kind::string, "a text file in the study folder", false)) {

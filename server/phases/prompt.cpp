@@ -21,7 +21,7 @@ public:
     void check(const study::ResolvedPhase& phase, const study::Study&, study::Checker& c,
                std::set<std::string>&) const override
     {
-        const json& p = phase.params;
+        const json& p = phase.params();
         const std::string& path = phase.source_path;
         c.field(p, path, "question", Kind::string, "the question participants see");
         c.field(p, path, "required", Kind::boolean, "true or false", false);
@@ -36,7 +36,7 @@ public:
     study::Submission validate(const study::ResolvedPhase& phase, const study::Study& s, const json& body) const override
     {
         study::Submission out;
-        const json& p = phase.params;
+        const json& p = phase.params();
         const json text = body.value("text", json());
         const bool required = p.value("required", true);
         const auto max_length = static_cast<std::size_t>(p.value("max_length", 5000));

@@ -374,7 +374,7 @@ public:
     void check(const study::ResolvedPhase& phase, const Study& study, Checker& c,
                std::set<std::string>& files) const override
     {
-        check_survey(c, phase.params, phase.source_path, study, files);
+        check_survey(c, phase.params(), phase.source_path, study, files);
     }
 
     void view(const study::ResolvedPhase&, const study::ViewContext& context, json& v) const override
@@ -390,7 +390,7 @@ public:
     study::Submission validate(const study::ResolvedPhase& phase, const Study& s, const json& body) const override
     {
         study::Submission out;
-        validate_items(phase.params.value("items", json::array()), s, body, out);
+        validate_items(phase.params().value("items", json::array()), s, body, out);
         out.ok = out.errors.empty();
         return out;
     }

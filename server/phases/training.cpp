@@ -28,7 +28,7 @@ public:
     void check(const study::ResolvedPhase& phase, const study::Study& study, study::Checker& c,
                std::set<std::string>&) const override
     {
-        const json& p = phase.params;
+        const json& p = phase.params();
         const std::string& path = phase.source_path;
         if (const json* block = c.field(p, path, "block", Kind::object, "the training block object")) {
             for (auto& e : check_block(*block, path + "/block", study.resources)) {
@@ -67,7 +67,7 @@ public:
         if (role_ != Role::verification || passed) {
             return study::PhaseOutcome::next;
         }
-        const int attempts = phase.params.value("attempts", 2);
+        const int attempts = phase.params().value("attempts", 2);
         return attempt + 1 < attempts ? study::PhaseOutcome::retry : study::PhaseOutcome::excluded;
     }
 

@@ -160,17 +160,16 @@ void TrainingSession::on_loaded(std::shared_ptr<rows::StoredSession> stored)
         id_ = stored->session_id;
         seed_ = stored->seed;
         // The stored block is the one the session ran: a rebuild uses it, not
-        // whatever the study says now.
-        block_json_ = json::parse(stored->block, nullptr, false);
+        // whatever the study says now (and the outcome report carries it).
+        assignment_.block = json::parse(stored->block, nullptr, false);
         rebuilt_ = true;
         stop_reason_ = stored->stop_reason;
         passed_ = stored->passed;
     } else {
         id_ = (services_.ids ? *services_.ids : auth::IdSource::system()).uuid();
         seed_ = assignment_.seed;
-        block_json_ = assignment_.block;
     }
-    auto parsed = training::parse_block(block_json_, "/block");
+    auto parsed = training::parse_block(assignment_.block, "/block");
     if (!parsed.spec) {
         return fail("the block is not valid: " + (parsed.errors.empty() ? std::string("?") : parsed.errors[0].path + ": " +
                                                                                               parsed.errors[0].message));
@@ -195,7 +194,7 @@ void TrainingSession::on_loaded(std::shared_ptr<rows::StoredSession> stored)
         return report_end({stop_reason_, passed_, summary.is_discarded() ? json::object() : summary}, 0);
     }
     if (!stored->found) {
-        store([row = rows::NewSession{id_, assignment_, block_json_.dump(), seed_, now_us()}](SQLite::Database& db) {
+        store([row = rows::NewSession{id_, assignment_, assignment_.block.dump(), seed_, now_us()}](SQLite::Database& db) {
             rows::insert(db, row);
         });
     }

@@ -251,7 +251,7 @@ private:
     }
 
     SessionServices services_;
-    flow::TrainingAssignment assignment_;
+    flow::TrainingAssignment assignment_; // its block: the one this session runs (the stored one after a rebuild)
     std::shared_ptr<Scheduler> scheduler_;
     TimeLine timeline_;
     std::string key_;
@@ -261,7 +261,6 @@ private:
 
     std::string id_;
     std::uint64_t seed_ = 0;
-    nlohmann::json block_json_;
     std::optional<training::BlockSpec> spec_;
     const learner::cleanup::Environment* environment_ = nullptr;
     std::unique_ptr<training::Agent> agent_;

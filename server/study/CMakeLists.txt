@@ -3,6 +3,7 @@ target_sources(clicker_server_core PRIVATE
   checker.cpp
   design.cpp
   flow_resolver.cpp
+  params_pool.cpp
   launch_check.cpp
   phase_kind.cpp
   requirements.cpp

@@ -51,7 +51,7 @@ public:
             r.type = type;
             r.id = p.value("id", type + "-" + std::to_string(r.index)) + id_suffix;
             r.source_path = here;
-            r.params = substitute(p, scope_, here, errors_);
+            r.shared_params = std::make_shared<const json>(substitute(p, scope_, here, errors_));
             r.seed = derive_seed(seed_, "phase", static_cast<std::uint64_t>(r.index));
             flow.phases.push_back(std::move(r));
         }
@@ -144,7 +144,7 @@ ResolvedPhase resolve_first_phase(const Study& study, std::uint64_t seed, std::v
     r.type = p.value("type", "");
     r.id = p.value("id", r.type + "-0");
     r.source_path = "/phases/0";
-    r.params = substitute(p, Scope{}, "/phases/0", errors);
+    r.shared_params = std::make_shared<const json>(substitute(p, Scope{}, "/phases/0", errors));
     r.seed = derive_seed(seed, "phase", 0);
     return r;
 }

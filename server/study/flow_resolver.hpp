@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -21,8 +22,11 @@ struct ResolvedPhase {
     std::string type;
     std::string id;            // the phase's "id" (with the sequence position appended inside sequences)
     std::string source_path;   // JSON pointer of its definition in study.json
-    nlohmann::json params;     // the definition with references resolved
     std::uint64_t seed = 0;    // derived from the participant's seed and the index
+    // The definition with references resolved. Never edited once resolved,
+    // so that participants with equal params share one copy (ParamsPool).
+    std::shared_ptr<const nlohmann::json> shared_params = std::make_shared<const nlohmann::json>(nlohmann::json::object());
+    [[nodiscard]] const nlohmann::json& params() const { return *shared_params; }
 };
 
 struct ResolvedFlow {

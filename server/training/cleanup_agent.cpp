@@ -51,7 +51,7 @@ Eigen::VectorXd task_prior_of(const LearnerSpec& spec, const std::vector<std::st
 CleanupAgent::CleanupAgent(const BlockSpec& spec, const lc::Environment& environment,
                            std::shared_ptr<const learner::planning::EnvironmentPlans> plans, std::uint64_t seed,
                            std::shared_ptr<learner::burlap2015::PlanMemo> memo)
-    : spec_(spec), world_(environment.layout), plans_(std::move(plans)), positions_(world_.start())
+    : entropy_base_(spec.speed.entropy), world_(environment.layout), plans_(std::move(plans)), positions_(world_.start())
 {
     target_name_ = spec.target_task.empty() ? environment.true_task : spec.target_task;
     if (!target_name_.empty()) {
@@ -107,7 +107,7 @@ Choice CleanupAgent::choose()
     if (sabl_) {
         c.distribution = sabl_->action_distribution(state_);
         c.num_applicable = plans_->space()->num_applicable(state_);
-        c.entropy = learner::speed::action_entropy(c.distribution, c.num_applicable, spec_.speed.entropy);
+        c.entropy = learner::speed::action_entropy(c.distribution, c.num_applicable, entropy_base_);
         c.action = sabl_->choose_action(state_);
         return c;
     }

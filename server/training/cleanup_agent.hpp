@@ -64,7 +64,7 @@ public:
     [[nodiscard]] std::int64_t steps_taken() const { return steps_; }
 
 private:
-    BlockSpec spec_;
+    learner::speed::EntropyBase entropy_base_; // all it keeps of the block: the rest is in the session
     learner::cleanup::CleanupWorld world_;
     std::shared_ptr<const learner::planning::EnvironmentPlans> plans_;
     std::unique_ptr<learner::sabl::GoalSabl> sabl_;

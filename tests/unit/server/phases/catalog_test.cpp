@@ -43,7 +43,7 @@ TEST(PhaseCatalog, AVerificationIsTriedAgainThenExcludes)
     const auto* verification = clicker::phases::standard_catalog().find("verification");
     study::ResolvedPhase phase;
     phase.type = "verification";
-    phase.params = {{"attempts", 3}};
+    phase.shared_params = std::make_shared<const nlohmann::json>(nlohmann::json{{"attempts", 3}});
     EXPECT_EQ(verification->block_outcome(phase, 0, true), study::PhaseOutcome::next);
     EXPECT_EQ(verification->block_outcome(phase, 0, false), study::PhaseOutcome::retry);
     EXPECT_EQ(verification->block_outcome(phase, 1, false), study::PhaseOutcome::retry);

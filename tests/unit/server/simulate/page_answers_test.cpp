@@ -30,7 +30,7 @@ struct PageAnswersFixture {
     // The phase as GET /api/flow shows it (scales expanded, expected answers removed).
     json view_of(const study::ResolvedPhase& p, const json& plates) const
     {
-        json params = p.params;
+        json params = p.params();
         if (p.type == "survey") {
             for (auto& item : params["items"]) {
                 if (item.contains("scale")) {
@@ -46,7 +46,7 @@ struct PageAnswersFixture {
     }
     json plates_of(const study::ResolvedPhase& p) const
     {
-        return phases::generate_plates(p.seed, p.params.value("red_green_plates", 1), p.params["task_colours"]);
+        return phases::generate_plates(p.seed, p.params().value("red_green_plates", 1), p.params()["task_colours"]);
     }
 };
 

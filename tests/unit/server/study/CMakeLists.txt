@@ -3,6 +3,7 @@ target_sources(server_tests PRIVATE
   launch_check_test.cpp
   page_words_test.cpp
   requirements_test.cpp
+  params_pool_test.cpp
   resolver_test.cpp
   study_check_test.cpp
   study_test.cpp

@@ -56,7 +56,7 @@ std::vector<std::string> environments(const ResolvedFlow& f)
     std::vector<std::string> out;
     for (const auto& p : f.phases) {
         if (p.type == "training") {
-            out.push_back(p.params["block"]["environment"].get<std::string>());
+            out.push_back(p.params()["block"]["environment"].get<std::string>());
         }
     }
     return out;
@@ -75,8 +75,8 @@ TEST(Resolver, SequencesExpandWithReferencesResolved)
     EXPECT_EQ(flow.phases[2].id, "train.1.1");
     EXPECT_EQ(flow.phases[7].id, "train.2.3");
     // Cell 0: fast constant first (500 ms) for three blocks, then the adaptive dog.
-    EXPECT_EQ(flow.phases[2].params["block"]["speed"]["interval_ms"], 500);
-    EXPECT_EQ(flow.phases[5].params["block"]["speed"]["interval_ms"], 1000);
+    EXPECT_EQ(flow.phases[2].params()["block"]["speed"]["interval_ms"], 500);
+    EXPECT_EQ(flow.phases[5].params()["block"]["speed"]["interval_ms"], 1000);
     for (std::size_t i = 0; i < flow.phases.size(); ++i) {
         EXPECT_EQ(flow.phases[i].index, static_cast<int>(i));
     }
@@ -95,7 +95,7 @@ TEST(Resolver, TheSameSeedReproducesTheFlow)
         const auto b = resolve_flow(s, s.cells[3], seed, errors);
         ASSERT_EQ(a.phases.size(), b.phases.size());
         for (std::size_t i = 0; i < a.phases.size(); ++i) {
-            EXPECT_EQ(a.phases[i].params, b.phases[i].params);
+            EXPECT_EQ(a.phases[i].params(), b.phases[i].params());
             EXPECT_EQ(a.phases[i].seed, b.phases[i].seed);
         }
         EXPECT_EQ(a.orders, b.orders);
