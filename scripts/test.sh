@@ -14,6 +14,25 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
+# Space first: at its peak a clean run holds about 5.7 GB of builds and 1.8 GB
+# of test databases in the temporary folder (measured on a clean clone). A
+# disk that fills mid-run can stall the machine rather than fail a test, so
+# a run that cannot fit says so now.
+free_gb() { df --output=avail -BG "$1" | tail -n 1 | tr -dc 0-9; }
+tmp=${TMPDIR:-/tmp}
+if [ "$(df --output=target . | tail -n 1)" = "$(df --output=target "$tmp" | tail -n 1)" ]; then
+  need=( ". 8" )
+else
+  need=( ". 6" "$tmp 2" )
+fi
+for pair in "${need[@]}"; do
+  read -r dir gb <<<"$pair"
+  if [ "$(free_gb "$dir")" -lt "$gb" ]; then
+    echo "scripts/test.sh: $(free_gb "$dir") GB free under $(cd "$dir" && pwd); the run needs about $gb GB there" >&2
+    exit 1
+  fi
+done
+
 bash scripts/setup.sh test
 
 jobs=$(nproc)

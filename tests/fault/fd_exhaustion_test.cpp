@@ -11,7 +11,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <string>
 #include <thread>
+#include <vector>
 
 using namespace clicker::testing;
 using namespace clicker::fault;
@@ -56,6 +59,22 @@ Watched attack(ServerProcess& server, std::chrono::seconds window)
     return w;
 }
 
+// Under UndefinedBehaviorSanitizer the vptr check reads memory through a
+// pipe(2) (sanitizer_common's IsAccessibleMemoryRange); with no descriptor
+// left that probe fails, and the check reports a valid object as having an
+// invalid vptr (reproduced alone: a correct downcast in a process that has
+// used up its descriptors). A suppression cannot help (matching one needs
+// the object's type or a symbolised frame, both out of reach then), and
+// running out of descriptors is the point of the test below, so its server
+// reports such findings and runs on instead of halting; every other test
+// still halts on the first. Builds without the sanitizer ignore the variable.
+std::vector<std::string> reporting_without_halting()
+{
+    const char* now = std::getenv("UBSAN_OPTIONS");
+    const std::string before = now != nullptr && *now != '\0' ? std::string(now) + ":" : std::string();
+    return {"/usr/bin/env", "UBSAN_OPTIONS=" + before + "halt_on_error=0"};
+}
+
 } // namespace
 
 TEST(FdExhaustion, IdleConnectionsBeyondTheOpenFileLimitLeaveTheServerAnswering)
@@ -78,7 +97,8 @@ TEST(FdExhaustion, AcceptOutOfDescriptorsBacksOffAndFreesIdleOnes)
     ASSERT_GE(raise_own_open_file_limit(), attackers + 200) << "this test holds 1,100 sockets itself";
     const auto dir = temp_dir("fault-fd");
     // A cap the descriptors cannot back: accept() itself fails with EMFILE.
-    ServerProcess server(dir / "db.sqlite", ServerOptions{{"--max-connections", "5000"}, "127.0.0.1:0", 1024, {}});
+    ServerProcess server(dir / "db.sqlite",
+                         ServerOptions{{"--max-connections", "5000"}, "127.0.0.1:0", 1024, reporting_without_halting()});
     const Watched w = attack(server, 4s);
     EXPECT_EQ(w.answered_in_2s, w.probes) << "slowest answer " << w.slowest_s << " s";
     EXPECT_LT(w.cores, 0.5);
