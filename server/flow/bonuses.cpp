@@ -44,19 +44,18 @@ bool meets(const std::string& op, double value, double threshold)
 } // namespace
 
 std::vector<rows::Bonus> evaluate_bonuses(const std::vector<study::BonusRule>& rules, const Participant::Phases& phases,
-                                          const std::map<int, nlohmann::json>& results)
+                                          const std::map<int, SummaryNumbers>& summaries)
 {
     std::vector<rows::Bonus> out;
     for (const auto& rule : rules) {
         std::vector<double> values;
         for (const auto& phase : phases) {
-            const auto r = results.find(phase.index);
-            if (phase.type != rule.phase_type || r == results.end()) {
+            const auto r = summaries.find(phase.index);
+            if (phase.type != rule.phase_type || r == summaries.end()) {
                 continue;
             }
-            const nlohmann::json& summary = r->second.value("summary", nlohmann::json::object());
-            if (summary.contains(rule.metric) && summary[rule.metric].is_number()) {
-                values.push_back(summary[rule.metric].get<double>());
+            if (const auto v = r->second.find(rule.metric); v != r->second.end()) {
+                values.push_back(v->second);
             }
         }
         rows::Bonus b;

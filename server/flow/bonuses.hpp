@@ -18,6 +18,6 @@ namespace clicker::flow {
 // with none, the value is empty and the rule is not met.
 [[nodiscard]] std::vector<rows::Bonus> evaluate_bonuses(const std::vector<study::BonusRule>& rules,
                                                         const Participant::Phases& phases,
-                                                        const std::map<int, nlohmann::json>& results);
+                                                        const std::map<int, SummaryNumbers>& summaries);
 
 } // namespace clicker::flow

@@ -259,7 +259,7 @@ void FlowEngine::advance(Participant& p, study::PhaseOutcome outcome, Writes& wr
         const auto* next = current_phase(p);
         if (next && kind_of(*next).ends() == study::PhaseEnd::completion) {
             p.status = Status::completed;
-            rows::add(writes, rows::Bonuses{p.id, evaluate_bonuses(study_.bonuses, p.phases(), p.results), now});
+            rows::add(writes, rows::Bonuses{p.id, evaluate_bonuses(study_.bonuses, p.phases(), p.summary_numbers), now});
         }
     }
     update_participant(writes, p, now);
@@ -608,7 +608,7 @@ void FlowEngine::submit_loaded(const std::shared_ptr<Participant>& p, int index,
     phase_result(writes, next, *phase, attempt, check.outcome, check.result, now);
     detail_rows(writes, next, *phase, kind, check.result, now);
     next.accepted[{index, attempt}] = check.outcome;
-    next.results[index] = check.result;
+    next.summary_numbers[index] = summary_numbers_of(check.result);
     if (phase->type == "consent" && check.outcome == study::PhaseOutcome::next) {
         // Assignment happens once, here; resumes never change it.
         release_timed_out(writes);
@@ -698,7 +698,7 @@ void FlowEngine::training_finished(const TrainingAssignment& assignment, const T
     Writes writes;
     phase_result(writes, next, *phase, assignment.attempt, result_outcome, result, now);
     next.accepted[{assignment.phase_index, assignment.attempt}] = result_outcome;
-    next.results[assignment.phase_index] = result;
+    next.summary_numbers[assignment.phase_index] = summary_numbers_of(result);
     advance(next, result_outcome, writes);
     p->busy = true;
     lock.unlock();

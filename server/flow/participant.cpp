@@ -27,4 +27,22 @@ std::optional<Status> parse_status(std::string_view text)
     return std::nullopt;
 }
 
+SummaryNumbers summary_numbers_of(const nlohmann::json& result)
+{
+    SummaryNumbers out;
+    if (!result.is_object()) {
+        return out;
+    }
+    const auto summary = result.find("summary");
+    if (summary == result.end() || !summary->is_object()) {
+        return out;
+    }
+    for (const auto& [name, value] : summary->items()) {
+        if (value.is_number()) {
+            out.emplace(name, value.get<double>());
+        }
+    }
+    return out;
+}
+
 } // namespace clicker::flow

@@ -24,6 +24,10 @@ enum class Status { started, active, completed, screened_out, excluded, declined
 [[nodiscard]] std::string_view to_string(Status status);
 [[nodiscard]] std::optional<Status> parse_status(std::string_view text);
 
+// The numeric members of a stored result's "summary" object, by name.
+using SummaryNumbers = std::map<std::string, double, std::less<>>;
+[[nodiscard]] SummaryNumbers summary_numbers_of(const nlohmann::json& result);
+
 struct Participant {
     std::string id;           // UUID
     std::string token_digest; // of the cookie value: what the database keeps (auth::token_digest)
@@ -49,7 +53,10 @@ struct Participant {
     bool busy = false;        // a write for it is in flight
     std::vector<std::function<void()>> waiting; // starts that wait for the first commit
     std::map<std::pair<int, int>, study::PhaseOutcome> accepted; // (phase, attempt) -> outcome
-    std::map<int, nlohmann::json> results;                        // phase -> stored result (last attempt)
+    // phase -> the numbers of its stored result's summary (last attempt):
+    // all the bonus rules read of it (bonuses.hpp). The whole result is in
+    // phase_results; a tree of it per participant was most of their memory.
+    std::map<int, SummaryNumbers> summary_numbers;
     [[nodiscard]] const Phases& phases() const { return *flow; }
     [[nodiscard]] bool preview() const { return preview_cell >= 0; }
     [[nodiscard]] bool finished() const { return status != Status::started && status != Status::active; }

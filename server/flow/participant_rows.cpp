@@ -216,7 +216,7 @@ void read_results(SQLite::Database& db, std::vector<std::shared_ptr<Participant>
             p->accepted[{index, r.getColumn(1).getInt()}] =
                 study::parse_phase_outcome(r.getColumn(2).getString()).value_or(study::PhaseOutcome::next);
             const nlohmann::json result = nlohmann::json::parse(r.getColumn(3).getString(), nullptr, false);
-            p->results[index] = result.is_discarded() ? nlohmann::json::object() : result;
+            p->summary_numbers[index] = summary_numbers_of(result);
         }
     }
 }

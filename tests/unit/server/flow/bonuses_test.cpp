@@ -33,10 +33,11 @@ study::BonusRule rule(std::string aggregate, std::string op, double threshold)
 // Three training blocks (0.5, 0.9, 0.7) and a tutorial (1.0) that must not count.
 const flow::Participant::Phases phases{phase(0, "consent"), phase(1, "tutorial"), phase(2, "training"),
                                        phase(3, "training"), phase(4, "training"), phase(5, "completion")};
-const std::map<int, json> results{{1, {{"summary", {{"accuracy", 1.0}}}}},
-                                  {2, {{"summary", {{"accuracy", 0.5}}}}},
-                                  {3, {{"summary", {{"accuracy", 0.9}}}}},
-                                  {4, {{"summary", {{"accuracy", 0.7}}}}}};
+const std::map<int, flow::SummaryNumbers> results{
+    {1, flow::summary_numbers_of({{"summary", {{"accuracy", 1.0}}}})},
+    {2, flow::summary_numbers_of({{"summary", {{"accuracy", 0.5}, {"label", "not a number"}}}})},
+    {3, flow::summary_numbers_of({{"stop_reason", "finish_button"}, {"summary", {{"accuracy", 0.9}}}})},
+    {4, flow::summary_numbers_of({{"summary", {{"accuracy", 0.7}}}})}};
 
 } // namespace
 
@@ -77,4 +78,15 @@ TEST(Bonuses, NoSummaryWithTheMetricMeansNoValueAndNoBonus)
     EXPECT_EQ(b[0].amount, "0");
     EXPECT_EQ(b[0].rule_id, "accurate");
     EXPECT_EQ(b[0].reason, "accurate training");
+}
+
+TEST(Bonuses, OnlyTheSummarysNumbersAreKept)
+{
+    const auto kept = flow::summary_numbers_of(
+        json::parse(R"({"stop_reason": "finish_button", "passed": true,
+                        "summary": {"steps": 60, "accuracy": 0.25, "beliefs": {"a": 0.5}, "label": "x", "ok": true}})"));
+    EXPECT_EQ(kept, (flow::SummaryNumbers{{"accuracy", 0.25}, {"steps", 60.0}}));
+    EXPECT_TRUE(flow::summary_numbers_of(json::parse("[1, 2]")).empty());
+    EXPECT_TRUE(flow::summary_numbers_of(json::parse(R"({"summary": 3})")).empty());
+    EXPECT_TRUE(flow::summary_numbers_of(json::value_t::discarded).empty());
 }
