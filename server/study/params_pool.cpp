@@ -1,6 +1,8 @@
 #include "server/study/params_pool.hpp"
 
+#include <algorithm>
 #include <functional>
+#include <iterator>
 #include <string>
 
 namespace clicker::study {

@@ -23,7 +23,7 @@ public:
     // Points each phase's params at the pooled equal definition (pooling it
     // if it is the first). Safe from any thread.
     void share(std::vector<ResolvedPhase>& phases);
-    // Distinct definitions alive now (for tests and /metrics-style counts).
+    // Distinct definitions some flow still holds.
     [[nodiscard]] std::size_t size();
 
 private:

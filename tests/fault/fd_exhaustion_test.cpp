@@ -11,10 +11,7 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdlib>
-#include <string>
 #include <thread>
-#include <vector>
 
 using namespace clicker::testing;
 using namespace clicker::fault;
@@ -59,22 +56,6 @@ Watched attack(ServerProcess& server, std::chrono::seconds window)
     return w;
 }
 
-// Under UndefinedBehaviorSanitizer the vptr check reads memory through a
-// pipe(2) (sanitizer_common's IsAccessibleMemoryRange); with no descriptor
-// left that probe fails, and the check reports a valid object as having an
-// invalid vptr (reproduced alone: a correct downcast in a process that has
-// used up its descriptors). A suppression cannot help (matching one needs
-// the object's type or a symbolised frame, both out of reach then), and
-// running out of descriptors is the point of the test below, so its server
-// reports such findings and runs on instead of halting; every other test
-// still halts on the first. Builds without the sanitizer ignore the variable.
-std::vector<std::string> reporting_without_halting()
-{
-    const char* now = std::getenv("UBSAN_OPTIONS");
-    const std::string before = now != nullptr && *now != '\0' ? std::string(now) + ":" : std::string();
-    return {"/usr/bin/env", "UBSAN_OPTIONS=" + before + "halt_on_error=0"};
-}
-
 } // namespace
 
 TEST(FdExhaustion, IdleConnectionsBeyondTheOpenFileLimitLeaveTheServerAnswering)
@@ -94,11 +75,21 @@ TEST(FdExhaustion, IdleConnectionsBeyondTheOpenFileLimitLeaveTheServerAnswering)
 
 TEST(FdExhaustion, AcceptOutOfDescriptorsBacksOffAndFreesIdleOnes)
 {
+#if defined(__SANITIZE_ADDRESS__)
+    // Out of descriptors, the sanitizers' runtime fails too: UBSan's vptr
+    // check reads memory through pipe(2) (sanitizer_common's
+    // IsAccessibleMemoryRange), and with no descriptor left it reported a
+    // valid object as having an invalid vptr and halted the server. The
+    // build treats every UBSan finding as fatal (-fno-sanitize-recover), and
+    // a suppression needs the type or a symbolised frame, both out of reach
+    // then. The Release build runs this test.
+    GTEST_SKIP() << "the sanitizer runtime itself needs file descriptors";
+#endif
     ASSERT_GE(raise_own_open_file_limit(), attackers + 200) << "this test holds 1,100 sockets itself";
     const auto dir = temp_dir("fault-fd");
     // A cap the descriptors cannot back: accept() itself fails with EMFILE.
     ServerProcess server(dir / "db.sqlite",
-                         ServerOptions{{"--max-connections", "5000"}, "127.0.0.1:0", 1024, reporting_without_halting()});
+                         ServerOptions{{"--max-connections", "5000"}, "127.0.0.1:0", 1024, {}});
     const Watched w = attack(server, 4s);
     EXPECT_EQ(w.answered_in_2s, w.probes) << "slowest answer " << w.slowest_s << " s";
     EXPECT_LT(w.cores, 0.5);

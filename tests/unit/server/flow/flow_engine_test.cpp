@@ -54,7 +54,15 @@ TEST(FlowEngine, ConcurrentStartsWithOnePidGiveOneParticipant)
 {
     Engine e;
     storage::Writer writer(e.db, 1000);
-    flow::FlowEngine engine(e.study, writer);
+    // Each start that finds the PID neither in memory nor being created pays
+    // the address's start budget (a lookup costs a write job). How many of
+    // the 50 do depends on how many arrive within the first lookup's round
+    // trip: under the sanitizers on a busy machine, more than the burst of
+    // 30 did, and those got 429. This test is about one participant, so the
+    // budget is out of its way; start_limiter_test.cpp tests the budget.
+    flow::FlowLimits limits;
+    limits.starts.burst = 100;
+    flow::FlowEngine engine(e.study, writer, {}, limits);
     std::vector<std::future<flow::Reply>> replies;
     std::vector<std::thread> threads;
     std::vector<std::shared_ptr<std::promise<flow::Reply>>> promises;
