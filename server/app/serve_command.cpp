@@ -312,6 +312,7 @@ int serve(const cli::ParsedArgs& args)
         std::cerr << "clicker serve: cannot read the participants from " << db_file.string() << ": " << e.what() << "\n";
         return 1;
     }
+    flow_engine->on_participant_done([gateway = language_gateway.get()](const std::string& id) { gateway->forget(id); });
     context.training_gateway = language_gateway.get();
     api::add_participant_routes(context.routes, *flow_engine, context.study, context.path_prefix);
     practice::add_practice_routes(context.routes, *flow_engine, *writer, context.study);

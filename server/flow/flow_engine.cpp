@@ -194,10 +194,14 @@ void FlowEngine::replace(Participant& p, Participant next)
     if (withdrawn_.count(p.id) > 0) {
         return; // being withdrawn: its rows are about to go, nothing to count or index
     }
+    const bool ends = !p.finished() && next.finished();
     count_in_fill(p, -1);
     p = std::move(next);
     count_in_fill(p, +1);
     registry_.reindex(p);
+    if (ends && participant_done_) {
+        participant_done_(p.id);
+    }
 }
 
 void FlowEngine::release_timed_out(Writes& writes)

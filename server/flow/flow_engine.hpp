@@ -63,6 +63,13 @@ public:
     // clicker simulate --seed: new participants' ids, tokens and seeds from
     // `ids` (which must outlive the engine) instead of the system's source.
     void use_ids(auth::IdSource& ids) { ids_ = &ids; }
+    // Told the id of each participant whose flow ends (completed, screened
+    // out, excluded, declined, abandoned) or who is withdrawn, so that state
+    // kept for their training elsewhere (the language gateway's dogs) goes
+    // with them. Set before serving. It may run with the engine's lock held,
+    // so it must not call the engine.
+    using ParticipantDone = std::function<void(const std::string& participant_id)>;
+    void on_participant_done(ParticipantDone done) { participant_done_ = std::move(done); }
     ~FlowEngine() override;
     FlowEngine(const FlowEngine&) = delete;
     FlowEngine& operator=(const FlowEngine&) = delete;
@@ -154,6 +161,7 @@ private:
     Clock clock_;
     FlowLimits limits_;
     auth::IdSource* ids_ = &auth::IdSource::system();
+    ParticipantDone participant_done_;
     std::mutex mutex_;
     ParticipantRegistry registry_;
     StartLimiter starts_;

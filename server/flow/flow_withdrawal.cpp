@@ -103,6 +103,9 @@ void FlowEngine::erase_withdrawn(withdrawal::Found who, std::shared_ptr<Particip
             count_in_fill(gone, -1);
         }
         lock.unlock();
+        if (participant_done_) {
+            participant_done_(who.participant_id);
+        }
         spdlog::info("participant {} withdrawn from {}: {} rows deleted", who.participant_id, who.study, *deleted);
         reply({200, {{"withdrawn", who.participant_id}, {"study", who.study}, {"rows_deleted", *deleted}}, ""});
     };

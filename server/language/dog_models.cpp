@@ -8,6 +8,9 @@ namespace clicker::language {
 
 using learner::language::LanguageModel;
 
+const char* const unfinished_participant =
+    "participant_id NOT IN (SELECT participant_id FROM participants WHERE status NOT IN ('started', 'active'))";
+
 DogModels::DogModels(std::map<std::string, nlohmann::json> pretrained) : pretrained_json_(std::move(pretrained)) {}
 
 const LanguageModel& DogModels::pretrained_locked(const std::string& name)
@@ -52,12 +55,32 @@ std::string DogModels::learn(const DogKey& dog, const std::string& pretrained, c
     return model.serialise();
 }
 
+void DogModels::forget(const std::string& participant_id)
+{
+    std::scoped_lock lock(mutex_);
+    const auto first = dogs_.lower_bound(DogKey{participant_id, ""});
+    auto last = first;
+    while (last != dogs_.end() && last->first.participant_id == participant_id) {
+        ++last;
+    }
+    dogs_.erase(first, last);
+}
+
+std::size_t DogModels::size()
+{
+    std::scoped_lock lock(mutex_);
+    return dogs_.size();
+}
+
 void DogModels::restore(SQLite::Database& db)
 {
-    // The last block of each dog holds its current model.
+    // The last block of each dog holds its current model. Finished
+    // participants train no more: their dogs stay in the database only.
     SQLite::Statement s(db, "SELECT participant_id, dog, model FROM language_models AS m WHERE at_us = "
                             "(SELECT MAX(at_us) FROM language_models WHERE participant_id = m.participant_id AND "
-                            "dog = m.dog) ORDER BY participant_id, dog, phase_index DESC, attempt DESC");
+                            "dog = m.dog) AND " +
+                                std::string(unfinished_participant) +
+                                " ORDER BY participant_id, dog, phase_index DESC, attempt DESC");
     std::scoped_lock lock(mutex_);
     while (s.executeStep()) {
         DogKey key{s.getColumn(0).getString(), s.getColumn(1).getString()};

@@ -33,6 +33,10 @@ struct DogKey {
     auto operator<=>(const DogKey&) const = default;
 };
 
+// A SQL condition on `participant_id`: the participant's flow has not ended
+// (rows of a participant the table does not know count as unfinished).
+extern const char* const unfinished_participant;
+
 class DogModels {
 public:
     // `pretrained` maps resource names to their JSON (the study's data files).
@@ -52,8 +56,17 @@ public:
                       const learner::cleanup::Layout& start,
                       const std::vector<learner::language::TaskProbability>& posterior);
 
-    // Reads the latest stored model of every dog (language_models table).
+    // Drops the models of the participant's dogs: their flow has ended, and
+    // their models are stored (language_models), so memory holds only the
+    // dogs of participants who may still train.
+    void forget(const std::string& participant_id);
+
+    // Reads the latest stored model of every dog whose participant's flow has
+    // not ended (language_models table).
     void restore(SQLite::Database& db);
+
+    // Dogs whose models are in memory now.
+    [[nodiscard]] std::size_t size();
 
 private:
     learner::language::LanguageModel& model_locked(const DogKey& dog, const std::string& pretrained);

@@ -93,7 +93,8 @@ LanguageGateway::LanguageGateway(flow::TrainingGateway& study_engine, const stud
 void LanguageGateway::restore(SQLite::Database& db)
 {
     dogs_.restore(db);
-    SQLite::Statement s(db, "SELECT participant_id, phase_index, attempt FROM language_models");
+    const std::string unfinished(unfinished_participant);
+    SQLite::Statement s(db, "SELECT participant_id, phase_index, attempt FROM language_models WHERE " + unfinished);
     std::scoped_lock lock(mutex_);
     while (s.executeStep()) {
         learned_.emplace(s.getColumn(0).getString(), s.getColumn(1).getInt(), s.getColumn(2).getInt());
@@ -102,14 +103,24 @@ void LanguageGateway::restore(SQLite::Database& db)
     SQLite::Statement c(db, "SELECT participant_id, json_extract(block, '$.learner.task_prior.language.dog'), "
                             "json_extract(summary, '$.strategy_beliefs'), phase_index, attempt FROM training_sessions "
                             "WHERE ended_us IS NOT NULL AND json_extract(summary, '$.strategy_beliefs') IS NOT NULL "
-                            "AND json_extract(block, '$.learner.task_prior.language.dog') IS NOT NULL "
-                            "ORDER BY ended_us, session_id");
+                            "AND json_extract(block, '$.learner.task_prior.language.dog') IS NOT NULL AND " +
+                                unfinished + " ORDER BY ended_us, session_id");
     while (c.executeStep()) {
         json beliefs = json::parse(c.getColumn(2).getString(), nullptr, false);
         if (beliefs.is_object()) {
             carried_[{c.getColumn(0).getString(), c.getColumn(1).getString()}] =
                 Carried{std::move(beliefs), c.getColumn(3).getInt(), c.getColumn(4).getInt()};
         }
+    }
+}
+
+void LanguageGateway::forget(const std::string& participant_id)
+{
+    dogs_.forget(participant_id);
+    std::scoped_lock lock(mutex_);
+    auto it = carried_.lower_bound({participant_id, ""});
+    while (it != carried_.end() && it->first.first == participant_id) {
+        it = carried_.erase(it);
     }
 }
 

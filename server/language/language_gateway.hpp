@@ -54,6 +54,15 @@ public:
     // (before serving; blocking is fine then).
     void restore(SQLite::Database& db);
 
+    // The participant's flow ended (FlowEngine::on_participant_done): their
+    // dogs' models and carried posteriors leave memory (they are stored), so
+    // memory grows with the participants who may still train, not with every
+    // block ever learned from. The blocks learned from stay listed, so a late
+    // report of one is not learned from again.
+    void forget(const std::string& participant_id);
+    // Dogs whose models are in memory now.
+    [[nodiscard]] std::size_t dogs_in_memory() { return dogs_.size(); }
+
     std::optional<flow::TrainingAssignment> current_training(std::string_view participant_token) override;
     void training_finished(const flow::TrainingAssignment& assignment, const flow::TrainingOutcome& outcome,
                            std::function<void(bool ok)> done) override;

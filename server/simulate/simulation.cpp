@@ -78,6 +78,7 @@ SimulationResult run_simulation(const SimulationConfig& config, const std::funct
         engine.restore(*db);
         language.restore(*db);
     }
+    engine.on_participant_done([&language](const std::string& id) { language.forget(id); });
     ctx.training_gateway = &language;
     ctx.sessions = std::make_unique<session::SessionHost>(
         session::SessionHost::Services{&writer, &language, &ctx.study.resources, &ids,

@@ -126,6 +126,8 @@ TEST(FlowEngine, AParticipantWalksTheFlowAndARestartLosesNothing)
     // Restart: the registry comes back from SQLite.
     storage::Writer writer(e.db, 1000);
     flow::FlowEngine engine(e.study, writer);
+    std::vector<std::string> done_ids; // told when the flow ends, once
+    engine.on_participant_done([&](const std::string& id) { done_ids.push_back(id); });
     {
         const auto db = storage::open_database(e.db, storage::Access::read_only);
         engine.restore(*db);
@@ -159,6 +161,7 @@ TEST(FlowEngine, AParticipantWalksTheFlowAndARestartLosesNothing)
     const auto again = wait_for([&](flow::ReplyFn r) { engine.start(prolific("PID-B"), "", "10.0.0.1", r); });
     EXPECT_EQ(again.body["view"]["phase"]["outcome"]["kind"], "already_done");
     writer.stop();
+    EXPECT_EQ(done_ids, (std::vector<std::string>{assignment->participant_id}));
     EXPECT_EQ(query_int(e.db, "SELECT COUNT(*) FROM participants WHERE status = 'completed' AND finished_us IS NOT NULL"), 1);
     // The database holds digests of the cookies, never a cookie.
     EXPECT_EQ(query_int(e.db, "SELECT COUNT(*) FROM participants WHERE length(token) = 64 AND token <> '" + token + "'"), 1);
@@ -169,9 +172,12 @@ TEST(FlowEngine, DecliningEndsWithoutACode)
     Engine e;
     storage::Writer writer(e.db, 1000);
     flow::FlowEngine engine(e.study, writer);
+    int done = 0;
+    engine.on_participant_done([&](const std::string&) { ++done; });
     const auto start = wait_for([&](flow::ReplyFn r) { engine.start(prolific("PID-C"), "", "10.0.0.1", r); });
     const auto r = wait_for([&](flow::ReplyFn cb) { engine.submit(start.token, 0, {{"agree", false}}, cb); });
     ASSERT_EQ(r.status, 200);
+    EXPECT_EQ(done, 1);
     EXPECT_EQ(r.body["view"]["phase"]["outcome"]["kind"], "declined");
     EXPECT_EQ(r.body["view"]["phase"]["outcome"]["target"]["kind"], "none");
     EXPECT_FALSE(engine.current_training(start.token));
@@ -183,6 +189,8 @@ TEST(FlowEngine, TimedOutParticipantsReleaseTheirCell)
     storage::Writer writer(e.db, 1000);
     std::int64_t now = 1'000'000'000'000;
     flow::FlowEngine engine(e.study, writer, [&] { return now; });
+    int done = 0;
+    engine.on_participant_done([&](const std::string&) { ++done; });
     for (const char* pid : {"P1", "P2"}) {
         const auto s = wait_for([&](flow::ReplyFn r) { engine.start(prolific(pid), "", "10.0.0.1", r); });
         ASSERT_EQ(wait_for([&](flow::ReplyFn r) { engine.submit(s.token, 0, {{"agree", true}}, r); }).status, 200);
@@ -191,6 +199,7 @@ TEST(FlowEngine, TimedOutParticipantsReleaseTheirCell)
     now += std::int64_t{91} * 60 * 1000000;
     EXPECT_EQ(engine.cell_fill(), (std::vector<int>{0, 0}));
     writer.stop();
+    EXPECT_EQ(done, 2);
     EXPECT_EQ(query_int(e.db, "SELECT COUNT(*) FROM participants WHERE status = 'abandoned'"), 2);
 }
 
@@ -296,6 +305,8 @@ TEST(FlowEngine, ARestartReadsOnlyTheParticipantsInProgress)
     }
     storage::Writer writer(e.db, 1000);
     flow::FlowEngine engine(e.study, writer);
+    std::vector<std::string> done_ids; // told when the flow ends, once
+    engine.on_participant_done([&](const std::string& id) { done_ids.push_back(id); });
     {
         const auto db = storage::open_database(e.db, storage::Access::read_only);
         engine.restore(*db);

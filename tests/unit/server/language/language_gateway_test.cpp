@@ -270,6 +270,57 @@ TEST_F(LanguageGatewayTest, EachDogHasItsOwnModelAndARestartContinuesThem)
     EXPECT_EQ(db.execAndGet("SELECT COUNT(*) FROM language_models").getInt(), 1);
 }
 
+// Memory holds the dogs of participants who may still train: a finished
+// participant's dogs leave it (their models are stored), and a restart reads
+// back only the unfinished participants' dogs.
+TEST_F(LanguageGatewayTest, AFinishedParticipantsDogsLeaveMemoryAndARestartSkipsThem)
+{
+    LanguageGateway gateway(engine_, resources_, *writer_);
+    engine_.current = language_block("first", 3);
+    TrainingOutcome outcome = believed_blue();
+    outcome.summary["strategy_beliefs"] = {{"balanced", 0.2}, {"R+/P-", 0.5}, {"R-/P+", 0.3}};
+    finish(gateway, *gateway.current_training("token"), outcome);
+    engine_.current = language_block("first", 4);
+    engine_.current->participant_id = "p-2";
+    finish(gateway, *gateway.current_training("token"), believed_blue());
+    engine_.current = language_block("second", 5);
+    engine_.current->participant_id = "p-2";
+    ASSERT_TRUE(gateway.current_training("token"));
+    EXPECT_EQ(gateway.dogs_in_memory(), 3u);
+
+    gateway.forget("p-2");
+    EXPECT_EQ(gateway.dogs_in_memory(), 1u);
+    gateway.forget("p-1");
+    EXPECT_EQ(gateway.dogs_in_memory(), 0u);
+    // A finished participant's late report of a block already learned from is not learned again.
+    engine_.current = language_block("first", 3);
+    finish(gateway, *engine_.current, believed_blue());
+    EXPECT_EQ(gateway.dogs_in_memory(), 0u);
+
+    // p-1 completed, p-2 is still active: a restart holds p-2's dog only,
+    // and p-1's carried posterior is not read back.
+    SQLite::Database rw(db_.string(), SQLite::OPEN_READWRITE);
+    for (const auto& [id, status] : {std::pair{"p-1", "completed"}, std::pair{"p-2", "active"}}) {
+        SQLite::Statement insert(rw, "INSERT INTO participants (participant_id, token, study, source, seed, status, "
+                                     "created_us, last_active_us) VALUES (?, ?, 'need-for-speed', 'direct', 1, ?, 0, 0)");
+        insert.bind(1, id);
+        insert.bind(2, std::string("token-") + id);
+        insert.bind(3, status);
+        insert.exec();
+    }
+    LanguageGateway restarted(engine_, resources_, *writer_);
+    SQLite::Database db(db_.string(), SQLite::OPEN_READONLY);
+    restarted.restore(db);
+    EXPECT_EQ(restarted.dogs_in_memory(), 1u);
+    LanguageModel learned;
+    ASSERT_TRUE(learned.learn(blue_room, blue_layout(resources_), full_posterior(resources_)));
+    engine_.current = language_block("first", 6);
+    engine_.current->participant_id = "p-2";
+    EXPECT_DOUBLE_EQ(given_prior(*restarted.current_training("token")).at(blue_task),
+                     expected_prior(learned, resources_).at(blue_task));
+    EXPECT_EQ(db.execAndGet("SELECT COUNT(*) FROM language_models").getInt(), 2);
+}
+
 TEST_F(LanguageGatewayTest, APretrainedDogStartsFromTheStudysModel)
 {
     // A hand-written training set: two rooms named by their colours.
