@@ -26,15 +26,13 @@ const LanguageModel& DogModels::pretrained_locked(const std::string& name)
     return pretrained_.emplace(name, LanguageModel::deserialise(it->second.dump())).first->second;
 }
 
-LanguageModel& DogModels::model_locked(const DogKey& dog, const std::string& pretrained)
+LanguageModel DogModels::model_locked(const DogKey& dog, const std::string& pretrained)
 {
     if (auto it = dogs_.find(dog); it != dogs_.end()) {
-        return it->second;
+        return LanguageModel::deserialise(it->second);
     }
-    if (pretrained.empty()) {
-        return dogs_.emplace(dog, LanguageModel{}).first->second;
-    }
-    return dogs_.emplace(dog, pretrained_locked(pretrained)).first->second;
+    // A dog that has not learned yet is not kept: it is the start model.
+    return pretrained.empty() ? LanguageModel{} : pretrained_locked(pretrained);
 }
 
 std::vector<learner::language::TaskProbability> DogModels::prior(const DogKey& dog, const std::string& pretrained,
@@ -50,9 +48,11 @@ std::string DogModels::learn(const DogKey& dog, const std::string& pretrained, c
                              const std::vector<learner::language::TaskProbability>& posterior)
 {
     std::scoped_lock lock(mutex_);
-    auto& model = model_locked(dog, pretrained);
+    auto model = model_locked(dog, pretrained);
     model.learn(command, start, posterior);
-    return model.serialise();
+    std::string text = model.serialise();
+    dogs_.insert_or_assign(dog, text);
+    return text;
 }
 
 void DogModels::forget(const std::string& participant_id)
@@ -85,7 +85,9 @@ void DogModels::restore(SQLite::Database& db)
     while (s.executeStep()) {
         DogKey key{s.getColumn(0).getString(), s.getColumn(1).getString()};
         if (!dogs_.contains(key)) {
-            dogs_.emplace(std::move(key), LanguageModel::deserialise(s.getColumn(2).getString()));
+            std::string text = s.getColumn(2).getString();
+            (void)LanguageModel::deserialise(text); // a stored model that does not read stops the start, as before
+            dogs_.emplace(std::move(key), std::move(text));
         }
     }
 }

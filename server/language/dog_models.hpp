@@ -5,6 +5,9 @@
 // posterior each of its blocks ended with. In memory behind one mutex; the
 // caller stores each learned model (see LanguageGateway) and `restore`
 // reads the latest one per dog back at start-up, so a restart keeps them.
+// Between its blocks a dog is kept as its serialised text (what is stored):
+// about a third of the model's size in memory, where every participant's
+// dogs wait out their other phases; each use reads it back exactly.
 
 #include "learner/cleanup/layout.hpp"
 #include "learner/language/language_model.hpp"
@@ -65,17 +68,17 @@ public:
     // not ended (language_models table).
     void restore(SQLite::Database& db);
 
-    // Dogs whose models are in memory now.
+    // Dogs whose learned models are in memory now.
     [[nodiscard]] std::size_t size();
 
 private:
-    learner::language::LanguageModel& model_locked(const DogKey& dog, const std::string& pretrained);
+    [[nodiscard]] learner::language::LanguageModel model_locked(const DogKey& dog, const std::string& pretrained);
     const learner::language::LanguageModel& pretrained_locked(const std::string& name);
 
     std::mutex mutex_;
     std::map<std::string, nlohmann::json> pretrained_json_;
     std::map<std::string, learner::language::LanguageModel> pretrained_;
-    std::map<DogKey, learner::language::LanguageModel> dogs_;
+    std::map<DogKey, std::string> dogs_; // LanguageModel::serialise text
 };
 
 } // namespace clicker::language

@@ -60,7 +60,7 @@ public:
     // block ever learned from. The blocks learned from stay listed, so a late
     // report of one is not learned from again.
     void forget(const std::string& participant_id);
-    // Dogs whose models are in memory now.
+    // Dogs whose learned models are in memory now.
     [[nodiscard]] std::size_t dogs_in_memory() { return dogs_.size(); }
 
     std::optional<flow::TrainingAssignment> current_training(std::string_view participant_token) override;

@@ -286,7 +286,7 @@ TEST_F(LanguageGatewayTest, AFinishedParticipantsDogsLeaveMemoryAndARestartSkips
     engine_.current = language_block("second", 5);
     engine_.current->participant_id = "p-2";
     ASSERT_TRUE(gateway.current_training("token"));
-    EXPECT_EQ(gateway.dogs_in_memory(), 3u);
+    EXPECT_EQ(gateway.dogs_in_memory(), 2u); // p-2's second dog has not learned: it is the start model
 
     gateway.forget("p-2");
     EXPECT_EQ(gateway.dogs_in_memory(), 1u);
