@@ -24,6 +24,8 @@
 #include "server/study/study.hpp"
 
 #include <SQLiteCpp/Database.h>
+#include <boost/asio/post.hpp>
+#include <boost/asio/thread_pool.hpp>
 #include <spdlog/spdlog.h>
 
 #include <unistd.h>
@@ -313,6 +315,15 @@ int serve(const cli::ParsedArgs& args)
         return 1;
     }
     flow_engine->on_participant_done([gateway = language_gateway.get()](const std::string& id) { gateway->forget(id); });
+    // Language priors and learning (milliseconds each) run here, not on the
+    // I/O threads; one thread, as they share one lock. Joined before the
+    // writer stops, so a block's model and outcome are still submitted.
+    auto language_pool = std::make_unique<net::asio::thread_pool>(1);
+    const auto offload = [pool = language_pool.get()](std::function<void()> work) {
+        net::asio::post(*pool, std::move(work));
+    };
+    language_gateway->offload_to(offload);
+    context.offload = offload;
     context.training_gateway = language_gateway.get();
     api::add_participant_routes(context.routes, *flow_engine, context.study, context.path_prefix);
     practice::add_practice_routes(context.routes, *flow_engine, *writer, context.study);
@@ -408,6 +419,7 @@ int serve(const cli::ParsedArgs& args)
         t.join();
     }
     researcher::stop_researcher_area(*researcher_area);
+    language_pool->join();
     writer->stop();
     const auto stats = writer->stats();
     std::cout << "stopped; " << stats.committed_jobs << " writes committed, " << stats.failed_jobs << " failed\n";

@@ -193,6 +193,21 @@ void LanguageGateway::training_finished(const flow::TrainingAssignment& assignme
                                         const flow::TrainingOutcome& outcome, std::function<void(bool ok)> done)
 {
     const json* prior = task_prior_of(assignment.block);
+    const bool language_block = prior && prior->contains("language");
+    if (!offload_ || !language_block) {
+        return learn_and_report(assignment, outcome, std::move(done));
+    }
+    // The study engine hears the outcome after the dog learned, from there too,
+    // so the participant's next block starts from the learned model.
+    offload_([this, assignment, outcome, done = std::move(done)]() mutable {
+        learn_and_report(assignment, outcome, std::move(done));
+    });
+}
+
+void LanguageGateway::learn_and_report(const flow::TrainingAssignment& assignment,
+                                       const flow::TrainingOutcome& outcome, std::function<void(bool ok)> done)
+{
+    const json* prior = task_prior_of(assignment.block);
     const auto provenance = prior ? prior->find("language") : json::const_iterator{};
     const bool from_language = prior && provenance != prior->end() && provenance->is_object() &&
                                !provenance->contains("error");

@@ -60,6 +60,12 @@ public:
     // block ever learned from. The blocks learned from stay listed, so a late
     // report of one is not learned from again.
     void forget(const std::string& participant_id);
+    // Where a block's learning runs (it takes up to a few milliseconds):
+    // clicker serve hands it to a thread of its own, off the I/O threads;
+    // by default (simulation, tests) it runs in place. Set before serving.
+    using Offload = std::function<void(std::function<void()>)>;
+    void offload_to(Offload offload) { offload_ = std::move(offload); }
+
     // Dogs whose learned models are in memory now.
     [[nodiscard]] std::size_t dogs_in_memory() { return dogs_.size(); }
 
@@ -68,11 +74,15 @@ public:
                            std::function<void(bool ok)> done) override;
 
 private:
+    void learn_and_report(const flow::TrainingAssignment& assignment, const flow::TrainingOutcome& outcome,
+                          std::function<void(bool ok)> done);
+
     flow::TrainingGateway& study_engine_;
     const study::StudyResources& resources_;
     storage::Writer& writer_;
     Clock clock_;
     DogModels dogs_;
+    Offload offload_;
     std::mutex mutex_;
     std::set<std::tuple<std::string, int, int>> learned_; // (participant, phase, attempt) already learned from
     struct Carried {

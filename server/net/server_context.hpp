@@ -14,6 +14,7 @@
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -44,6 +45,10 @@ struct ServerContext {
     study::Study study;
     storage::Writer* writer = nullptr;
     flow::TrainingGateway* training_gateway = nullptr; // the study engine's flow (set by clicker serve)
+    // Runs work that may take milliseconds (a language block's prior) off the
+    // I/O threads, whose every millisecond is some session's step timing.
+    // Empty: run it in place.
+    std::function<void(std::function<void()>)> offload;
     web::RouteTable routes; // filled before the listener starts, read-only after
     std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
     ServerCounters counters;

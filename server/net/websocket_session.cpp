@@ -79,12 +79,26 @@ void WebSocketSession::on_accept(error_code ec)
         return;
     }
     ws_.text(true);
+    if (!context_.training_gateway || token_.empty()) {
+        return on_assignment(std::nullopt);
+    }
+    if (!context_.offload) {
+        return on_assignment(context_.training_gateway->current_training(token_));
+    }
+    // A language block's prior takes up to a few milliseconds: off the I/O
+    // thread, and back on this connection's strand with the answer.
+    context_.offload([self = shared_from_this()] {
+        auto assignment = self->context_.training_gateway->current_training(self->token_);
+        asio::post(self->ws_.get_executor(), [self, assignment = std::move(assignment)]() mutable {
+            self->on_assignment(std::move(assignment));
+        });
+    });
+}
+
+void WebSocketSession::on_assignment(std::optional<flow::TrainingAssignment> assignment)
+{
     // The refusal is a close with a reason the page can show, not a failed
     // handshake, so the page knows not to retry.
-    std::optional<flow::TrainingAssignment> assignment;
-    if (context_.training_gateway && !token_.empty()) {
-        assignment = context_.training_gateway->current_training(token_);
-    }
     if (!assignment) {
         ++context_.counters.messages_rejected;
         close(static_cast<websocket::close_code>(session::close_code::no_training),

@@ -7,6 +7,7 @@
 // block's TrainingSession (an existing one when it reconnects), which runs
 // on its own strand.
 
+#include "server/flow/training_gateway.hpp"
 #include "server/net/beast.hpp"
 #include "server/net/connection_table.hpp"
 #include "server/net/outbox.hpp"
@@ -42,6 +43,7 @@ public:
 
 private:
     void on_accept(error_code ec);
+    void on_assignment(std::optional<flow::TrainingAssignment> assignment);
     void do_read();
     void on_read(error_code ec, std::size_t bytes);
     void do_write();

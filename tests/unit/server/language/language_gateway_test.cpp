@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include <future>
+#include <thread>
 #include <map>
 #include <vector>
 
@@ -227,6 +228,37 @@ TEST_F(LanguageGatewayTest, TheDogLearnsFromItsPosteriorAndStoresTheModel)
     EXPECT_EQ(s.getColumn(3).getString(), yellow_room);
     EXPECT_EQ(LanguageModel::deserialise(s.getColumn(6).getString()), learned);
     EXPECT_FALSE(s.executeStep());
+}
+
+// clicker serve learns on a thread of its own, off the I/O threads: the
+// study engine hears the outcome from there, after the dog learned.
+TEST_F(LanguageGatewayTest, LearningOffloadedRunsThereAndTheEngineHearsAfterIt)
+{
+    LanguageGateway gateway(engine_, resources_, *writer_);
+    std::thread::id ran_on;
+    std::vector<std::thread> threads;
+    gateway.offload_to([&](std::function<void()> work) {
+        threads.emplace_back([&ran_on, work = std::move(work)] {
+            ran_on = std::this_thread::get_id();
+            work();
+        });
+    });
+    engine_.current = language_block("first", 3);
+    finish(gateway, *gateway.current_training("token"), believed_blue());
+    ASSERT_EQ(threads.size(), 1u);
+    threads[0].join();
+    EXPECT_NE(ran_on, std::this_thread::get_id());
+    ASSERT_EQ(engine_.finished.size(), 1u);
+    LanguageModel learned;
+    ASSERT_TRUE(learned.learn(blue_room, blue_layout(resources_), full_posterior(resources_)));
+    engine_.current = language_block("first", 4);
+    EXPECT_DOUBLE_EQ(given_prior(*gateway.current_training("token")).at(blue_task),
+                     expected_prior(learned, resources_).at(blue_task));
+    // A block that is not a language block is reported in place.
+    engine_.current->block["learner"]["task_prior"] = {{"source", "uniform"}};
+    finish(gateway, *engine_.current, believed_blue());
+    EXPECT_EQ(threads.size(), 1u);
+    EXPECT_EQ(engine_.finished.size(), 2u);
 }
 
 TEST_F(LanguageGatewayTest, AReportedBlockIsLearnedFromOnce)
