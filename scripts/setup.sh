@@ -9,7 +9,7 @@ cd "$(dirname "$0")/.."
 
 mode=${1:-run}
 packages=(g++ cmake ninja-build pkgconf libboost1.81-dev nlohmann-json3-dev libsqlite3-dev libsqlitecpp-dev libsodium-dev
-          libeigen3-dev libspdlog-dev libjemalloc-dev sqlite3)
+          libeigen3-dev libspdlog-dev libjemalloc-dev zlib1g-dev sqlite3)
 if [ "$mode" = test ]; then
   # clang and its runtime libraries: the libFuzzer targets (scripts/fuzz.sh).
   # python3-jsonschema, python3-yaml: tests/schema and tests/deploy.

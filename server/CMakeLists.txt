@@ -44,7 +44,7 @@ target_compile_definitions(clicker_server_core PUBLIC
 target_link_libraries(clicker_server_core
   PUBLIC clicker::learner Boost::headers nlohmann_json::nlohmann_json SQLiteCpp SQLite::SQLite3
          spdlog::spdlog Threads::Threads
-  PRIVATE clicker::warnings)
+  PRIVATE clicker::warnings ZLIB::ZLIB)
 
 # The heavy third-party headers most files include (Beast/Asio alone take
 # seconds to parse), compiled once per build instead of once per file.

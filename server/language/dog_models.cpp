@@ -29,7 +29,7 @@ const LanguageModel& DogModels::pretrained_locked(const std::string& name)
 LanguageModel DogModels::model_locked(const DogKey& dog, const std::string& pretrained)
 {
     if (auto it = dogs_.find(dog); it != dogs_.end()) {
-        return LanguageModel::deserialise(it->second);
+        return LanguageModel::deserialise(inflate_text(it->second));
     }
     // A dog that has not learned yet is not kept: it is the start model.
     return pretrained.empty() ? LanguageModel{} : pretrained_locked(pretrained);
@@ -51,7 +51,7 @@ std::string DogModels::learn(const DogKey& dog, const std::string& pretrained, c
     auto model = model_locked(dog, pretrained);
     model.learn(command, start, posterior);
     std::string text = model.serialise();
-    dogs_.insert_or_assign(dog, text);
+    dogs_.insert_or_assign(dog, deflate_text(text));
     return text;
 }
 
@@ -87,7 +87,7 @@ void DogModels::restore(SQLite::Database& db)
         if (!dogs_.contains(key)) {
             std::string text = s.getColumn(2).getString();
             (void)LanguageModel::deserialise(text); // a stored model that does not read stops the start, as before
-            dogs_.emplace(std::move(key), std::move(text));
+            dogs_.emplace(std::move(key), deflate_text(text));
         }
     }
 }

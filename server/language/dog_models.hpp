@@ -5,12 +5,14 @@
 // posterior each of its blocks ended with. In memory behind one mutex; the
 // caller stores each learned model (see LanguageGateway) and `restore`
 // reads the latest one per dog back at start-up, so a restart keeps them.
-// Between its blocks a dog is kept as its serialised text (what is stored):
-// about a third of the model's size in memory, where every participant's
-// dogs wait out their other phases; each use reads it back exactly.
+// Between its blocks a dog is kept as its serialised text (what is stored),
+// deflated: a tenth to a fifteenth of the model's size in memory, where
+// every participant's dogs wait out their other phases; each use reads it
+// back exactly.
 
 #include "learner/cleanup/layout.hpp"
 #include "learner/language/language_model.hpp"
+#include "server/language/deflated_text.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -78,7 +80,7 @@ private:
     std::mutex mutex_;
     std::map<std::string, nlohmann::json> pretrained_json_;
     std::map<std::string, learner::language::LanguageModel> pretrained_;
-    std::map<DogKey, std::string> dogs_; // LanguageModel::serialise text
+    std::map<DogKey, DeflatedText> dogs_; // LanguageModel::serialise text
 };
 
 } // namespace clicker::language

@@ -9,7 +9,9 @@
 # Environment: LOAD_STEPS (steps a trainer gives a training block before it
 # presses Finish, default 200), LOAD_SECONDS (stop the load generator after
 # this long, once the plateau was seen; default: let every participant
-# finish), LOAD_SEED (default 1), KEEP=1 keeps the work
+# finish), LOAD_SEED (default 1), LOAD_NICE (the load generator's
+# niceness, default 0: 10 lets the server have the cores first, as it would
+# with its clients on other machines), KEEP=1 keeps the work
 # folder (database, samples, logs). Needs build/bin/clicker (cmake --preset
 # release && cmake --build build --target clicker) and curl.
 set -euo pipefail
@@ -73,7 +75,7 @@ sample() {
 sample >"$work/samples.txt" &
 sampler_pid=$!
 
-"$bin" simulate --study studies/need-for-speed --participants "$n" --rate "$rate" --seed "$seed" \
+nice -n "${LOAD_NICE:-0}" "$bin" simulate --study studies/need-for-speed --participants "$n" --rate "$rate" --seed "$seed" \
   --trainers "$work/trainers.json" --connect "ws://127.0.0.1:$port" --researcher load --quiet >"$work/simulate.txt" 2>&1 &
 simulate_pid=$!
 if [ -n "${LOAD_SECONDS:-}" ]; then

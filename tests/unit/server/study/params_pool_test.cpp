@@ -18,7 +18,7 @@ using namespace clicker::study;
 namespace {
 
 // need-for-speed as shipped: its cells differ in the blocks' speed conditions.
-Study shipped()
+Study need_for_speed_study()
 {
     const auto load = load_study(std::filesystem::path(CLICKER_SOURCE_DIR) / "studies" / "need-for-speed",
                                  clicker::phases::standard_catalog());
@@ -52,7 +52,7 @@ void expect_shared(const std::vector<ResolvedPhase>& a, const std::vector<Resolv
 
 TEST(ParamsPool, ParticipantsOfOneCellShareEveryPhaseDefinition)
 {
-    const Study s = shipped();
+    const Study s = need_for_speed_study();
     ASSERT_GE(s.cells.size(), 2u);
     ParamsPool pool;
     std::vector<std::vector<ResolvedPhase>> flows;
@@ -81,7 +81,7 @@ TEST(ParamsPool, ParticipantsOfOneCellShareEveryPhaseDefinition)
 
 TEST(ParamsPool, ADefinitionNobodyHoldsIsForgotten)
 {
-    const Study s = shipped();
+    const Study s = need_for_speed_study();
     ParamsPool pool;
     {
         const auto a = flow_of(s, 0, 1, pool);
