@@ -314,7 +314,6 @@ int serve(const cli::ParsedArgs& args)
         std::cerr << "clicker serve: cannot read the participants from " << db_file.string() << ": " << e.what() << "\n";
         return 1;
     }
-    flow_engine->on_participant_done([gateway = language_gateway.get()](const std::string& id) { gateway->forget(id); });
     // Language priors and learning (milliseconds each) run here, not on the
     // I/O threads; one thread, as they share one lock. Joined before the
     // writer stops, so a block's model and outcome are still submitted.
@@ -324,6 +323,12 @@ int serve(const cli::ParsedArgs& args)
     };
     language_gateway->offload_to(offload);
     context.offload = offload;
+    // A participant's dogs are forgotten in the same queue: after any of
+    // their learning waiting there, and without taking the dogs' lock under
+    // the flow engine's (this is called with it held).
+    flow_engine->on_participant_done([offload, gateway = language_gateway.get()](const std::string& id) {
+        offload([gateway, id] { gateway->forget(id); });
+    });
     context.training_gateway = language_gateway.get();
     api::add_participant_routes(context.routes, *flow_engine, context.study, context.path_prefix);
     practice::add_practice_routes(context.routes, *flow_engine, *writer, context.study);
@@ -332,11 +337,17 @@ int serve(const cli::ParsedArgs& args)
     // Withdrawal ends the participant's live sessions (on the host, made
     // below, before any request) and then deletes their rows.
     researcher::ParticipantRights rights;
-    rights.withdraw = [engine = flow_engine.get(), &context](withdrawal::WithdrawalRequest request, std::string by,
-                                                             researcher::ParticipantRights::Answer answer) {
+    rights.withdraw = [engine = flow_engine.get(), &context, offload](withdrawal::WithdrawalRequest request,
+                                                                      std::string by,
+                                                                      researcher::ParticipantRights::Answer answer) {
         engine->withdraw(
             std::move(request), std::move(by),
-            [&context](const std::string& id, std::function<void()> then) { context.sessions->withdraw(id, std::move(then)); },
+            [&context, offload](const std::string& id, std::function<void()> then) {
+                // The delete is queued after the language work already waiting
+                // (a block that ended just before may still be learning, and
+                // would store its model after the delete otherwise).
+                context.sessions->withdraw(id, [offload, then = std::move(then)]() mutable { offload(std::move(then)); });
+            },
             [answer = std::move(answer)](flow::Reply reply) { answer(reply.status, std::move(reply.body)); });
     };
     rights.unlink_ids = [engine = flow_engine.get()](withdrawal::UnlinkRequest request,

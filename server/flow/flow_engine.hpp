@@ -66,8 +66,8 @@ public:
     // Told the id of each participant whose flow ends (completed, screened
     // out, excluded, declined, abandoned) or who is withdrawn, so that state
     // kept for their training elsewhere (the language gateway's dogs) goes
-    // with them. Set before serving. It may run with the engine's lock held,
-    // so it must not call the engine.
+    // with them. Set before serving. It runs with the engine's lock held,
+    // often on the writer thread, so it must not block or call the engine.
     using ParticipantDone = std::function<void(const std::string& participant_id)>;
     void on_participant_done(ParticipantDone done) { participant_done_ = std::move(done); }
     ~FlowEngine() override;

@@ -9,6 +9,7 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
+#include <climits>
 #include <map>
 #include <optional>
 #include <stdexcept>
@@ -116,8 +117,12 @@ void LanguageGateway::restore(SQLite::Database& db)
 
 void LanguageGateway::forget(const std::string& participant_id)
 {
-    dogs_.forget(participant_id);
     std::scoped_lock lock(mutex_);
+    done_.insert(participant_id);
+    dogs_.forget(participant_id); // after done_: a learning that checked it before has finished (mutex_)
+    // The blocks they learned from are listed in done_ now.
+    learned_.erase(learned_.lower_bound({participant_id, INT_MIN, INT_MIN}),
+                   learned_.lower_bound({participant_id, INT_MAX, INT_MAX}));
     auto it = carried_.lower_bound({participant_id, ""});
     while (it != carried_.end() && it->first.first == participant_id) {
         it = carried_.erase(it);
@@ -212,21 +217,24 @@ void LanguageGateway::learn_and_report(const flow::TrainingAssignment& assignmen
     const bool from_language = prior && provenance != prior->end() && provenance->is_object() &&
                                !provenance->contains("error");
     const auto key = std::make_tuple(assignment.participant_id, assignment.phase_index, assignment.attempt);
-    bool first_time = false;
-    if (from_language) {
-        std::scoped_lock lock(mutex_);
-        first_time = learned_.insert(key).second;
+    // Held until the model is learned and its row queued, so that a forget()
+    // either comes first (nothing is learned) or after the row is queued.
+    std::unique_lock lock(mutex_);
+    if (done_.contains(assignment.participant_id)) {
+        lock.unlock();
+        return study_engine_.training_finished(assignment, outcome, std::move(done)); // refused there
     }
+    const bool first_time = from_language && learned_.insert(key).second;
     const auto strategy_beliefs = outcome.summary.find("strategy_beliefs");
     if (prior && provenance != prior->end() && provenance->is_object() && strategy_beliefs != outcome.summary.end() &&
         strategy_beliefs->is_object()) {
-        std::scoped_lock lock(mutex_);
         carried_[{assignment.participant_id, string_or(*provenance, "dog")}] =
             Carried{*strategy_beliefs, assignment.phase_index, assignment.attempt};
     }
     const auto* environment = resources_.environment(string_or(assignment.block, "environment"));
     const auto beliefs = outcome.summary.find("beliefs");
     if (!first_time || !environment || beliefs == outcome.summary.end() || !beliefs->is_object()) {
+        lock.unlock();
         return study_engine_.training_finished(assignment, outcome, std::move(done));
     }
     const std::string dog = string_or(*provenance, "dog");
@@ -245,6 +253,7 @@ void LanguageGateway::learn_and_report(const flow::TrainingAssignment& assignmen
     } catch (const std::exception& e) {
         spdlog::error("language model of participant {} dog {}: cannot learn from phase {}: {}",
                       assignment.participant_id, dog, assignment.phase_index, e.what());
+        lock.unlock();
         return study_engine_.training_finished(assignment, outcome, std::move(done));
     }
     const bool queued = writer_.submit(
@@ -269,6 +278,7 @@ void LanguageGateway::learn_and_report(const flow::TrainingAssignment& assignmen
                  spdlog::error("language model not stored: {}", error);
              }
          }});
+    lock.unlock();
     if (!queued) {
         spdlog::error("language model of participant {} dog {} not stored: the write queue is full",
                       assignment.participant_id, dog);

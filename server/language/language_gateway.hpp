@@ -50,19 +50,23 @@ public:
     LanguageGateway(flow::TrainingGateway& study_engine, const study::StudyResources& resources,
                     storage::Writer& writer, Clock clock = {});
 
-    // Reads every dog's latest model and the blocks already learned from
-    // (before serving; blocking is fine then).
+    // Reads the latest model of every dog of an unfinished participant and
+    // the blocks they learned from (before serving; blocking is fine then).
     void restore(SQLite::Database& db);
 
-    // The participant's flow ended (FlowEngine::on_participant_done): their
-    // dogs' models and carried posteriors leave memory (they are stored), so
-    // memory grows with the participants who may still train, not with every
-    // block ever learned from. The blocks learned from stay listed, so a late
-    // report of one is not learned from again.
+    // The participant's flow ended or they were withdrawn
+    // (FlowEngine::on_participant_done): their dogs' models and carried
+    // posteriors leave memory (they are stored), so the models in memory are
+    // those of participants who may still train. Only their id is kept (a few
+    // dozen bytes each), so that a report arriving later (a block ended after
+    // a timeout released them, or while a withdrawal ran) is passed on to the
+    // study engine without learning or storing anything.
     void forget(const std::string& participant_id);
     // Where a block's learning runs (it takes up to a few milliseconds):
-    // clicker serve hands it to a thread of its own, off the I/O threads;
-    // by default (simulation, tests) it runs in place. Set before serving.
+    // clicker serve hands it to a thread of its own, off the I/O threads, and
+    // sends `forget` and a withdrawal's delete through the same queue, so they
+    // come after any learning already waiting there; by default (simulation,
+    // tests) it runs in place. Set before serving.
     using Offload = std::function<void(std::function<void()>)>;
     void offload_to(Offload offload) { offload_ = std::move(offload); }
 
@@ -85,6 +89,7 @@ private:
     Offload offload_;
     std::mutex mutex_;
     std::set<std::tuple<std::string, int, int>> learned_; // (participant, phase, attempt) already learned from
+    std::set<std::string, std::less<>> done_;              // participants forgotten: nothing more is learned
     struct Carried {
         nlohmann::json beliefs; // {strategy: probability}
         int phase_index = 0;

@@ -132,6 +132,7 @@ TEST(FlowEngine, AParticipantWalksTheFlowAndARestartLosesNothing)
         const auto db = storage::open_database(e.db, storage::Access::read_only);
         engine.restore(*db);
     }
+    EXPECT_TRUE(done_ids.empty()); // reading an active participant back ends nothing
     const auto view = wait_for([&](flow::ReplyFn r) { engine.view(token, r); });
     ASSERT_EQ(view.status, 200);
     EXPECT_EQ(view.body["phase"]["type"], "training");

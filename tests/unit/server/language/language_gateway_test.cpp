@@ -324,13 +324,21 @@ TEST_F(LanguageGatewayTest, AFinishedParticipantsDogsLeaveMemoryAndARestartSkips
     EXPECT_EQ(gateway.dogs_in_memory(), 1u);
     gateway.forget("p-1");
     EXPECT_EQ(gateway.dogs_in_memory(), 0u);
-    // A finished participant's late report of a block already learned from is not learned again.
+    // A forgotten participant's late reports (a block learned from already,
+    // or one that ended after a timeout released them) learn and store
+    // nothing; the study engine still hears them (and refuses them).
     engine_.current = language_block("first", 3);
     finish(gateway, *engine_.current, believed_blue());
+    engine_.current = language_block("first", 7);
+    finish(gateway, *engine_.current, believed_blue());
     EXPECT_EQ(gateway.dogs_in_memory(), 0u);
+    EXPECT_EQ(engine_.finished.size(), 4u);
+    {
+        SQLite::Database db(db_.string(), SQLite::OPEN_READONLY);
+        EXPECT_EQ(db.execAndGet("SELECT COUNT(*) FROM language_models").getInt(), 2);
+    }
 
-    // p-1 completed, p-2 is still active: a restart holds p-2's dog only,
-    // and p-1's carried posterior is not read back.
+    // p-1 completed, p-2 is still active: a restart holds p-2's dog only.
     SQLite::Database rw(db_.string(), SQLite::OPEN_READWRITE);
     for (const auto& [id, status] : {std::pair{"p-1", "completed"}, std::pair{"p-2", "active"}}) {
         SQLite::Statement insert(rw, "INSERT INTO participants (participant_id, token, study, source, seed, status, "
