@@ -322,7 +322,6 @@ int serve(const cli::ParsedArgs& args)
         net::asio::post(*pool, std::move(work));
     };
     language_gateway->offload_to(offload);
-    context.offload = offload;
     // A participant's dogs are forgotten in the same queue: after any of
     // their learning waiting there, and without taking the dogs' lock under
     // the flow engine's (this is called with it held).

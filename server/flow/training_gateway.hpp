@@ -44,6 +44,14 @@ public:
     // phase, if it is a training-type phase; nullopt otherwise (unknown token,
     // or the participant is in another phase).
     [[nodiscard]] virtual std::optional<TrainingAssignment> current_training(std::string_view participant_token) = 0;
+    // The same, answered through `then`: where resolving the assignment takes
+    // milliseconds (a language block's prior), a gateway may answer from
+    // another thread. By default `then` runs in place, before this returns.
+    using AssignmentFn = std::function<void(std::optional<TrainingAssignment>)>;
+    virtual void current_training_then(std::string_view participant_token, AssignmentFn then)
+    {
+        then(current_training(participant_token));
+    }
 
     // The session reports the end of the block; the study engine records it and
     // advances the flow. `done(ok)` runs on the writer thread after the commit.

@@ -129,16 +129,39 @@ void LanguageGateway::forget(const std::string& participant_id)
     }
 }
 
+namespace {
+
+bool asks_for_language(const std::optional<flow::TrainingAssignment>& assignment)
+{
+    const json* prior = assignment ? task_prior_of(assignment->block) : nullptr;
+    return prior && string_or(*prior, "source") == "language";
+}
+
+} // namespace
+
 std::optional<flow::TrainingAssignment> LanguageGateway::current_training(std::string_view participant_token)
 {
+    return with_language_prior(study_engine_.current_training(participant_token));
+}
+
+void LanguageGateway::current_training_then(std::string_view participant_token, AssignmentFn then)
+{
     auto assignment = study_engine_.current_training(participant_token);
-    if (!assignment) {
+    if (!offload_ || !asks_for_language(assignment)) {
+        return then(with_language_prior(std::move(assignment)));
+    }
+    offload_([this, assignment = std::move(assignment), then = std::move(then)]() mutable {
+        then(with_language_prior(std::move(assignment)));
+    });
+}
+
+std::optional<flow::TrainingAssignment>
+LanguageGateway::with_language_prior(std::optional<flow::TrainingAssignment> assignment)
+{
+    if (!asks_for_language(assignment)) {
         return assignment;
     }
     const json* prior = task_prior_of(assignment->block);
-    if (!prior || string_or(*prior, "source") != "language") {
-        return assignment;
-    }
     const std::string dog = string_or(*prior, "dog");
     json& learner_json = assignment->block["learner"];
     if (string_or(learner_json, "strategy_prior") == "carry" && !learner_json.contains("strategy_prior_from")) {

@@ -62,8 +62,9 @@ public:
     // a timeout released them, or while a withdrawal ran) is passed on to the
     // study engine without learning or storing anything.
     void forget(const std::string& participant_id);
-    // Where a block's learning runs (it takes up to a few milliseconds):
-    // clicker serve hands it to a thread of its own, off the I/O threads, and
+    // Where a block's learning and a language block's prior run (each takes
+    // up to a few milliseconds): clicker serve hands them to a thread of its
+    // own, off the I/O threads, and
     // sends `forget` and a withdrawal's delete through the same queue, so they
     // come after any learning already waiting there; by default (simulation,
     // tests) it runs in place. Set before serving.
@@ -74,10 +75,15 @@ public:
     [[nodiscard]] std::size_t dogs_in_memory() { return dogs_.size(); }
 
     std::optional<flow::TrainingAssignment> current_training(std::string_view participant_token) override;
+    // A language block's prior is computed where learning runs (offload_to);
+    // any other assignment is answered in place.
+    void current_training_then(std::string_view participant_token, AssignmentFn then) override;
     void training_finished(const flow::TrainingAssignment& assignment, const flow::TrainingOutcome& outcome,
                            std::function<void(bool ok)> done) override;
 
 private:
+    // The assignment with its language prior resolved, if it asks for one.
+    std::optional<flow::TrainingAssignment> with_language_prior(std::optional<flow::TrainingAssignment> assignment);
     void learn_and_report(const flow::TrainingAssignment& assignment, const flow::TrainingOutcome& outcome,
                           std::function<void(bool ok)> done);
 

@@ -14,7 +14,6 @@
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
-#include <functional>
 #include <memory>
 #include <string>
 
@@ -45,11 +44,6 @@ struct ServerContext {
     study::Study study;
     storage::Writer* writer = nullptr;
     flow::TrainingGateway* training_gateway = nullptr; // the study engine's flow (set by clicker serve)
-    // Runs work that may take milliseconds off the I/O threads, whose every
-    // millisecond is some session's step timing: each WebSocket's assignment
-    // (a language block's prior is computed on the way) queues here, behind
-    // the dogs' learning. Empty: run it in place.
-    std::function<void(std::function<void()>)> offload;
     web::RouteTable routes; // filled before the listener starts, read-only after
     std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
     ServerCounters counters;

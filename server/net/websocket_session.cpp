@@ -82,17 +82,14 @@ void WebSocketSession::on_accept(error_code ec)
     if (!context_.training_gateway || token_.empty()) {
         return on_assignment(std::nullopt);
     }
-    if (!context_.offload) {
-        return on_assignment(context_.training_gateway->current_training(token_));
-    }
-    // A language block's prior takes up to a few milliseconds: off the I/O
-    // thread, and back on this connection's strand with the answer.
-    context_.offload([self = shared_from_this()] {
-        auto assignment = self->context_.training_gateway->current_training(self->token_);
-        asio::post(self->ws_.get_executor(), [self, assignment = std::move(assignment)]() mutable {
-            self->on_assignment(std::move(assignment));
+    // A language block's prior may be answered from another thread: back on
+    // this connection's strand with it (in place when already there).
+    context_.training_gateway->current_training_then(
+        token_, [self = shared_from_this()](std::optional<flow::TrainingAssignment> assignment) {
+            asio::dispatch(self->ws_.get_executor(), [self, assignment = std::move(assignment)]() mutable {
+                self->on_assignment(std::move(assignment));
+            });
         });
-    });
 }
 
 void WebSocketSession::on_assignment(std::optional<flow::TrainingAssignment> assignment)

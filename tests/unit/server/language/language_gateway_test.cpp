@@ -261,6 +261,36 @@ TEST_F(LanguageGatewayTest, LearningOffloadedRunsThereAndTheEngineHearsAfterIt)
     EXPECT_EQ(engine_.finished.size(), 2u);
 }
 
+// A WebSocket asks for its assignment through current_training_then: a
+// language block's prior is computed where learning runs, any other
+// assignment is answered in place.
+TEST_F(LanguageGatewayTest, OnlyALanguageBlocksAssignmentIsAnsweredFromTheOffloadThread)
+{
+    LanguageGateway gateway(engine_, resources_, *writer_);
+    std::vector<std::function<void()>> queued;
+    gateway.offload_to([&](std::function<void()> work) { queued.push_back(std::move(work)); });
+    std::optional<TrainingAssignment> answer;
+    const auto keep = [&](std::optional<TrainingAssignment> a) { answer = std::move(a); };
+
+    engine_.current = language_block("first", 3);
+    gateway.current_training_then("token", keep);
+    EXPECT_FALSE(answer);           // waiting on the offload thread
+    ASSERT_EQ(queued.size(), 1u);
+    queued[0]();
+    ASSERT_TRUE(answer);
+    EXPECT_EQ(given_prior(*answer).size(), 2u); // resolved there
+
+    answer.reset();
+    engine_.current->block["learner"]["task_prior"] = {{"source", "uniform"}};
+    gateway.current_training_then("token", keep);
+    ASSERT_TRUE(answer); // in place
+    EXPECT_EQ(answer->block, engine_.current->block);
+    engine_.current.reset();
+    gateway.current_training_then("token", keep);
+    EXPECT_FALSE(answer);
+    EXPECT_EQ(queued.size(), 1u);
+}
+
 TEST_F(LanguageGatewayTest, AReportedBlockIsLearnedFromOnce)
 {
     LanguageGateway gateway(engine_, resources_, *writer_);
