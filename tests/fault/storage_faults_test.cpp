@@ -186,7 +186,10 @@ TEST(StorageFaults, AnExternalWriteLockPausesTrainingUntilItIsReleased)
     ASSERT_TRUE(wait_until([&] { return stored_steps(server.db_file()) >= 5; }, 30s)) << "no block started";
     {
         // Another process's long write transaction (a backup tool, a careless sqlite3 shell).
-        SQLite::Database other(server.db_file().string(), SQLite::OPEN_READWRITE);
+        // It waits its turn for the lock as such a tool would: the server's
+        // writer commits many times a second, so a BEGIN without a busy
+        // timeout fails now and then with "database is locked".
+        SQLite::Database other(server.db_file().string(), SQLite::OPEN_READWRITE, 10'000);
         other.exec("BEGIN EXCLUSIVE");
         std::this_thread::sleep_for(8s);
         EXPECT_FALSE(reports_ok(server.port())) << "/healthz said ok while the lock held every write back";
