@@ -48,6 +48,10 @@ printf '{"patience_steps": %d, "finish_after_goal_steps": %d, "page_seconds": [0
   >"$work/trainers.json"
 
 load_before=$(cut -d' ' -f1-3 /proc/loadavg)
+# All CPUs' time (jiffies) and the part the hypervisor gave to others
+# (steal): a run whose neighbours took the cores says so.
+cpu_times() { awk '$1 == "cpu" { total = 0; for (i = 2; i <= 9; i++) total += $i; print total, $9 }' /proc/stat; }
+read -r cpu_total_before steal_before < <(cpu_times)
 "$bin" serve --study studies/need-for-speed --db "$work/load.sqlite" --listen "127.0.0.1:$port" \
   --metrics-listen "127.0.0.1:$metrics_port" --starts-per-address 1000000 >"$work/serve.log" 2>&1 &
 server_pid=$!
@@ -88,6 +92,7 @@ metrics=$(curl -sf "http://127.0.0.1:$metrics_port/metrics")
 kill "$sampler_pid" 2>/dev/null || true
 sampler_pid=""
 load_after=$(cut -d' ' -f1-3 /proc/loadavg)
+read -r cpu_total_after steal_after < <(cpu_times)
 
 if [ -e "$work/stopped" ]; then
   echo "load generator stopped after $LOAD_SECONDS s (LOAD_SECONDS); the figures below are the server's until then"
@@ -111,4 +116,6 @@ awk -v n="$n" -v ticks="$ticks" -v lateness="$lateness" -v steps="$steps" '
     printf "| %d | %d | %.2f | %d | %s | %.0f KiB | %d |\n", n, peak, cores, steps, lateness, per, qmax
   }' "$work/samples.txt"
 echo
-echo "machine load (1, 5, 15 min) before: $load_before; after: $load_after; $(nproc) cores"
+steal=$(awk -v t=$((cpu_total_after - cpu_total_before)) -v s=$((steal_after - steal_before)) \
+  'BEGIN { printf "%.1f", (t > 0) ? 100 * s / t : 0 }')
+echo "machine load (1, 5, 15 min) before: $load_before; after: $load_after; $(nproc) cores; CPU stolen by the hypervisor during the run: $steal%"

@@ -7,7 +7,7 @@
 // presses are awaited (the page's ack waits for their commit).
 //   build/bin/bench_writer
 // Burst/N/S: every job of N steps over S sessions queued at once, then
-// drained (rows/s the writer sustains). Paced/R: R rows/s offered for 4 s,
+// drained (rows/s the writer sustains). Paced/R/S: R rows/s offered for S s,
 // spread over 2,000 sessions (ack latency p50/p99/max of the presses, the
 // queue's peak, and how long the writer took to catch up). docs/PERFORMANCE.md.
 #include "server/session/session_rows.hpp"
@@ -19,6 +19,7 @@
 #include <SQLiteCpp/Transaction.h>
 
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
 
 #include <algorithm>
 #include <atomic>
@@ -47,6 +48,16 @@ const std::string beliefs =
     R"j({"agentInRoom(agent0, room1)":0.021350275995672564,"agentInRoom(agent0, room2)":0.023329852494199856,)j"
     R"j("agentInRoom(agent0, room3)":0.02143517662622227,"blockInRoom(block0, room1)":0.07102414676120893,)j"
     R"j("blockInRoom(block0, room2)":0.791796568816222,"blockInRoom(block0, room3)":0.07106397930647448})j";
+
+// User + system CPU of the whole process: the writer thread's, and the
+// submitting thread's (which only builds rows and queues them).
+double process_cpu_seconds()
+{
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    const auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_usec) / 1e6; };
+    return seconds(usage.ru_utime) + seconds(usage.ru_stime);
+}
 
 std::string session_id(int i) { return "00000000-0000-4000-9000-" + std::to_string(100000000000LL + i); }
 
@@ -199,7 +210,7 @@ void Paced(benchmark::State& state)
 {
     const double offered_rows = static_cast<double>(state.range(0));
     const double steps_per_s = offered_rows / rows_per_step;
-    constexpr double seconds = 4.0;
+    const auto seconds = static_cast<double>(state.range(1));
     for (auto _ : state) {
         state.PauseTiming();
         const auto file = fresh_database();
@@ -207,6 +218,7 @@ void Paced(benchmark::State& state)
         StepSource source(writer);
         state.ResumeTiming();
         const auto start = Clock::now();
+        const double cpu_before = process_cpu_seconds();
         std::int64_t k = 0;
         // Each millisecond, the steps due by then (the sessions' timers fire
         // spread over time, not in one burst).
@@ -221,8 +233,10 @@ void Paced(benchmark::State& state)
         const double offered_s = std::chrono::duration<double>(Clock::now() - start).count();
         writer.wait_idle();
         const double drained_s = std::chrono::duration<double>(Clock::now() - start).count();
+        const double cpu_s = process_cpu_seconds() - cpu_before;
         const auto stats = writer.stats();
         state.counters["rows_per_s"] = static_cast<double>(source.jobs()) / drained_s;
+        state.counters["cpu_us_per_step"] = cpu_s * 1e6 / static_cast<double>(k);
         state.counters["drain_after_ms"] = (drained_s - offered_s) * 1000.0;
         state.counters["ack_p50_ms"] = source.ack_ms(0.50);
         state.counters["ack_p99_ms"] = source.ack_ms(0.99);
@@ -246,10 +260,11 @@ BENCHMARK(Burst)
     ->Iterations(1);
 // 2,000 and 10,000 sessions at one step a second, the issue's 50,000 rows/s, and beyond.
 BENCHMARK(Paced)
-    ->Arg(5'500)
-    ->Arg(27'300)
-    ->Arg(50'000)
-    ->Arg(100'000)
+    ->Args({5'500, 4})
+    ->Args({5'500, 30})
+    ->Args({27'300, 4})
+    ->Args({50'000, 4})
+    ->Args({100'000, 4})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->Iterations(1);
