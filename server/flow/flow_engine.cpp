@@ -334,17 +334,41 @@ void FlowEngine::start(const std::map<std::string, std::string>& query, const st
     if (missing.token_digest.empty() && missing.external_id.empty()) {
         return start_loaded(query, cookie_token, client, std::move(reply), std::move(lock), false);
     }
-    // Not in memory: read them first. Reading costs a write job, so a client
-    // naming unknown people pays from its start budget as a new one would
-    // (once: a new participant found missing is not charged again).
+    // Not in memory: read them first. A start that names the people a read
+    // under way names (a page sending its start twice, a panel's retries)
+    // waits for that read and pays nothing for it: it finds them, or, like
+    // any new participant, pays when it creates one.
+    std::string read_key = missing.token_digest;
+    read_key.append(1, '\0').append(missing.source).append(1, '\0').append(missing.external_id);
+    if (const auto pending = pending_reads_.find(read_key); pending != pending_reads_.end()) {
+        pending->second.emplace_back([this, query, cookie_token, client, reply = std::move(reply)]() mutable {
+            start_loaded(query, cookie_token, client, std::move(reply), Lock(mutex_), false);
+        });
+        return;
+    }
+    // Reading costs a write job, so a client naming unknown people pays from
+    // its start budget as a new one would (once: a new participant found
+    // missing is not charged again).
     if (!starts_.take(client, clock_())) {
         lock.unlock();
         reply({429, {{"error", "too many starts from your address; please wait a minute and try again"}}, ""});
         return;
     }
+    pending_reads_[read_key];
     lock.unlock();
-    load(std::move(missing), [this, query, cookie_token, client, reply = std::move(reply)]() mutable {
+    load(std::move(missing), [this, read_key, query, cookie_token, client, reply = std::move(reply)]() mutable {
         start_loaded(query, cookie_token, client, std::move(reply), Lock(mutex_), true);
+        std::vector<std::function<void()>> waiting;
+        {
+            Lock after(mutex_);
+            if (const auto pending = pending_reads_.find(read_key); pending != pending_reads_.end()) {
+                waiting = std::move(pending->second);
+                pending_reads_.erase(pending);
+            }
+        }
+        for (auto& start_waiting : waiting) {
+            start_waiting();
+        }
     });
 }
 

@@ -167,6 +167,10 @@ private:
     StartLimiter starts_;
     std::vector<int> fill_; // per cell: completed + active participants, in memory or not
     std::set<std::string> withdrawn_; // ids being withdrawn (flow_withdrawal.cpp): not loaded, not counted
+    // Starts waiting for a read of the same people already under way (keyed
+    // by what is read): one read, paid for once, for concurrent starts of one
+    // panel id or cookie.
+    std::map<std::string, std::vector<std::function<void()>>> pending_reads_;
     study::ParamsPool params_pool_;   // the flows' phase definitions, one copy each
 };
 

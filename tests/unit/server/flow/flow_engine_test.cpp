@@ -54,15 +54,7 @@ TEST(FlowEngine, ConcurrentStartsWithOnePidGiveOneParticipant)
 {
     Engine e;
     storage::Writer writer(e.db, 1000);
-    // Each start that finds the PID neither in memory nor being created pays
-    // the address's start budget (a lookup costs a write job). How many of
-    // the 50 do depends on how many arrive within the first lookup's round
-    // trip: under the sanitizers on a busy machine, more than the burst of
-    // 30 did, and those got 429. This test is about one participant, so the
-    // budget is out of its way; start_limiter_test.cpp tests the budget.
-    flow::FlowLimits limits;
-    limits.starts.burst = 100;
-    flow::FlowEngine engine(e.study, writer, {}, limits);
+    flow::FlowEngine engine(e.study, writer);
     std::vector<std::future<flow::Reply>> replies;
     std::vector<std::thread> threads;
     std::vector<std::shared_ptr<std::promise<flow::Reply>>> promises;
@@ -86,6 +78,49 @@ TEST(FlowEngine, ConcurrentStartsWithOnePidGiveOneParticipant)
     writer.stop();
     EXPECT_EQ(query_int(e.db, "SELECT COUNT(*) FROM participants"), 1);
     EXPECT_EQ(query_int(e.db, "SELECT starts FROM external_ids"), 50);
+}
+
+// Starts that arrive while the first one's read of the PID waits for the
+// writer join that read: one read, paid from the address's budget once.
+// (Each used to pay and read for itself, so a slow writer turned one
+// participant's repeated starts into 429s: CI saw it under load.)
+TEST(FlowEngine, ConcurrentStartsOfOnePidReadItOnceAndPayOnce)
+{
+    Engine e;
+    storage::Writer writer(e.db, 1000);
+    flow::FlowLimits limits;
+    limits.starts.burst = 2;
+    flow::FlowEngine engine(e.study, writer, {}, limits);
+    // Hold the writer, so that every start arrives while the first read waits.
+    std::promise<void> release;
+    std::promise<void> holding;
+    ASSERT_TRUE(writer.submit({[&](SQLite::Database&) {
+                                   holding.set_value();
+                                   release.get_future().wait();
+                               },
+                               {},
+                               false}));
+    holding.get_future().wait();
+    std::vector<std::future<flow::Reply>> replies;
+    for (int i = 0; i < 50; ++i) {
+        auto promise = std::make_shared<std::promise<flow::Reply>>();
+        replies.push_back(promise->get_future());
+        engine.start(prolific("PID-C"), "", "10.0.0.1", [promise](flow::Reply r) { promise->set_value(std::move(r)); });
+    }
+    release.set_value();
+    std::set<std::string> tokens;
+    for (auto& f : replies) {
+        const auto r = f.get();
+        EXPECT_EQ(r.status, 200) << r.body.dump();
+        tokens.insert(r.token);
+    }
+    EXPECT_EQ(tokens.size(), 1u);
+    // The 50 paid one start: the address has one left for a new participant.
+    EXPECT_EQ(wait_for([&](flow::ReplyFn r) { engine.start(prolific("PID-D"), "", "10.0.0.1", r); }).status, 200);
+    EXPECT_EQ(wait_for([&](flow::ReplyFn r) { engine.start(prolific("PID-E"), "", "10.0.0.1", r); }).status, 429);
+    writer.stop();
+    EXPECT_EQ(query_int(e.db, "SELECT COUNT(*) FROM participants"), 2);
+    EXPECT_EQ(query_int(e.db, "SELECT starts FROM external_ids WHERE external_id = 'PID-C'"), 50);
 }
 
 TEST(FlowEngine, AParticipantWalksTheFlowAndARestartLosesNothing)
